@@ -1,0 +1,57 @@
+"""Entry point of the ``sas`` command.
+
+Each sub-command lives in its own module ``sas.cli.<name>`` exposing
+``register(subparsers) -> None``, which adds its parser and sets ``handler`` (a function of the
+parsed arguments returning the exit status). Modules import heavy dependencies (MuJoCo,
+Pinocchio) inside their handlers so that ``sas --help`` and ``sas check`` stay fast.
+
+Exit statuses: 0 success, 1 diagnostics found (``sas check``), 2 bad input or usage. A
+:class:`~sas.errors.SasError` is printed as one message without a traceback unless ``--debug``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from sas.errors import SasError
+
+#: Sub-command modules, in the order ``sas --help`` lists them.
+COMMAND_MODULES: tuple[str, ...] = ()
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser with every registered sub-command."""
+    parser = argparse.ArgumentParser(
+        prog="sas",
+        description="Teach a dual-arm robot structured tasks and run them under an attentional "
+        "executive.",
+    )
+    parser.add_argument("--debug", action="store_true", help="show tracebacks for errors")
+    subparsers = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        importlib.import_module(f"sas.cli.{name}").register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``sas`` command and return its exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        status: int = args.handler(args)
+    except SasError as error:
+        if args.debug:
+            raise
+        print(f"sas {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"sas {args.command}: interrupted", file=sys.stderr)
+        return 130
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
