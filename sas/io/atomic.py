@@ -1,0 +1,51 @@
+"""Atomic file writes: a reader sees the old file or the new one, never a partial one.
+
+The data goes to a temporary file in the target's folder (same file system), is flushed and
+fsync'ed, then renamed over the target with :func:`os.replace`, which is atomic on POSIX.
+If anything fails before the rename, the temporary file is removed and the old file is intact.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import IO
+
+from sas.errors import InputError
+
+
+@contextlib.contextmanager
+def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[str] | IO[bytes]]:
+    """Open ``path`` for writing (``"w"`` text or ``"wb"`` bytes) so that it appears atomically."""
+    if mode not in ("w", "wb"):
+        raise ValueError(f"atomic_open writes only, with mode 'w' or 'wb', not {mode!r}")
+    target = Path(path)
+    folder = target.parent if str(target.parent) else Path(".")
+    try:
+        fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    except OSError as error:
+        raise InputError(f"cannot write {target}: {error.strerror}") from error
+    try:
+        encoding = None if "b" in mode else "utf-8"
+        with os.fdopen(fd, mode, encoding=encoding) as handle:
+            yield handle
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(tmp_name, target)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp_name)
+        raise
+
+
+def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> None:
+    """Write ``data`` to ``path`` atomically (text is written as UTF-8)."""
+    if isinstance(data, bytes):
+        with atomic_open(path, "wb") as handle:
+            handle.write(data)  # type: ignore[arg-type]
+    else:
+        with atomic_open(path, "w") as handle:
+            handle.write(data)  # type: ignore[arg-type]
