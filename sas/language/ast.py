@@ -39,10 +39,6 @@ class Span:
         return f"{self.file}:{self.line}:{self.column}"
 
 
-def _span() -> Span | None:
-    return field(default=None, compare=False, hash=False, repr=False)  # type: ignore[return-value]
-
-
 # ---------------------------------------------------------------------------------------- terms
 
 
@@ -51,7 +47,7 @@ class Var:
     """A logic variable: a capitalised name such as ``A`` or ``Object`` (``_`` is anonymous)."""
 
     name: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -59,7 +55,7 @@ class Const:
     """A constant: a lowercase name (``left``, ``tomato``, ``take``) or a non-negative integer."""
 
     name: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -67,7 +63,7 @@ class Str:
     """A double-quoted string, used for references to stored primitive parameters."""
 
     value: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -76,7 +72,7 @@ class Compound:
 
     functor: str
     args: tuple[Term, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 Term = Var | Const | Str | Compound
@@ -89,7 +85,7 @@ Term = Var | Const | Str | Compound
 class TrueCond:
     """The condition that always holds (``true``)."""
 
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -97,7 +93,7 @@ class Atom:
     """A dotted state atom read from the world, e.g. ``A.O.taken``: parts are names or variables."""
 
     parts: tuple[Var | Const, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -105,7 +101,7 @@ class Done:
     """``done(Task)``: the executive has retired that task (chaining of learned segments)."""
 
     task: Term
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -113,7 +109,7 @@ class Not:
     """Negation ``!C``."""
 
     operand: Condition
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -121,7 +117,7 @@ class And:
     """Conjunction ``C1 & C2 & ...`` (two or more operands)."""
 
     operands: tuple[Condition, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -129,7 +125,7 @@ class Or:
     """Disjunction ``C1 | C2 | ...`` (two or more operands)."""
 
     operands: tuple[Condition, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 Condition = TrueCond | Atom | Done | Not | And | Or
@@ -144,7 +140,7 @@ class BodyItem:
 
     task: Term
     releaser: Condition
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -160,7 +156,7 @@ class Schema:
     body: tuple[BodyItem, ...]
     postcondition: Condition
     uses: tuple[Term, ...] = ()
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
     @property
     def is_leaf(self) -> bool:
@@ -188,7 +184,7 @@ class Primitive:
     arm: Term
     target: Term
     ref: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -196,7 +192,7 @@ class Include:
     """``include "path".``: load another file, relative to the including one."""
 
     path: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -204,7 +200,7 @@ class ArmsDecl:
     """``arms left, right.``: the arms a task may use."""
 
     names: tuple[str, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -212,7 +208,7 @@ class ObjectsDecl:
     """``objects pizza, tomato.``: the objects of the scene."""
 
     names: tuple[str, ...]
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 Statement = Include | ArmsDecl | ObjectsDecl | Schema | Primitive
@@ -223,7 +219,7 @@ class Comment:
     """A ``%`` comment kept so that ``sas fmt`` can write it back; ``text`` excludes the ``%``."""
 
     text: str
-    span: Span | None = _span()
+    span: Span | None = field(default=None, compare=False, hash=False, repr=False)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,390 @@
+"""Parse ``.schema`` text into the AST of :mod:`sas.language.ast` in one pass.
+
+The grammar is ``grammar/schema.lark`` (LALR). Lark calls :class:`_AstBuilder` while it parses
+(an inline transformer), so no parse tree is built and no Lark object leaks past this module.
+The builder also:
+
+* refuses keywords used as names (the contextual lexer would otherwise read ``done`` as a name
+  where only names are allowed);
+* limits nesting (parentheses of terms and conditions plus chains of ``!``) to
+  :data:`MAX_NESTING` levels, so later recursive passes can never overflow the stack;
+* collects ``%`` comments for ``sas fmt``.
+
+Every failure is a :class:`~sas.language.errors.SchemaSyntaxError` with file, line, column, the
+expected tokens and the source line.
+"""
+
+from __future__ import annotations
+
+import functools
+import threading
+from pathlib import Path
+from typing import Any
+
+from lark import Lark, Token, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+from lark.lexer import PatternStr
+
+from sas.errors import InputError
+from sas.language.ast import (
+    And,
+    ArmsDecl,
+    Atom,
+    BodyItem,
+    Comment,
+    Compound,
+    Condition,
+    Const,
+    Done,
+    Include,
+    Not,
+    ObjectsDecl,
+    Or,
+    Primitive,
+    PrimitiveKind,
+    Schema,
+    SchemaFile,
+    Span,
+    Statement,
+    Str,
+    Term,
+    TrueCond,
+    Var,
+)
+from sas.language.errors import SchemaSyntaxError
+from sas.resources import grammar_text
+
+#: Words of the language that cannot be used as names (constants or functors).
+KEYWORDS: frozenset[str] = frozenset(
+    {"schema", "include", "arms", "objects", "primitive", "true", "done", "uses"}
+    | {kind.value for kind in PrimitiveKind}
+)
+
+#: Deepest nesting of parentheses and negations accepted in one statement.
+MAX_NESTING = 64
+
+#: How the regular-expression terminals read in an error message.
+_TERMINAL_WORDS = {
+    "NAME": "a name",
+    "VAR": "a Variable",
+    "INT": "a number",
+    "STRING": 'a "string"',
+    "KIND": "a primitive kind (foa, noa, grasp, release)",
+    "$END": "end of file",
+}
+
+
+class _LocatedProblem(Exception):
+    """Raised inside the builder; :class:`SchemaParser` turns it into a SchemaSyntaxError."""
+
+    def __init__(self, message: str, line: int, column: int) -> None:
+        super().__init__(message)
+        self.message = message
+        self.line = line
+        self.column = column
+
+
+def _unquote(literal: str) -> str:
+    return literal[1:-1].replace('\\"', '"').replace("\\\\", "\\")
+
+
+class _AstBuilder:
+    """Lark callbacks: one method per rule alias (children list) or terminal (token)."""
+
+    def __init__(self) -> None:
+        self.file = "<string>"
+        self.comments: list[Comment] = []
+        self._open: list[int] = []  # nesting added by each open parenthesis
+        self._nesting = 0  # sum of self._open
+        self._negations = 0  # '!' since the last parenthesis or primary
+
+    def reset(self, file: str) -> None:
+        self.file = file
+        self.comments = []
+        self._open = []
+        self._nesting = 0
+        self._negations = 0
+
+    def _span(self, token: Token) -> Span:
+        return Span(
+            self.file,
+            token.line or 1,
+            token.column or 1,
+            token.end_line or 1,
+            (token.end_column or 2) - 1,
+        )
+
+    def _join(self, first: Span | None, last: Span | None) -> Span | None:
+        if first is None or last is None:
+            return first or last
+        return Span(self.file, first.line, first.column, last.end_line, last.end_column)
+
+    def _too_deep(self, token: Token) -> None:
+        if self._nesting + self._negations > MAX_NESTING:
+            raise _LocatedProblem(
+                f"nesting deeper than {MAX_NESTING} levels", token.line or 1, token.column or 1
+            )
+
+    # ------------------------------------------------------------------ terminal callbacks
+    def NAME(self, token: Token) -> Token:
+        if token.value in KEYWORDS:
+            raise _LocatedProblem(
+                f"'{token.value}' is a keyword and cannot be used as a name",
+                token.line or 1,
+                token.column or 1,
+            )
+        self._negations = 0
+        return token
+
+    def VAR(self, token: Token) -> Token:
+        self._negations = 0
+        return token
+
+    def TRUE(self, token: Token) -> Token:
+        self._negations = 0
+        return token
+
+    def BANG(self, token: Token) -> Token:
+        self._negations += 1
+        self._too_deep(token)
+        return token
+
+    def LPAR(self, token: Token) -> Token:
+        level = 1 + self._negations
+        self._open.append(level)
+        self._nesting += level
+        self._negations = 0
+        self._too_deep(token)
+        return token
+
+    def RPAR(self, token: Token) -> Token:
+        if self._open:
+            self._nesting -= self._open.pop()
+        self._negations = 0
+        return token
+
+    def COMMENT(self, token: Token) -> Token:
+        self.comments.append(Comment(token.value[1:].rstrip(), self._span(token)))
+        return token
+
+    # ---------------------------------------------------------------------- rule callbacks
+    def start(self, children: list[Statement]) -> tuple[Statement, ...]:
+        return tuple(children)
+
+    def include(self, children: list[Token]) -> Include:
+        keyword, path = children
+        return Include(_unquote(path.value), self._join(self._span(keyword), self._span(path)))
+
+    def arms(self, children: list[Token]) -> ArmsDecl:
+        names = tuple(token.value for token in children[1:])
+        return ArmsDecl(names, self._join(self._span(children[0]), self._span(children[-1])))
+
+    def objects(self, children: list[Token]) -> ObjectsDecl:
+        names = tuple(token.value for token in children[1:])
+        return ObjectsDecl(names, self._join(self._span(children[0]), self._span(children[-1])))
+
+    def schema(self, children: list[Any]) -> Schema:
+        keyword, head, body, postcondition, uses, closing = children
+        return Schema(
+            head,
+            body,
+            postcondition,
+            uses or (),
+            self._join(self._span(keyword), self._span(closing)),
+        )
+
+    def primitive(self, children: list[Any]) -> Primitive:
+        keyword, task, kind, arm, target, ref, closing = children
+        return Primitive(
+            task,
+            PrimitiveKind(kind.value),
+            arm,
+            target,
+            _unquote(ref.value),
+            self._join(self._span(keyword), self._span(closing)),
+        )
+
+    def body(self, children: list[BodyItem | None]) -> tuple[BodyItem, ...]:
+        return tuple(item for item in children if item is not None)
+
+    def body_item(self, children: list[Any]) -> BodyItem:
+        opening, task, releaser, closing = children
+        return BodyItem(task, releaser, self._join(self._span(opening), self._span(closing)))
+
+    def uses(self, children: list[Any]) -> tuple[Term, ...]:
+        return tuple(children[1:])
+
+    def const(self, children: list[Token]) -> Const:
+        (token,) = children
+        return Const(token.value, self._span(token))
+
+    def var(self, children: list[Token]) -> Var:
+        (token,) = children
+        return Var(token.value, self._span(token))
+
+    def string(self, children: list[Token]) -> Str:
+        (token,) = children
+        return Str(_unquote(token.value), self._span(token))
+
+    def compound(self, children: list[Any]) -> Compound:
+        functor, *args, closing = children
+        return Compound(
+            functor.value, tuple(args), self._join(self._span(functor), self._span(closing))
+        )
+
+    def disjunction(self, children: list[Condition]) -> Or:
+        return Or(tuple(children), self._join(children[0].span, children[-1].span))
+
+    def conjunction(self, children: list[Condition]) -> And:
+        return And(tuple(children), self._join(children[0].span, children[-1].span))
+
+    def negation(self, children: list[Any]) -> Not:
+        bang, operand = children
+        return Not(operand, self._join(self._span(bang), operand.span))
+
+    def true_(self, children: list[Token]) -> TrueCond:
+        return TrueCond(self._span(children[0]))
+
+    def done(self, children: list[Any]) -> Done:
+        keyword, task, closing = children
+        return Done(task, self._join(self._span(keyword), self._span(closing)))
+
+    def parenthesised(self, children: list[Any]) -> Condition:
+        condition: Condition = children[0]
+        return condition
+
+    def atom(self, children: list[Var | Const]) -> Atom:
+        return Atom(tuple(children), self._join(children[0].span, children[-1].span))
+
+
+def _source_line(text: str, line: int) -> str:
+    lines = text.split("\n")
+    return lines[line - 1].rstrip("\r") if 1 <= line <= len(lines) else ""
+
+
+def _end_position(text: str) -> tuple[int, int]:
+    """1-based line and column just after the last character of ``text``."""
+    last_newline = text.rfind("\n")
+    return text.count("\n") + 1, len(text) - last_newline
+
+
+class SchemaParser:
+    """A reusable parser of ``.schema`` text (builds the LALR tables once).
+
+    Parsing is serialised by a lock because the builder keeps per-parse state (file name,
+    comments, nesting) that Lark's callbacks need.
+    """
+
+    def __init__(self) -> None:
+        self._builder = _AstBuilder()
+        self._lark = Lark(
+            grammar_text(),
+            parser="lalr",
+            transformer=self._builder,
+            maybe_placeholders=True,
+            lexer_callbacks={"COMMENT": self._builder.COMMENT},
+        )
+        self._lock = threading.Lock()
+
+    def parse(self, text: str, file: str = "<string>") -> SchemaFile:
+        """Parse ``text`` (read from ``file``, used in spans and messages) into a SchemaFile."""
+        with self._lock:
+            self._builder.reset(file)
+            try:
+                statements: tuple[Statement, ...] = self._lark.parse(text)  # type: ignore[assignment]
+            except _LocatedProblem as problem:
+                raise SchemaSyntaxError(
+                    problem.message,
+                    file,
+                    problem.line,
+                    problem.column,
+                    _source_line(text, problem.line),
+                ) from None
+            except UnexpectedInput as error:
+                raise self._syntax_error(error, text, file) from None
+            return SchemaFile(file, statements, tuple(self._builder.comments))
+
+    def _describe(self, terminal: str) -> str:
+        if terminal in _TERMINAL_WORDS:
+            return _TERMINAL_WORDS[terminal]
+        try:
+            pattern = self._lark.get_terminal(terminal).pattern
+        except KeyError:
+            return terminal
+        if isinstance(pattern, PatternStr):
+            return f"'{pattern.value}'"
+        return terminal
+
+    def _syntax_error(self, error: UnexpectedInput, text: str, file: str) -> SchemaSyntaxError:
+        expected: set[str] = set()
+        if isinstance(error, UnexpectedToken):
+            expected = set(error.expected)
+            token = error.token
+            if token.type == "$END":
+                line, column = _end_position(text.rstrip())
+                what = "end of file"
+            else:
+                line, column = token.line or 1, token.column or 1
+                what = f"'{token.value}'"
+        elif isinstance(error, UnexpectedCharacters):
+            expected = set(error.allowed or ())
+            line, column = error.line, error.column
+            position = error.pos_in_stream or 0
+            what = f"character {text[position : position + 1]!r}"
+        else:
+            line, column = _end_position(text)
+            what = "end of file"
+        expected.discard("WS")
+        expected.discard("COMMENT")
+        words = tuple(sorted({self._describe(name) for name in expected}))
+        message = f"unexpected {what}"
+        if words:
+            message += "; expected " + (
+                words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
+            )
+        return SchemaSyntaxError(message, file, line, column, _source_line(text, line), words)
+
+
+@functools.cache
+def default_parser() -> SchemaParser:
+    """The process-wide parser (the LALR tables are built on first use)."""
+    return SchemaParser()
+
+
+def parse_text(text: str, file: str = "<string>") -> SchemaFile:
+    """Parse schema-language ``text``; ``file`` names it in spans and messages."""
+    return default_parser().parse(text, file)
+
+
+def decode_source(data: bytes, file: str) -> str:
+    """UTF-8 text of a file's bytes (a leading BOM dropped); a located error if not UTF-8."""
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        before = data[: error.start]
+        line = before.count(b"\n") + 1
+        line_start = before.rfind(b"\n") + 1
+        column = len(before[line_start:].decode("utf-8", errors="replace")) + 1
+        line_end = data.find(b"\n", error.start)
+        raw_line = data[line_start : line_end if line_end >= 0 else len(data)]
+        raise SchemaSyntaxError(
+            f"file is not valid UTF-8 (byte 0x{data[error.start]:02x})",
+            file,
+            line,
+            column,
+            raw_line.decode("utf-8", errors="replace").rstrip("\r"),
+        ) from None
+    return text.removeprefix("\ufeff")
+
+
+def read_source(path: str | Path) -> str:
+    """Text of a ``.schema`` file; InputError if it cannot be read, located error if not UTF-8."""
+    try:
+        data = Path(path).read_bytes()
+    except OSError as error:
+        raise InputError(f"cannot read {path}: {error.strerror or error}") from None
+    return decode_source(data, str(path))
+
+
+def parse_file(path: str | Path) -> SchemaFile:
+    """Read and parse one ``.schema`` file (its includes are not followed: see sas.ltm)."""
+    return parse_text(read_source(path), str(path))

@@ -1,0 +1,342 @@
+"""Static checks of an LTM: every problem found before the executive ever runs the task.
+
+Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact source positions:
+
+* unknown subtask - a body item (or a ``done(Task)``) that no schema or primitive head unifies
+  with; an **arity mismatch** when the functor exists with other arities;
+* unbound variable - a releaser may use the head's variables and those of its own subtask (local
+  to the item); a postcondition, ``uses`` and a primitive's arm and target only the head's;
+* cyclic decomposition - a task that can decompose into itself (reported at the item that closes
+  the cycle);
+* duplicate head - two schemata (or two primitives) with the same head up to renaming variables;
+* unknown arm or object - when the files declare ``arms``/``objects``: the first part of a state
+  atom, the ``uses`` objects and a primitive's arm and target must be declared;
+* unreachable postcondition (warning) - a postcondition atom that no leaf below the schema makes
+  true (a leaf's postcondition is what it makes true; a primitive's effect is in the scene file,
+  so a subtree with a primitive is assumed able to make anything true).
+
+All checks are linear in the size of the files (each body item is unified only with the heads of
+its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATOMS` shapes).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+from sas.language.ast import (
+    And,
+    Atom,
+    BodyItem,
+    Compound,
+    Condition,
+    Const,
+    Done,
+    Not,
+    Or,
+    Primitive,
+    Schema,
+    Term,
+    Var,
+)
+from sas.language.printer import condition_str, term_str
+from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines
+from sas.ltm.loader import LoadedFiles
+from sas.ltm.repository import LTM, task_key
+from sas.ltm.unify import ANONYMOUS, variable_names, variables
+
+#: Beyond this many distinct atom shapes below a schema, it is assumed to make anything true.
+MAX_TRACKED_ATOMS = 64
+
+#: An atom with its variables generalised away: ``A.O.taken`` -> ``(None, None, "taken")``.
+AtomShape = tuple[str | None, ...]
+
+
+def check(loaded: LoadedFiles) -> tuple[LTM | None, list[Diagnostic]]:
+    """Build the LTM of ``loaded`` and run every check; (None, diagnostics) on syntax errors."""
+    diagnostics = list(loaded.diagnostics)
+    if any(d.is_error for d in diagnostics):
+        return None, _sorted(diagnostics, loaded)
+    ltm = LTM(loaded.files, loaded.sources)
+    checker = _Checker(ltm, SourceLines(loaded.sources))
+    diagnostics.extend(checker.run())
+    diagnostics = _sorted(diagnostics, loaded)
+    ltm.diagnostics = tuple(diagnostics)
+    return ltm, diagnostics
+
+
+def _sorted(diagnostics: list[Diagnostic], loaded: LoadedFiles) -> list[Diagnostic]:
+    order = {file: index for index, file in enumerate(loaded.sources)}
+    return sorted(diagnostics, key=lambda d: (order.get(d.file, len(order)), d.line, d.column))
+
+
+def _conditions(condition: Condition) -> Iterator[Condition]:
+    """``condition`` and all its sub-conditions."""
+    stack = [condition]
+    while stack:
+        node = stack.pop()
+        yield node
+        if isinstance(node, Not):
+            stack.append(node.operand)
+        elif isinstance(node, And | Or):
+            stack.extend(reversed(node.operands))
+
+
+def _shape(atom: Atom) -> AtomShape:
+    return tuple(part.name if isinstance(part, Const) else None for part in atom.parts)
+
+
+def _shapes_match(a: AtomShape, b: AtomShape) -> bool:
+    return len(a) == len(b) and all(
+        x is None or y is None or x == y for x, y in zip(a, b, strict=False)
+    )
+
+
+def _canonical(term: Term) -> str:
+    """The head with variables renamed by first appearance (each ``_`` distinct)."""
+    names: dict[str, str] = {}
+    counter = 0
+
+    def rename(t: Term) -> str:
+        nonlocal counter
+        if isinstance(t, Var):
+            if t.name == ANONYMOUS or t.name not in names:
+                counter += 1
+                if t.name == ANONYMOUS:
+                    return f"_{counter}"
+                names[t.name] = f"_{counter}"
+            return names[t.name]
+        if isinstance(t, Compound):
+            return t.functor + "(" + ",".join(rename(a) for a in t.args) + ")"
+        return term_str(t)
+
+    return rename(term)
+
+
+@dataclass
+class _Checker:
+    ltm: LTM
+    lines: SourceLines
+    found: list[Diagnostic] = field(default_factory=list)
+    #: For each schema (by index), the indices of the schemata its body items match.
+    children: list[list[tuple[BodyItem, int]]] = field(default_factory=list)
+    #: Schemata with a child that is a primitive or unknown: their descendants are not tracked.
+    untracked: set[int] = field(default_factory=set)
+
+    def error(self, node: object, message: str) -> None:
+        self.found.append(self.lines.at(getattr(node, "span", None), Severity.ERROR, message))
+
+    def warning(self, node: object, message: str) -> None:
+        self.found.append(self.lines.at(getattr(node, "span", None), Severity.WARNING, message))
+
+    def run(self) -> list[Diagnostic]:
+        self._check_duplicates()
+        self._arities = self._functor_arities()
+        self._index = {id(schema): i for i, schema in enumerate(self.ltm.schemas)}
+        for schema in self.ltm.schemas:
+            self._check_schema(schema)
+        for primitive in self.ltm.primitives:
+            self._check_primitive(primitive)
+        acyclic_order = self._check_cycles()
+        self._check_postconditions(acyclic_order)
+        return self.found
+
+    # ---------------------------------------------------------------------- duplicates
+    def _check_duplicates(self) -> None:
+        for kind, heads in (
+            ("schema", [(s.head, s) for s in self.ltm.schemas]),
+            ("primitive", [(p.task, p) for p in self.ltm.primitives]),
+        ):
+            first: dict[str, Term] = {}
+            for head, _ in heads:
+                key = _canonical(head)
+                if key in first:
+                    where = first[key].span
+                    self.error(
+                        head,
+                        f"duplicate {kind} head {term_str(head)} (the same as the one at {where}"
+                        " up to renaming variables)",
+                    )
+                else:
+                    first[key] = head
+
+    # ----------------------------------------------------------------- per statement
+    def _functor_arities(self) -> dict[str, set[int]]:
+        arities: dict[str, set[int]] = {}
+        for head in [s.head for s in self.ltm.schemas] + [p.task for p in self.ltm.primitives]:
+            key = task_key(head)
+            if key is not None:
+                arities.setdefault(key[0], set()).add(key[1])
+        return arities
+
+    def _check_schema(self, schema: Schema) -> None:
+        head_names = set(variable_names(schema.head))
+        head_text = term_str(schema.head)
+        edges: list[tuple[BodyItem, int]] = []
+        index = self._index[id(schema)]
+        for item in schema.body:
+            allowed = head_names | set(variable_names(item.task))
+            self._check_bound(item.releaser, allowed, f"by the head {head_text} or its subtask")
+            self._check_condition(item.releaser)
+            matched = self._resolve(item.task)
+            if matched is None:
+                self.untracked.add(index)
+            else:
+                edges.extend((item, self._index[id(child)]) for child in matched)
+        self.children.append(edges)
+        self._check_bound(schema.postcondition, head_names, f"by the head {head_text}")
+        self._check_condition(schema.postcondition)
+        for term in schema.uses:
+            self._check_bound(term, head_names, f"by the head {head_text}")
+            if isinstance(term, Const) and self._declared() and term.name not in self.ltm.objects:
+                self.error(term, f"unknown object '{term.name}' in uses{self._declared_list()}")
+
+    def _check_primitive(self, primitive: Primitive) -> None:
+        names = set(variable_names(primitive.task))
+        task_text = term_str(primitive.task)
+        for term, what, declared in (
+            (primitive.arm, "arm", self.ltm.arms),
+            (primitive.target, "object", self.ltm.objects),
+        ):
+            self._check_bound(term, names, f"by the primitive's task {task_text}")
+            if isinstance(term, Const) and self._declared() and term.name not in declared:
+                self.error(
+                    term, f"unknown {what} '{term.name}' in primitive{self._declared_list()}"
+                )
+
+    def _check_bound(self, node: Term | Condition, allowed: set[str], by: str) -> None:
+        reported: set[str] = set()
+        for var in variables(node):
+            if var.name not in allowed and var.name not in reported:
+                reported.add(var.name)
+                self.error(var, f"variable {var.name} is not bound {by}")
+
+    def _check_condition(self, condition: Condition) -> None:
+        for node in _conditions(condition):
+            if isinstance(node, Done):
+                self._resolve(node.task)
+            elif isinstance(node, Atom) and self._declared():
+                first = node.parts[0]
+                if isinstance(first, Const) and first.name not in self._known_names():
+                    self.error(
+                        first,
+                        f"unknown arm or object '{first.name}' in state atom "
+                        f"{condition_str(node)}{self._declared_list()}",
+                    )
+
+    def _declared(self) -> bool:
+        return bool(self.ltm.arms or self.ltm.objects)
+
+    def _known_names(self) -> frozenset[str]:
+        if not hasattr(self, "_known"):
+            self._known = frozenset(self.ltm.arms) | frozenset(self.ltm.objects)
+        return self._known
+
+    def _declared_list(self) -> str:
+        return f" (arms: {', '.join(self.ltm.arms) or 'none'}; objects: " + (
+            f"{', '.join(self.ltm.objects) or 'none'})"
+        )
+
+    def _resolve(self, task: Term) -> tuple[Schema, ...] | None:
+        """The schemata ``task`` matches; None (after reporting) if unknown or a primitive."""
+        schemas = self.ltm.schemas_for(task)
+        if schemas:
+            return schemas
+        if self.ltm.primitive(task) is not None:
+            return None
+        key = task_key(task)
+        text = term_str(task)
+        if key is None:
+            self.error(task, f"subtask {text} must be a name or a compound term")
+        elif key[0] in self._arities and key[1] not in self._arities[key[0]]:
+            defined = " or ".join(str(a) for a in sorted(self._arities[key[0]]))
+            self.error(
+                task,
+                f"arity mismatch: {key[0]} is used with {key[1]} argument(s) but defined with "
+                f"{defined}",
+            )
+        else:
+            self.error(task, f"unknown subtask {text}: no schema or primitive head matches it")
+        return None
+
+    # -------------------------------------------------------------------------- cycles
+    def _check_cycles(self) -> list[int]:
+        """Report each back edge of a depth-first walk; return the schemata in post-order."""
+        white, grey, black = 0, 1, 2
+        colour = [white] * len(self.ltm.schemas)
+        order: list[int] = []
+        on_stack: list[int] = []
+        for root in range(len(self.ltm.schemas)):
+            if colour[root] != white:
+                continue
+            colour[root] = grey
+            on_stack.append(root)
+            stack: list[tuple[int, int]] = [(root, 0)]
+            while stack:
+                node, next_edge = stack[-1]
+                edges = self.children[node]
+                if next_edge == len(edges):
+                    stack.pop()
+                    on_stack.pop()
+                    colour[node] = black
+                    order.append(node)
+                    continue
+                stack[-1] = (node, next_edge + 1)
+                item, child = edges[next_edge]
+                if colour[child] == white:
+                    colour[child] = grey
+                    on_stack.append(child)
+                    stack.append((child, 0))
+                elif colour[child] == grey:
+                    self._report_cycle(item, [*on_stack[on_stack.index(child) :], child])
+        return order
+
+    def _report_cycle(self, item: BodyItem, path: list[int]) -> None:
+        for index in path:
+            self.untracked.add(index)
+        chain = " -> ".join(term_str(self.ltm.schemas[i].head) for i in path)
+        self.error(item.task, f"cyclic decomposition: {chain}")
+
+    # ---------------------------------------------------------------- postconditions
+    def _check_postconditions(self, post_order: list[int]) -> None:
+        """Warn about postcondition atoms no leaf below a schema makes true."""
+        makes: list[set[AtomShape] | None] = [None] * len(self.ltm.schemas)  # None: anything
+        for index in post_order:
+            schema = self.ltm.schemas[index]
+            if schema.is_leaf:
+                makes[index] = {
+                    _shape(n) for n in _conditions(schema.postcondition) if isinstance(n, Atom)
+                }
+                continue
+            shapes: set[AtomShape] | None = set()
+            if index not in self.untracked:
+                for _, child in self.children[index]:
+                    below = makes[child]
+                    if below is None or len(shapes or ()) + len(below) > MAX_TRACKED_ATOMS:
+                        shapes = None
+                        break
+                    assert shapes is not None
+                    shapes |= below
+            else:
+                shapes = None
+            makes[index] = shapes
+            if shapes is not None:
+                for atom in _unreachable(schema.postcondition, shapes):
+                    self.warning(
+                        atom,
+                        f"postcondition {condition_str(atom)} of {term_str(schema.head)}: "
+                        "no descendant can make it true",
+                    )
+
+
+def _unreachable(condition: Condition, shapes: set[AtomShape]) -> list[Atom]:
+    """The atoms that keep ``condition`` from ever being made true by atoms of ``shapes``."""
+    if isinstance(condition, Atom):
+        shape = _shape(condition)
+        return [] if any(_shapes_match(shape, s) for s in shapes) else [condition]
+    if isinstance(condition, And):
+        return [atom for op in condition.operands for atom in _unreachable(op, shapes)]
+    if isinstance(condition, Or):
+        parts = [_unreachable(op, shapes) for op in condition.operands]
+        return [atom for part in parts for atom in part] if all(parts) else []
+    return []

@@ -1,0 +1,86 @@
+"""Read ``.schema`` files and follow their includes, in file order.
+
+``include "x.schema".`` is resolved relative to the including file. Each file is read once (a
+second include of the same file, or an include cycle, is skipped), and its statements take the
+include's place, so "file order" means a depth-first walk: an included file's schemata come
+before the statements after the include.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sas.errors import InputError
+from sas.language.ast import Include, SchemaFile
+from sas.language.errors import SchemaSyntaxError
+from sas.language.parser import parse_text, read_source
+from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines, from_syntax_error
+
+
+@dataclass
+class LoadedFiles:
+    """The parsed files in file order, their texts, and the problems met while loading."""
+
+    files: list[SchemaFile] = field(default_factory=list)
+    sources: dict[str, str] = field(default_factory=dict)
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+def load_files(paths: Sequence[str | Path]) -> LoadedFiles:
+    """Parse ``paths`` and everything they include; problems become diagnostics."""
+    loaded = LoadedFiles()
+    seen: set[Path] = set()
+    for path in paths:
+        _load(Path(path), None, loaded, seen)
+    return loaded
+
+
+def load_text(text: str, file: str) -> LoadedFiles:
+    """Parse ``text`` (named ``file``; includes relative to its folder) and its includes."""
+    loaded = LoadedFiles()
+    seen: set[Path] = {Path(file).resolve()}
+    _parse_into(text, file, loaded, seen)
+    return loaded
+
+
+def _load(path: Path, include: Include | None, loaded: LoadedFiles, seen: set[Path]) -> None:
+    resolved = path.resolve()
+    if resolved in seen:
+        return
+    seen.add(resolved)
+    try:
+        text = read_source(path)
+    except SchemaSyntaxError as error:
+        loaded.diagnostics.append(from_syntax_error(error))
+        return
+    except InputError as error:
+        if include is None:
+            raise
+        lines = SourceLines(loaded.sources)
+        loaded.diagnostics.append(lines.at(include.span, Severity.ERROR, str(error)))
+        return
+    _parse_into(text, str(path), loaded, seen)
+
+
+def _parse_into(text: str, file: str, loaded: LoadedFiles, seen: set[Path]) -> None:
+    loaded.sources[file] = text
+    try:
+        tree = parse_text(text, file)
+    except SchemaSyntaxError as error:
+        loaded.diagnostics.append(from_syntax_error(error))
+        return
+    folder = Path(file).parent
+    start = 0
+    for index, statement in enumerate(tree.statements):
+        if isinstance(statement, Include):
+            loaded.files.append(_part(tree, start, index))
+            start = index + 1
+            _load(folder / statement.path, statement, loaded, seen)
+    loaded.files.append(_part(tree, start, len(tree.statements)))
+
+
+def _part(tree: SchemaFile, start: int, stop: int) -> SchemaFile:
+    """Statements ``start:stop`` of ``tree``: the stretch between two includes."""
+    return SchemaFile(tree.path, tree.statements[start:stop], ())

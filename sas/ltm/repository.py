@@ -1,0 +1,285 @@
+"""The Long Term Memory: the behavioural repertoire the executive allocates from (paper Sec. II).
+
+An :class:`LTM` holds the declared arms and objects, the schemata (denotations of abstract tasks
+and of leaves, Eq. (3)) and the primitives (leaves bound to learned segments). It answers the
+questions the working memory asks while it expands a task:
+
+* :meth:`LTM.methods` - every schema whose head unifies with a task, in file order. Several
+  such schemata are **alternative methods**: the WM allocates one competing sibling instance per
+  method, exactly like the per-arm instances of a task whose arm is unbound, and contention
+  scheduling decides which runs.
+* :meth:`LTM.primitive`, :meth:`LTM.is_concrete`, :meth:`LTM.arm_of`, :meth:`LTM.objects_of`
+  for concrete behaviours (leaf schemata ``<>`` and primitives).
+
+Variable scope: a schema's head variables are bound by unification with the task. A variable in
+a body item that the head does not bind is *local to that item* (``add(A,tomato)`` in a ``pizza``
+body leaves the arm open); :class:`Method` renames such variables apart (``A`` -> ``A_1`` for the
+first item) so that siblings never share them and they never clash with the task's variables.
+
+Schemata and primitives are indexed by functor/arity, so a lookup costs the unifications with
+the few heads of that name only.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from sas.language.ast import (
+    ArmsDecl,
+    BodyItem,
+    Compound,
+    Condition,
+    Const,
+    ObjectsDecl,
+    Primitive,
+    Schema,
+    SchemaFile,
+    Term,
+    Var,
+)
+from sas.ltm.diagnostics import Diagnostic, SchemaCheckError
+from sas.ltm.loader import LoadedFiles, load_files, load_text
+from sas.ltm.unify import substitute, unify, variable_names
+
+#: Prefix of the internal names that rename a schema's head variables apart from a task's
+#: variables during matching; ``%`` cannot start a variable in the language.
+_HEAD_PREFIX = "%"
+
+
+def task_key(task: Term) -> tuple[str, int] | None:
+    """Index key ``(functor, arity)`` of a task; None for a variable or a string."""
+    if isinstance(task, Const):
+        return (task.name, 0)
+    if isinstance(task, Compound):
+        return (task.functor, len(task.args))
+    return None
+
+
+@dataclass(frozen=True)
+class Method:
+    """One way to decompose a task: a schema whose head unified with it.
+
+    ``head`` is the unified task; ``bindings`` maps the schema's head variables to terms of the
+    task; ``body`` holds the children with the bindings applied and their local variables renamed
+    apart; ``postcondition`` and ``uses`` have the bindings applied.
+    """
+
+    schema: Schema
+    head: Term
+    bindings: Mapping[str, Term]
+    body: tuple[BodyItem, ...]
+    postcondition: Condition
+    uses: tuple[Term, ...]
+
+    @property
+    def is_leaf(self) -> bool:
+        return not self.body
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    """A schema's head with variables renamed to internal names, and its per-item locals."""
+
+    head: Term
+    head_variables: tuple[str, ...]
+    local_variables: tuple[tuple[str, ...], ...]
+
+
+def _rename_head(head: Term, names: Iterable[str]) -> Term:
+    return substitute(head, {name: Var(_HEAD_PREFIX + name) for name in names})
+
+
+class LTM:
+    """A loaded, checked repertoire of schemata and primitives (see the module docstring)."""
+
+    def __init__(
+        self,
+        files: Sequence[SchemaFile],
+        sources: Mapping[str, str] | None = None,
+        diagnostics: Sequence[Diagnostic] = (),
+    ) -> None:
+        """Index the statements of ``files`` (already parsed, includes expanded, in order)."""
+        arms: dict[str, None] = {}
+        objects: dict[str, None] = {}
+        schemas: list[Schema] = []
+        primitives: list[Primitive] = []
+        for tree in files:
+            for statement in tree.statements:
+                if isinstance(statement, ArmsDecl):
+                    arms.update(dict.fromkeys(statement.names))
+                elif isinstance(statement, ObjectsDecl):
+                    objects.update(dict.fromkeys(statement.names))
+                elif isinstance(statement, Schema):
+                    schemas.append(statement)
+                elif isinstance(statement, Primitive):
+                    primitives.append(statement)
+        self.arms: tuple[str, ...] = tuple(arms)
+        self.objects: tuple[str, ...] = tuple(objects)
+        self.schemas: tuple[Schema, ...] = tuple(schemas)
+        self.primitives: tuple[Primitive, ...] = tuple(primitives)
+        #: Every diagnostic found when the LTM was loaded (only warnings if it loaded).
+        self.diagnostics: tuple[Diagnostic, ...] = tuple(diagnostics)
+        self.sources: Mapping[str, str] = dict(sources or {})
+        self._arm_set = frozenset(self.arms)
+        self._object_set = frozenset(self.objects)
+        self._schemas_by_key: dict[tuple[str, int], list[tuple[Schema, _Prepared]]] = defaultdict(
+            list
+        )
+        for schema in self.schemas:
+            key = task_key(schema.head)
+            assert key is not None
+            self._schemas_by_key[key].append((schema, self._prepare(schema)))
+        self._primitives_by_key: dict[tuple[str, int], list[tuple[Primitive, Term]]] = defaultdict(
+            list
+        )
+        for primitive in self.primitives:
+            key = task_key(primitive.task)
+            if key is not None:
+                head = _rename_head(primitive.task, variable_names(primitive.task))
+                self._primitives_by_key[key].append((primitive, head))
+
+    @staticmethod
+    def _prepare(schema: Schema) -> _Prepared:
+        head_names = variable_names(schema.head)
+        bound = set(head_names)
+        local = tuple(
+            tuple(name for name in variable_names(item.task) if name not in bound)
+            for item in schema.body
+        )
+        return _Prepared(_rename_head(schema.head, head_names), tuple(head_names), local)
+
+    # ------------------------------------------------------------------------ construction
+    @classmethod
+    def load(cls, *paths: str | Path) -> LTM:
+        """Parse ``paths`` (with their includes) and run the static checks.
+
+        Raises :class:`SchemaCheckError` (with all diagnostics) if any error is found; the
+        warnings of a successful load are in :attr:`diagnostics`.
+        """
+        return cls._checked(load_files(paths))
+
+    @classmethod
+    def from_text(cls, text: str, file: str = "<string>") -> LTM:
+        """Like :meth:`load` for text; includes are resolved relative to ``file``'s folder."""
+        return cls._checked(load_text(text, file))
+
+    @classmethod
+    def _checked(cls, loaded: LoadedFiles) -> LTM:
+        from sas.ltm.checks import check
+
+        ltm, diagnostics = check(loaded)
+        if ltm is None or any(d.is_error for d in diagnostics):
+            raise SchemaCheckError(diagnostics)
+        return ltm
+
+    # ----------------------------------------------------------------------------- queries
+    def _matches(self, task: Term) -> list[tuple[Schema, _Prepared, dict[str, Term]]]:
+        key = task_key(task)
+        if key is None:
+            return []
+        matches = []
+        for schema, prepared in self._schemas_by_key.get(key, ()):
+            unifier = unify(prepared.head, task)
+            if unifier is not None:
+                matches.append((schema, prepared, unifier))
+        return matches
+
+    def schemas_for(self, task: Term) -> tuple[Schema, ...]:
+        """The schemata whose head unifies with ``task``, in file order."""
+        return tuple(schema for schema, _, _ in self._matches(task))
+
+    def methods(self, task: Term) -> tuple[Method, ...]:
+        """All alternative methods for ``task`` in file order (include order first); () if none."""
+        return tuple(self._method(s, p, task, u) for s, p, u in self._matches(task))
+
+    def _method(
+        self, schema: Schema, prepared: _Prepared, task: Term, unifier: dict[str, Term]
+    ) -> Method:
+        bindings: dict[str, Term] = {
+            name: unifier.get(_HEAD_PREFIX + name, Var(name)) for name in prepared.head_variables
+        }
+        head = substitute(task, unifier)
+        taken = set(variable_names(head))
+        body = []
+        for index, (item, local_names) in enumerate(
+            zip(schema.body, prepared.local_variables, strict=True), start=1
+        ):
+            renaming = dict(bindings)
+            for name in local_names:
+                fresh = f"{name}_{index}"
+                while fresh in taken:
+                    fresh += "_"
+                taken.add(fresh)
+                renaming[name] = Var(fresh)
+            body.append(substitute(item, renaming))
+        return Method(
+            schema,
+            head,
+            bindings,
+            tuple(body),
+            substitute(schema.postcondition, bindings),
+            tuple(substitute(term, bindings) for term in schema.uses),
+        )
+
+    def expand(self, task: Term) -> tuple[BodyItem, ...]:
+        """Children of the first method for ``task`` (bindings applied); () if none."""
+        methods = self.methods(task)
+        return methods[0].body if methods else ()
+
+    def primitive(self, task: Term) -> Primitive | None:
+        """The first primitive whose task unifies with ``task``, with the bindings applied."""
+        key = task_key(task)
+        if key is None:
+            return None
+        for primitive, head in self._primitives_by_key.get(key, ()):
+            unifier = unify(head, task)
+            if unifier is not None:
+                names = variable_names(primitive.task)
+                bindings = {n: unifier.get(_HEAD_PREFIX + n, Var(n)) for n in names}
+                return Primitive(
+                    substitute(task, unifier),
+                    primitive.kind,
+                    substitute(primitive.arm, bindings),
+                    substitute(primitive.target, bindings),
+                    primitive.ref,
+                    primitive.span,
+                )
+        return None
+
+    def is_concrete(self, task: Term) -> bool:
+        """True for a concrete behaviour: a primitive matches, or every method is a leaf."""
+        if self.primitive(task) is not None:
+            return True
+        schemas = self.schemas_for(task)
+        return bool(schemas) and all(schema.is_leaf for schema in schemas)
+
+    def arm_of(self, task: Term) -> str | None:
+        """The declared arm among the task's arguments (or its primitive's arm), if ground."""
+        primitive = self.primitive(task)
+        arm = primitive.arm if primitive is not None else None
+        if isinstance(arm, Const) and arm.name in self._arm_set:
+            return arm.name
+        if isinstance(task, Compound):
+            for arg in task.args:
+                if isinstance(arg, Const) and arg.name in self._arm_set:
+                    return arg.name
+        return None
+
+    def objects_of(self, task: Term) -> tuple[str, ...]:
+        """Declared objects among the task's arguments, its first method's ``uses`` and its
+        primitive's target (ground ones only), without repeats, in that order."""
+        found: dict[str, None] = {}
+        candidates: list[Term] = list(task.args) if isinstance(task, Compound) else []
+        methods = self.methods(task)
+        if methods:
+            candidates.extend(methods[0].uses)
+        primitive = self.primitive(task)
+        if primitive is not None:
+            candidates.append(primitive.target)
+        for term in candidates:
+            if isinstance(term, Const) and term.name in self._object_set:
+                found[term.name] = None
+        return tuple(found)

@@ -1,0 +1,176 @@
+"""Unification and substitution over schema-language terms (the LTM's matching of tasks).
+
+Terms are first-order: variables, constants, strings and compound terms. :func:`unify` returns
+the most general unifier as a fully resolved (idempotent) substitution, so applying it once with
+:func:`substitute` gives the unified term. The anonymous variable ``_`` unifies with anything and
+is never bound. The occurs check is always on: ``X`` never unifies with ``f(X)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from typing import overload
+
+from sas.errors import SasError
+from sas.language.ast import (
+    And,
+    Atom,
+    BodyItem,
+    Compound,
+    Condition,
+    Const,
+    Done,
+    Not,
+    Or,
+    Str,
+    Term,
+    TrueCond,
+    Var,
+)
+
+ANONYMOUS = "_"
+
+Bindings = Mapping[str, Term]
+
+
+def _walk(term: Term, bindings: Mapping[str, Term]) -> Term:
+    while isinstance(term, Var) and term.name in bindings:
+        term = bindings[term.name]
+    return term
+
+
+def _occurs(name: str, term: Term, bindings: Mapping[str, Term]) -> bool:
+    stack = [term]
+    while stack:
+        current = _walk(stack.pop(), bindings)
+        if isinstance(current, Var):
+            if current.name == name:
+                return True
+        elif isinstance(current, Compound):
+            stack.extend(current.args)
+    return False
+
+
+def _resolve(term: Term, bindings: Mapping[str, Term]) -> Term:
+    term = _walk(term, bindings)
+    if isinstance(term, Compound):
+        return Compound(term.functor, tuple(_resolve(a, bindings) for a in term.args), term.span)
+    return term
+
+
+def unify(a: Term, b: Term, bindings: Mapping[str, Term] | None = None) -> dict[str, Term] | None:
+    """Most general unifier of ``a`` and ``b`` extending ``bindings``, or None if none exists.
+
+    When a variable of ``a`` meets a variable of ``b``, the one of ``a`` is bound (so unifying
+    a schema head with a task binds the head's variables to the task's terms).
+    """
+    result: dict[str, Term] = dict(bindings or {})
+    stack: list[tuple[Term, Term]] = [(a, b)]
+    while stack:
+        left, right = stack.pop()
+        left, right = _walk(left, result), _walk(right, result)
+        if isinstance(left, Var) or isinstance(right, Var):
+            var, other = (left, right) if isinstance(left, Var) else (right, left)
+            assert isinstance(var, Var)
+            if var.name == ANONYMOUS:
+                continue
+            if isinstance(other, Var) and other.name in (var.name, ANONYMOUS):
+                continue
+            if _occurs(var.name, other, result):
+                return None
+            result[var.name] = other
+        elif isinstance(left, Compound):
+            if (
+                not isinstance(right, Compound)
+                or left.functor != right.functor
+                or len(left.args) != len(right.args)
+            ):
+                return None
+            stack.extend(zip(reversed(left.args), reversed(right.args), strict=True))
+        elif isinstance(left, Const):
+            if not isinstance(right, Const) or left.name != right.name:
+                return None
+        elif not isinstance(right, Str) or left.value != right.value:
+            return None
+    return {name: _resolve(term, result) for name, term in result.items()}
+
+
+@overload
+def substitute(x: Term, bindings: Bindings) -> Term: ...
+@overload
+def substitute(x: Condition, bindings: Bindings) -> Condition: ...
+@overload
+def substitute(x: BodyItem, bindings: Bindings) -> BodyItem: ...
+def substitute(x: Term | Condition | BodyItem, bindings: Bindings) -> Term | Condition | BodyItem:
+    """``x`` with every bound variable replaced by its binding (applied once; spans kept)."""
+    if isinstance(x, Var):
+        return bindings.get(x.name, x)
+    if isinstance(x, Const | Str | TrueCond):
+        return x
+    if isinstance(x, Compound):
+        return Compound(x.functor, tuple(substitute(a, bindings) for a in x.args), x.span)
+    if isinstance(x, Atom):
+        return Atom(tuple(_substitute_part(p, bindings) for p in x.parts), x.span)
+    if isinstance(x, Done):
+        return Done(substitute(x.task, bindings), x.span)
+    if isinstance(x, Not):
+        return Not(substitute(x.operand, bindings), x.span)
+    if isinstance(x, And):
+        return And(tuple(substitute(op, bindings) for op in x.operands), x.span)
+    if isinstance(x, Or):
+        return Or(tuple(substitute(op, bindings) for op in x.operands), x.span)
+    return BodyItem(substitute(x.task, bindings), substitute(x.releaser, bindings), x.span)
+
+
+def _substitute_part(part: Var | Const, bindings: Bindings) -> Var | Const:
+    """An atom part after substitution: a variable bound to a constant becomes that constant."""
+    if isinstance(part, Var):
+        value = bindings.get(part.name, part)
+        if isinstance(value, Var | Const):
+            return value
+        raise SasError(
+            f"state atom part {part.name} is bound to {value!r}, which is not a name or variable"
+        )
+    return part
+
+
+def variables(x: Term | Condition | BodyItem) -> Iterator[Var]:
+    """The variables of ``x`` in order of appearance (repeated when they repeat)."""
+    stack: list[Term | Condition | BodyItem] = [x]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Var):
+            yield node
+        elif isinstance(node, Compound):
+            stack.extend(reversed(node.args))
+        elif isinstance(node, Atom):
+            stack.extend(reversed(node.parts))
+        elif isinstance(node, Done):
+            stack.append(node.task)
+        elif isinstance(node, Not):
+            stack.append(node.operand)
+        elif isinstance(node, And | Or):
+            stack.extend(reversed(node.operands))
+        elif isinstance(node, BodyItem):
+            stack.extend((node.releaser, node.task))
+
+
+def variable_names(x: Term | Condition | BodyItem) -> list[str]:
+    """Distinct variable names of ``x`` (``_`` excluded) in order of first appearance."""
+    return list(dict.fromkeys(v.name for v in variables(x) if v.name != ANONYMOUS))
+
+
+def is_ground(term: Term) -> bool:
+    """True if ``term`` has no variables."""
+    return next(variables(term), None) is None
+
+
+def ground_atom(atom: Atom) -> str:
+    """The fact name of a ground atom, e.g. ``left.tomato.taken``; SasError if not ground."""
+    names = []
+    for part in atom.parts:
+        if isinstance(part, Var):
+            where = f" at {atom.span}" if atom.span else ""
+            raise SasError(f"state atom{where} is not ground: variable {part.name} is unbound")
+        names.append(part.name)
+    return ".".join(names)
