@@ -170,6 +170,9 @@ class _AstBuilder:
     def start(self, children: list[Statement]) -> tuple[Statement, ...]:
         return tuple(children)
 
+    def task_text(self, children: list[Term]) -> Term:
+        return children[0]
+
     def include(self, children: list[Token]) -> Include:
         keyword, path = children
         return Include(_unquote(path.value), self._join(self._span(keyword), self._span(path)))
@@ -279,6 +282,7 @@ class SchemaParser:
         self._lark = Lark(
             grammar_text(),
             parser="lalr",
+            start=["start", "task_text"],
             transformer=self._builder,
             maybe_placeholders=True,
             lexer_callbacks={"COMMENT": self._builder.COMMENT},
@@ -288,20 +292,29 @@ class SchemaParser:
     def parse(self, text: str, file: str = "<string>") -> SchemaFile:
         """Parse ``text`` (read from ``file``, used in spans and messages) into a SchemaFile."""
         with self._lock:
-            self._builder.reset(file)
-            try:
-                statements: tuple[Statement, ...] = self._lark.parse(text)  # type: ignore[assignment]
-            except _LocatedProblem as problem:
-                raise SchemaSyntaxError(
-                    problem.message,
-                    file,
-                    problem.line,
-                    problem.column,
-                    _source_line(text, problem.line),
-                ) from None
-            except UnexpectedInput as error:
-                raise self._syntax_error(error, text, file) from None
+            statements: tuple[Statement, ...] = self._parse(text, file, "start")
             return SchemaFile(file, statements, tuple(self._builder.comments))
+
+    def parse_task(self, text: str, file: str = "<task>") -> Term:
+        """Parse a task written on its own, such as ``add(left,tomato)`` or ``pizza``."""
+        with self._lock:
+            task: Term = self._parse(text, file, "task_text")
+            return task
+
+    def _parse(self, text: str, file: str, start: str) -> Any:
+        self._builder.reset(file)
+        try:
+            return self._lark.parse(text, start=start)
+        except _LocatedProblem as problem:
+            raise SchemaSyntaxError(
+                problem.message,
+                file,
+                problem.line,
+                problem.column,
+                _source_line(text, problem.line),
+            ) from None
+        except UnexpectedInput as error:
+            raise self._syntax_error(error, text, file) from None
 
     def _describe(self, terminal: str) -> str:
         if terminal in _TERMINAL_WORDS:
@@ -353,6 +366,11 @@ def default_parser() -> SchemaParser:
 def parse_text(text: str, file: str = "<string>") -> SchemaFile:
     """Parse schema-language ``text``; ``file`` names it in spans and messages."""
     return default_parser().parse(text, file)
+
+
+def parse_task(text: str, file: str = "<task>") -> Term:
+    """Parse a task on its own (``add(left,tomato)``); SchemaSyntaxError if it is not one."""
+    return default_parser().parse_task(text, file)
 
 
 def decode_source(data: bytes, file: str) -> str:

@@ -1,0 +1,39 @@
+"""``sas check FILE...``: run the static checks of the schema language on each file.
+
+Each FILE is loaded as its own LTM (with its includes) and every diagnostic is printed as
+``FILE:LINE:COL: error|warning: message`` with the source line and a caret. Exit status 0 when no
+file has an error (warnings allowed), 1 when some file has one, 2 when a file cannot be read.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from sas.ltm.checks import check
+from sas.ltm.diagnostics import Severity
+from sas.ltm.loader import load_files
+
+
+def register(subparsers: Any) -> None:
+    parser = subparsers.add_parser(
+        "check",
+        help="check .schema files (syntax, subtasks, variables, cycles, ...)",
+        description="Report every error and warning of each .schema file.",
+    )
+    parser.add_argument("files", nargs="+", metavar="FILE", help=".schema file to check")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    errors = warnings = 0
+    for file in args.files:
+        _, diagnostics = check(load_files([file]))
+        for diagnostic in diagnostics:
+            print(diagnostic)
+            if diagnostic.severity is Severity.ERROR:
+                errors += 1
+            else:
+                warnings += 1
+    print(f"{len(args.files)} file(s) checked: {errors} error(s), {warnings} warning(s)")
+    return 1 if errors else 0

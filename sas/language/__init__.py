@@ -1,0 +1,1 @@
+"""The schema language: grammar loading, parser, AST with positions, printer, syntax errors."""
