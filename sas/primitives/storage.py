@@ -1,0 +1,144 @@
+"""The saved format of learned primitives: explicit, versioned, never pickled.
+
+A file is a numpy ``.npz`` archive of plain float64 arrays plus one string array ``__meta__``
+holding JSON::
+
+    {"format": "sas-primitives", "version": 1,
+     "primitives": {"<name>": {"class": "DMP", "keys": ["weights", ...]}, ...}}
+
+and, for every primitive ``<name>`` and key ``<key>`` of its ``to_arrays()``, an array
+``<name>/<key>``. One file can hold many primitives (the teaching phase writes one sidecar with
+every segment: :func:`save_many`/:func:`load_many`); :func:`save`/:func:`load` handle one.
+Files are read with ``allow_pickle=False`` and written atomically. A wrong format or version,
+a missing key, a non-float or non-finite array raise :class:`InputError` naming file and key.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import zipfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.io.atomic import write_atomic
+from sas.primitives.base import FloatArray
+from sas.primitives.dmp import DMP
+from sas.primitives.euler_dmp import EulerDMP
+from sas.primitives.linear_ds import LinearDS
+from sas.primitives.quaternion_dmp import QuaternionDMP
+
+FORMAT_NAME = "sas-primitives"
+FORMAT_VERSION = 1
+META_KEY = "__meta__"
+SINGLE_NAME = "primitive"
+
+Saved = LinearDS | DMP | EulerDMP | QuaternionDMP
+CLASSES: dict[str, type[Saved]] = {
+    "LinearDS": LinearDS,
+    "DMP": DMP,
+    "EulerDMP": EulerDMP,
+    "QuaternionDMP": QuaternionDMP,
+}
+
+
+def save(path: str | os.PathLike[str], primitive: Saved) -> None:
+    """Write one primitive to ``path`` (.npz) atomically."""
+    save_many(path, {SINGLE_NAME: primitive})
+
+
+def load(path: str | os.PathLike[str]) -> Saved:
+    """Read the one primitive in ``path``."""
+    primitives = load_many(path)
+    if len(primitives) != 1:
+        raise InputError(f"{path}: holds {len(primitives)} primitives, expected one")
+    return next(iter(primitives.values()))
+
+
+def save_many(path: str | os.PathLike[str], primitives: Mapping[str, Saved]) -> None:
+    """Write named primitives to one ``.npz`` file atomically (names must not contain '/')."""
+    write_atomic(path, to_bytes(primitives))
+
+
+def to_bytes(primitives: Mapping[str, Saved]) -> bytes:
+    """The ``.npz`` content of :func:`save_many`."""
+    arrays: dict[str, np.ndarray[Any, Any]] = {}
+    meta: dict[str, Any] = {"format": FORMAT_NAME, "version": FORMAT_VERSION, "primitives": {}}
+    for name, primitive in primitives.items():
+        if not name or "/" in name or name == META_KEY:
+            raise InputError(f"primitive name {name!r} must be non-empty and contain no '/'")
+        class_name = type(primitive).__name__
+        if CLASSES.get(class_name) is not type(primitive):
+            raise InputError(f"cannot save a {class_name}; savable: {', '.join(CLASSES)}")
+        parameters = primitive.to_arrays()
+        meta["primitives"][name] = {"class": class_name, "keys": sorted(parameters)}
+        for key, value in parameters.items():
+            arrays[f"{name}/{key}"] = np.asarray(value, dtype=np.float64)
+    arrays[META_KEY] = np.array(json.dumps(meta, sort_keys=True))
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)  # type: ignore[arg-type]
+    return buffer.getvalue()
+
+
+def load_many(path: str | os.PathLike[str]) -> dict[str, Saved]:
+    """Read every primitive in ``path``, by name."""
+    source = Path(path)
+    try:
+        with np.load(source, allow_pickle=False) as archive:
+            arrays = {key: archive[key] for key in archive.files}
+    except FileNotFoundError as error:
+        raise InputError(f"{source}: no such primitive file") from error
+    except (OSError, ValueError, zipfile.BadZipFile) as error:
+        raise InputError(f"{source}: not a sas primitive file (.npz): {error}") from error
+    meta = _meta(source, arrays)
+    loaded: dict[str, Saved] = {}
+    for name, entry in meta["primitives"].items():
+        if not isinstance(entry, dict) or entry.get("class") not in CLASSES:
+            found = entry.get("class") if isinstance(entry, dict) else entry
+            raise InputError(
+                f"{source}: primitive {name!r} has class {found!r}; known: {', '.join(CLASSES)}"
+            )
+        cls = CLASSES[entry["class"]]
+        parameters = {key: _array(source, arrays, f"{name}/{key}") for key in entry["keys"]}
+        try:
+            loaded[name] = cls.from_arrays(parameters)
+        except KeyError as error:
+            raise InputError(f"{source}: missing key {name}/{error.args[0]}") from error
+        except InputError as error:
+            raise InputError(f"{source}: primitive {name!r}: {error}") from error
+    return loaded
+
+
+def _meta(source: Path, arrays: Mapping[str, np.ndarray[Any, Any]]) -> dict[str, Any]:
+    if META_KEY not in arrays:
+        raise InputError(f"{source}: missing key {META_KEY!r} (not a sas primitive file)")
+    try:
+        meta = json.loads(str(arrays[META_KEY]))
+    except json.JSONDecodeError as error:
+        raise InputError(f"{source}: key {META_KEY!r} is not valid JSON: {error}") from error
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT_NAME:
+        raise InputError(f"{source}: key {META_KEY!r} does not name the format {FORMAT_NAME!r}")
+    if meta.get("version") != FORMAT_VERSION:
+        raise InputError(
+            f"{source}: key {META_KEY!r} has format version {meta.get('version')!r}; "
+            f"this sas reads version {FORMAT_VERSION}"
+        )
+    if not isinstance(meta.get("primitives"), dict):
+        raise InputError(f"{source}: key {META_KEY!r} has no 'primitives' table")
+    return meta
+
+
+def _array(source: Path, arrays: Mapping[str, np.ndarray[Any, Any]], key: str) -> FloatArray:
+    if key not in arrays:
+        raise InputError(f"{source}: missing key {key!r}")
+    value = arrays[key]
+    if value.dtype != np.float64:
+        raise InputError(f"{source}: key {key!r} has dtype {value.dtype}, expected float64")
+    if not np.all(np.isfinite(value)):
+        raise InputError(f"{source}: key {key!r} holds NaN or infinite values")
+    return value
