@@ -1,0 +1,416 @@
+"""Read Xsens MVNX motion capture files (and write them, for the synthetic teacher).
+
+MVNX is the XML export of Xsens MVN. The reader looks every element up by its name, never by its
+position among its siblings, so exports with extra elements (sensors, joints, ergonomic angles,
+velocities, comments) or another element order read the same. What it relies on:
+
+* the root element ``mvnx`` (any XML namespace), and in it ``subject`` with the attribute
+  ``frameRate`` (the recording's own rate: 60, 100, 240 Hz ...);
+* ``subject/segments/segment`` with ``label`` (and optional ``points/point`` with a ``pos_b``
+  body-frame offset); the order of these segments is the order of the per-frame data;
+* ``subject/frames/frame`` with ``type`` and ``time`` (ms since the start of the recording):
+  frames of type ``identity``, ``tpose`` and ``tpose-isb`` are calibration poses and are skipped,
+  frames of type ``normal`` are the recording; each has ``orientation`` (4 numbers per segment,
+  quaternion w first, segment frame to world) and ``position`` (3 numbers per segment, metres).
+
+The Xsens world frame is Z up (X the heading at calibration), distances in metres.
+
+The paper's 11 body parts (Sec. III-A) come from the segments of a real 23-segment export by
+label, and from the segment *origins*, which in MVN sit at the joints:
+
+=============  ==========================================================================
+part           source
+=============  ==========================================================================
+pelvis         segment ``Pelvis`` (origin at the hip origin)
+sternum        segment ``T8`` (older exports: ``Sternum``)
+head           segment ``Head``
+shoulder       origin of ``<Side>UpperArm`` = the glenohumeral joint ``j<Side>Shoulder``
+elbow          origin of ``<Side>ForeArm`` = the elbow joint ``j<Side>Elbow``
+wrist          origin of ``<Side>Hand`` = the wrist joint ``j<Side>Wrist``
+hand           the palm centre: half-way from the wrist to the segment point
+               ``p<Side>TopOfHand`` (the wrist itself when the export has no such point)
+=============  ==========================================================================
+
+Each part's orientation is that of its segment (shoulder: upper arm, elbow: forearm, wrist and
+hand: hand).  Bad input raises :class:`~sas.errors.InputError` naming the file and the frame.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.io.atomic import write_atomic
+from sas.teaching.quaternions import FloatArray, matrix_from_wxyz
+
+#: Frame types that MVN writes before the recording (calibration poses), skipped by the reader.
+CALIBRATION_FRAME_TYPES = frozenset({"identity", "tpose", "tpose-isb"})
+#: A step between frames longer than this many frame periods is a gap in the recording.
+MAX_STEP_IN_PERIODS = 1.5
+MVNX_NAMESPACE = "http://www.xsens.com/mvn/mvnx"
+
+
+class BodyPart(enum.Enum):
+    """The 11 upper-body parts that the paper reads from the suit (Sec. III-A)."""
+
+    STERNUM = "sternum"
+    PELVIS = "pelvis"
+    HEAD = "head"
+    LEFT_SHOULDER = "left_shoulder"
+    LEFT_ELBOW = "left_elbow"
+    LEFT_WRIST = "left_wrist"
+    LEFT_HAND = "left_hand"
+    RIGHT_SHOULDER = "right_shoulder"
+    RIGHT_ELBOW = "right_elbow"
+    RIGHT_WRIST = "right_wrist"
+    RIGHT_HAND = "right_hand"
+
+
+#: Column order of the parts in :class:`MotionCapture` arrays.
+BODY_PARTS: tuple[BodyPart, ...] = tuple(BodyPart)
+_PART_COLUMN = {part: column for column, part in enumerate(BODY_PARTS)}
+
+#: Accepted segment labels per role, first match wins.
+_STERNUM_LABELS = ("T8", "Sternum")
+_FOREARM_SUFFIXES = ("ForeArm", "LowerArm")
+
+
+@dataclass(frozen=True, eq=False)
+class MotionCapture:
+    """The 11 body parts of a recording, one row per normal frame, in the Xsens world frame.
+
+    ``times_s`` shape (n,) starts at 0 at the first normal frame (``start_time_s`` is that
+    frame's own time); ``positions_m`` shape (n, 11, 3) and ``orientations_wxyz`` shape
+    (n, 11, 4) have their parts in :data:`BODY_PARTS` order.
+    """
+
+    source: str
+    frame_rate_hz: float
+    start_time_s: float
+    times_s: FloatArray
+    positions_m: FloatArray
+    orientations_wxyz: FloatArray
+
+    def __len__(self) -> int:
+        return int(self.times_s.shape[0])
+
+    def position(self, part: BodyPart) -> FloatArray:
+        """Positions of ``part``, shape (n, 3), metres, Xsens world frame."""
+        return self.positions_m[:, _PART_COLUMN[part], :]
+
+    def orientation(self, part: BodyPart) -> FloatArray:
+        """Rotation matrices of ``part`` (part frame to world), shape (n, 3, 3)."""
+        return matrix_from_wxyz(self.orientations_wxyz[:, _PART_COLUMN[part], :])
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentTrack:
+    """One MVNX segment over a recording, as the writer takes it.
+
+    ``positions_m`` shape (n, 3) and ``orientations_wxyz`` shape (n, 4) are in the world frame;
+    ``points_m`` maps point labels to body-frame offsets, shape (3,), written as ``pos_b``.
+    """
+
+    label: str
+    positions_m: FloatArray
+    orientations_wxyz: FloatArray
+    points_m: dict[str, FloatArray] = field(default_factory=dict)
+
+
+# ----------------------------------------------------------------------------------- reading
+
+
+def _local(tag: str) -> str:
+    """Element name without its XML namespace."""
+    return tag.rsplit("}", 1)[-1]
+
+
+def _child(element: ET.Element, name: str) -> ET.Element | None:
+    for child in element:
+        if _local(child.tag) == name:
+            return child
+    return None
+
+
+def _numbers(text: str | None, where: str) -> FloatArray:
+    try:
+        values = np.array((text or "").split(), dtype=float)
+    except ValueError as error:
+        raise InputError(f"{where}: not a list of numbers ({error})") from error
+    return values
+
+
+@dataclass(frozen=True)
+class _SegmentLayout:
+    """Where each needed segment sits in the per-frame data, and the hands' palm offsets."""
+
+    columns: dict[BodyPart, int]
+    palm_offsets_m: dict[BodyPart, FloatArray]
+    segment_count: int
+
+
+def _segment_layout(segments: ET.Element, source: Path) -> _SegmentLayout:
+    labels: list[str] = []
+    points: dict[str, dict[str, FloatArray]] = {}
+    for segment in segments:
+        if _local(segment.tag) != "segment":
+            continue
+        label = segment.get("label")
+        if not label:
+            raise InputError(f"{source}: a <segment> has no label")
+        labels.append(label)
+        points[label] = {}
+        point_list = _child(segment, "points")
+        for point in point_list if point_list is not None else ():
+            offset = _child(point, "pos_b")
+            if _local(point.tag) == "point" and offset is not None and point.get("label"):
+                value = _numbers(offset.text, f"{source}: segment {label} point")
+                if value.shape != (3,) or not np.all(np.isfinite(value)):
+                    raise InputError(f"{source}: segment {label}: bad point {point.get('label')}")
+                points[label][str(point.get("label"))] = value
+
+    def find(*candidates: str) -> int:
+        for candidate in candidates:
+            if candidate in labels:
+                return labels.index(candidate)
+        raise InputError(
+            f"{source}: no segment labelled {' or '.join(candidates)} "
+            f"(segments: {', '.join(labels) or 'none'})"
+        )
+
+    columns = {
+        BodyPart.PELVIS: find("Pelvis"),
+        BodyPart.STERNUM: find(*_STERNUM_LABELS),
+        BodyPart.HEAD: find("Head"),
+    }
+    palm_offsets: dict[BodyPart, FloatArray] = {}
+    for side, shoulder, elbow, wrist, hand in (
+        (
+            "Left",
+            BodyPart.LEFT_SHOULDER,
+            BodyPart.LEFT_ELBOW,
+            BodyPart.LEFT_WRIST,
+            BodyPart.LEFT_HAND,
+        ),
+        (
+            "Right",
+            BodyPart.RIGHT_SHOULDER,
+            BodyPart.RIGHT_ELBOW,
+            BodyPart.RIGHT_WRIST,
+            BodyPart.RIGHT_HAND,
+        ),
+    ):
+        columns[shoulder] = find(f"{side}UpperArm")
+        columns[elbow] = find(*(f"{side}{suffix}" for suffix in _FOREARM_SUFFIXES))
+        columns[wrist] = find(f"{side}Hand")
+        columns[hand] = columns[wrist]
+        top = points[f"{side}Hand"].get(f"p{side}TopOfHand")
+        palm_offsets[hand] = np.zeros(3) if top is None else 0.5 * top
+    return _SegmentLayout(columns, palm_offsets, len(labels))
+
+
+def _iter_events(path: Path) -> Iterator[tuple[str, ET.Element]]:
+    try:
+        yield from ET.iterparse(path, events=("start", "end"))
+    except ET.ParseError as error:
+        line, column = error.position
+        raise InputError(
+            f"{path}: not well-formed MVNX XML at line {line}, column {column} "
+            f"(truncated or damaged file?)"
+        ) from error
+    except OSError as error:
+        raise InputError(f"{path}: cannot read ({error.strerror})") from error
+
+
+def read_mvnx(path: str | Path) -> MotionCapture:
+    """Read the normal frames of an MVNX file into the paper's 11 body parts.
+
+    Raises :class:`InputError` for foreign or truncated XML, missing segments, a missing frame
+    rate, a frame with the wrong number of values, NaN or infinite values, time stamps that do
+    not increase, and gaps longer than :data:`MAX_STEP_IN_PERIODS` frame periods.
+    """
+    source = Path(path)
+    layout: _SegmentLayout | None = None
+    frame_rate_hz: float | None = None
+    times_ms: list[float] = []
+    indices: list[str] = []
+    rows_position: list[FloatArray] = []
+    rows_orientation: list[FloatArray] = []
+    depth = 0
+    for event, element in _iter_events(source):
+        name = _local(element.tag)
+        if event == "start":
+            if depth == 0 and name != "mvnx":
+                raise InputError(f"{source}: not an MVNX file (root element <{name}>)")
+            depth += 1
+            if name == "subject":
+                frame_rate_hz = _frame_rate(element, source)
+            continue
+        depth -= 1
+        if name == "segments":
+            layout = _segment_layout(element, source)
+        elif name == "frame":
+            kind = element.get("type", "normal")
+            if kind not in CALIBRATION_FRAME_TYPES:
+                if kind != "normal":
+                    raise InputError(f"{source}: frame of unknown type {kind!r}")
+                if layout is None or frame_rate_hz is None:
+                    raise InputError(f"{source}: frames before the <subject>/<segments> header")
+                where = f"{source}: frame {len(times_ms)} (index {element.get('index', '?')})"
+                position, orientation = _frame_parts(element, layout, where)
+                times_ms.append(_frame_time_ms(element, where))
+                indices.append(element.get("index", str(len(indices))))
+                rows_position.append(position)
+                rows_orientation.append(orientation)
+            element.clear()
+    if depth != 0:
+        raise InputError(f"{source}: the MVNX file ends before its root element closes")
+    if frame_rate_hz is None:
+        raise InputError(f"{source}: no <subject> element with a frame rate")
+    if not times_ms:
+        raise InputError(f"{source}: no normal frames (only calibration frames, or none)")
+    times = _checked_times_s(np.array(times_ms), indices, frame_rate_hz, source)
+    return MotionCapture(
+        source=str(source),
+        frame_rate_hz=frame_rate_hz,
+        start_time_s=times_ms[0] / 1000.0,
+        times_s=times,
+        positions_m=np.stack(rows_position),
+        orientations_wxyz=np.stack(rows_orientation),
+    )
+
+
+def _frame_rate(subject: ET.Element, source: Path) -> float:
+    text = subject.get("frameRate")
+    try:
+        rate = float(text) if text is not None else math.nan
+    except ValueError:
+        rate = math.nan
+    if not (math.isfinite(rate) and rate > 0):
+        raise InputError(f"{source}: <subject> has no valid frameRate (got {text!r})")
+    return rate
+
+
+def _frame_time_ms(frame: ET.Element, where: str) -> float:
+    text = frame.get("time")
+    try:
+        value = float(text) if text is not None else math.nan
+    except ValueError:
+        value = math.nan
+    if not math.isfinite(value):
+        raise InputError(f"{where}: missing or invalid time {text!r}")
+    return value
+
+
+def _frame_parts(
+    frame: ET.Element, layout: _SegmentLayout, where: str
+) -> tuple[FloatArray, FloatArray]:
+    arrays = {}
+    for name, width in (("position", 3), ("orientation", 4)):
+        element = _child(frame, name)
+        if element is None:
+            raise InputError(f"{where}: no <{name}> element")
+        values = _numbers(element.text, f"{where}: <{name}>")
+        if values.shape[0] != width * layout.segment_count:
+            raise InputError(
+                f"{where}: <{name}> has {values.shape[0]} values, expected "
+                f"{width * layout.segment_count} ({width} per segment)"
+            )
+        if not np.all(np.isfinite(values)):
+            bad = int(np.flatnonzero(~np.isfinite(values))[0]) // width
+            raise InputError(f"{where}: <{name}> of segment {bad + 1} is NaN or infinite")
+        arrays[name] = values.reshape(layout.segment_count, width)
+    columns = [layout.columns[part] for part in BODY_PARTS]
+    positions = arrays["position"][columns].copy()
+    orientations = arrays["orientation"][columns].copy()
+    norms = np.linalg.norm(orientations, axis=1)
+    if np.any(norms < 1e-6):
+        raise InputError(f"{where}: a zero orientation quaternion")
+    orientations /= norms[:, None]
+    for part, offset in layout.palm_offsets_m.items():
+        column = _PART_COLUMN[part]
+        positions[column] += matrix_from_wxyz(orientations[column]) @ offset
+    return positions, orientations
+
+
+def _checked_times_s(
+    times_ms: FloatArray, indices: list[str], frame_rate_hz: float, source: Path
+) -> FloatArray:
+    steps_s = np.diff(times_ms) / 1000.0
+    period_s = 1.0 / frame_rate_hz
+    for k in np.flatnonzero(steps_s <= 0.0)[:1]:
+        raise InputError(
+            f"{source}: time does not increase at frame {k + 1} (index {indices[k + 1]}): "
+            f"{times_ms[k + 1]:g} ms after {times_ms[k]:g} ms"
+        )
+    for k in np.flatnonzero(steps_s > MAX_STEP_IN_PERIODS * period_s)[:1]:
+        raise InputError(
+            f"{source}: gap of {steps_s[k] * 1000:g} ms before frame {k + 1} "
+            f"(index {indices[k + 1]}) in a {frame_rate_hz:g} Hz recording"
+        )
+    return (times_ms - times_ms[0]) / 1000.0
+
+
+# ----------------------------------------------------------------------------------- writing
+
+
+def _numbers_text(values: FloatArray) -> str:
+    return " ".join(f"{value:.6f}" for value in values.ravel())
+
+
+def write_mvnx(
+    path: str | Path,
+    frame_rate_hz: float,
+    tracks: Sequence[SegmentTrack],
+    subject_label: str = "sas synthetic teacher",
+) -> None:
+    """Write ``tracks`` as an MVNX 4 file (atomically), with MVN's three calibration frames.
+
+    Frame ``k`` gets ``time = round(1000 k / frame_rate_hz)`` ms, as MVN writes it.
+    """
+    count = tracks[0].positions_m.shape[0]
+    if any(
+        t.positions_m.shape != (count, 3) or t.orientations_wxyz.shape != (count, 4) for t in tracks
+    ):
+        raise ValueError("every segment track needs positions (n, 3) and orientations (n, 4)")
+    positions = np.stack([t.positions_m for t in tracks], axis=1)
+    orientations = np.stack([t.orientations_wxyz for t in tracks], axis=1)
+    lines = [
+        '<?xml version="1.0" encoding="UTF-8" standalone="yes"?>',
+        f'<mvnx version="4" xmlns="{MVNX_NAMESPACE}">',
+        '<mvn version="sas" build="synthetic"/>',
+        f'<subject label="{subject_label}" frameRate="{frame_rate_hz:g}" '
+        f'segmentCount="{len(tracks)}">',
+        "<segments>",
+    ]
+    for number, track in enumerate(tracks, start=1):
+        lines.append(f'<segment label="{track.label}" id="{number}">')
+        lines.append("<points>")
+        for label, offset in track.points_m.items():
+            lines.append(f'<point label="{label}"><pos_b>{_numbers_text(offset)}</pos_b></point>')
+        lines.append("</points>")
+        lines.append("</segment>")
+    lines.append("</segments>")
+    lines.append(f'<frames segmentCount="{len(tracks)}">')
+    identity = _numbers_text(np.tile([1.0, 0.0, 0.0, 0.0], len(tracks)))
+    still = _numbers_text(positions[0])
+    for index, kind in zip((-3, -2, -1), ("identity", "tpose", "tpose-isb"), strict=True):
+        lines.append(f'<frame time="0" index="{index}" type="{kind}">')
+        lines.append(f"<orientation>{identity}</orientation><position>{still}</position></frame>")
+    for k in range(count):
+        time_ms = round(1000.0 * k / frame_rate_hz)
+        lines.append(f'<frame time="{time_ms}" index="{k}" type="normal">')
+        lines.append(f"<orientation>{_numbers_text(orientations[k])}</orientation>")
+        lines.append(f"<position>{_numbers_text(positions[k])}</position>")
+        lines.append("</frame>")
+    lines.append("</frames>")
+    lines.append("</subject>")
+    lines.append("</mvnx>")
+    write_atomic(path, "\n".join(lines) + "\n")

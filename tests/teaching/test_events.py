@@ -1,0 +1,90 @@
+"""The teacher's events file: reading, writing, and clear errors naming the file and line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sas.errors import InputError
+from sas.teaching.events import Command, CommandKind, read_events, write_events
+
+HEADER = '{"format": "sas-teaching-events", "version": 1}\n'
+
+
+def _file(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "demo.events.jsonl"
+    path.write_text(HEADER + body, encoding="utf-8")
+    return path
+
+
+def test_reads_commands_in_order(tmp_path: Path) -> None:
+    path = _file(
+        tmp_path,
+        "# the teacher names the first topping\n"
+        '{"time_s": 0, "kind": "cue", "object": "tomato"}\n\n'
+        '{"time_s": 2.5, "kind": "close", "arm": "left"}\n'
+        '{"time_s": 7.0, "kind": "point", "object": "pizza", "arm": "left"}\n'
+        '{"time_s": 9.0, "kind": "open", "arm": "left"}\n',
+    )
+    commands = read_events(path)
+    assert [c.kind for c in commands] == [
+        CommandKind.CUE, CommandKind.CLOSE, CommandKind.POINT, CommandKind.OPEN,
+    ]  # fmt: skip
+    assert commands[0].object == "tomato" and commands[0].arm is None
+    assert commands[0].concerns("right") and not commands[1].concerns("right")
+    assert commands[1].time_s == 2.5
+
+
+def test_write_then_read_gives_the_same_commands(tmp_path: Path) -> None:
+    commands = (
+        Command(0.0, CommandKind.CUE, None, "oil", None),
+        Command(1.25, CommandKind.CLOSE, "right"),
+        Command(3.0, CommandKind.CUE, "right", None, "pour"),
+        Command(4.5, CommandKind.OPEN, "right"),
+    )
+    path = tmp_path / "out.jsonl"
+    write_events(path, commands)
+    assert read_events(path) == commands
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        (
+            '{"time_s": 1, "kind": "close", "arm": "middle"}',
+            "unknown arm 'middle' (arms: left, right)",
+        ),
+        ('{"time_s": 1, "kind": "close"}', "a close command needs an arm"),
+        ('{"time_s": 1, "kind": "wave", "arm": "left"}', "unknown kind 'wave'"),
+        ('{"time_s": NaN, "kind": "open", "arm": "left"}', "finite number"),
+        ('{"time_s": -1, "kind": "open", "arm": "left"}', "before the demonstration starts"),
+        ('{"time_s": 1, "kind": "cue"}', "a cue names an object or a task"),
+        ('{"time_s": 1, "kind": "point"}', "pointing needs the object"),
+        ('{"time_s": 1, "kind": "open", "arm": "left", "force": 3}', "unknown field(s) force"),
+        ('{"time_s": 1, "kind": "open", "arm": "left"', "not JSON"),
+    ],
+)
+def test_bad_line_names_file_and_line(tmp_path: Path, line: str, message: str) -> None:
+    path = _file(tmp_path, '{"time_s": 0.5, "kind": "cue", "object": "oil"}\n' + line + "\n")
+    with pytest.raises(InputError) as error:
+        read_events(path)
+    assert f"{path}:3:" in str(error.value)
+    assert message in str(error.value)
+
+
+def test_commands_out_of_time_order_are_refused(tmp_path: Path) -> None:
+    path = _file(
+        tmp_path,
+        '{"time_s": 2, "kind": "close", "arm": "left"}\n'
+        '{"time_s": 1, "kind": "open", "arm": "left"}\n',
+    )
+    with pytest.raises(InputError, match=r":3: time 1.0 s is before the previous"):
+        read_events(path)
+
+
+def test_header_is_required(tmp_path: Path) -> None:
+    path = tmp_path / "bare.jsonl"
+    path.write_text('{"time_s": 1, "kind": "open", "arm": "left"}\n', encoding="utf-8")
+    with pytest.raises(InputError, match="not a sas events file"):
+        read_events(path)
