@@ -1,0 +1,258 @@
+"""Whole-body damped least-squares IK of both hands with the paper's null-space tasks (III-A).
+
+One iteration, for the arms that have a target (the torso is shared, so both hands are solved
+together instead of two controllers fighting over the torso joints):
+
+    e   = [p_t - p ; log3(R_t R^T)] per active hand (clipped per iteration)
+    J#  = J^T (J J^T + lambda^2 I)^-1                     damped pseudo-inverse
+    dq  = J# e + (I - J# J) sum_k dq_k                   secondary tasks in the null space
+    q  <- clip(q + dq, q_min, q_max)                      joint limits inside the iteration
+
+over the coordinates of the torso and of the active arms (an arm without a target keeps its
+joints). Without the clamp inside the loop a joint stuck at a limit leaves a steady error of
+centimetres. The secondary tasks are torso bounds, shoulder posture and the elbow sphere; they
+are not guaranteed, so the report lists their violations at the result. An unreachable target
+ends after ``max_iterations`` with ``converged = False`` (or :class:`UnreachableTargetError`
+from :meth:`WholeBodyIK.solve_or_raise`), never a hang.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from sas.errors import SasError
+from sas.robot.kinematics import KinematicState
+from sas.robot.model import FloatArray, IntArray, RobotModel
+from sas.robot.tasks.base import NullSpaceTask, TaskViolation
+from sas.robot.tasks.elbow_sphere import ElbowSphereTask
+from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
+from sas.robot.tasks.torso_bounds import TorsoBoundsTask
+
+
+class UnreachableTargetError(SasError):
+    """The IK could not bring a hand to its target within tolerance."""
+
+
+@dataclass(frozen=True)
+class HandTarget:
+    """Target pose of one hand frame: position (3,) m, rotation (3, 3) or ``None`` (free)."""
+
+    position_m: FloatArray
+    rotation: FloatArray | None = None
+
+
+@dataclass(frozen=True)
+class IKSettings:
+    """Numerical settings of the DLS iteration.
+
+    ``damping`` is lambda; ``max_step_m`` / ``max_step_rad`` clip the hand error used in one
+    iteration (large errors are taken in several steps); converged means every active hand
+    within ``position_tolerance_m`` and ``orientation_tolerance_rad``.
+    """
+
+    damping: float = 0.02
+    max_step_m: float = 0.08
+    max_step_rad: float = 0.4
+    position_tolerance_m: float = 1e-3
+    orientation_tolerance_rad: float = np.deg2rad(1.0)
+    max_iterations: int = 300
+
+
+@dataclass(frozen=True)
+class ArmError:
+    """Remaining error of one hand: position (m) and orientation (rad, 0 if rotation is free)."""
+
+    position_m: float
+    orientation_rad: float
+
+
+@dataclass(frozen=True)
+class IKReport:
+    """Outcome of an IK solve or control step.
+
+    ``errors`` maps each active arm to its remaining error; ``violations`` lists secondary
+    tasks that do not hold at the result; ``converged`` means all errors within tolerance.
+    """
+
+    errors: Mapping[str, ArmError]
+    violations: tuple[TaskViolation, ...]
+    converged: bool
+    iterations: int
+
+    def describe(self) -> str:
+        """One line for messages and logs."""
+        parts = [
+            f"{arm}: {error.position_m * 1000:.1f} mm, {np.rad2deg(error.orientation_rad):.1f} deg"
+            for arm, error in self.errors.items()
+        ]
+        state = "converged" if self.converged else "NOT converged"
+        broken = "; ".join(str(v) for v in self.violations) or "no task violated"
+        return f"IK {state} after {self.iterations} iterations ({', '.join(parts)}); {broken}"
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """Configuration (Pinocchio order) reached by a solve, with its report."""
+
+    q: FloatArray
+    report: IKReport
+
+
+class WholeBodyIK:
+    """The whole-body DLS IK of a :class:`RobotModel` (see the module docstring)."""
+
+    def __init__(self, robot: RobotModel, settings: IKSettings | None = None) -> None:
+        self.robot = robot
+        self.settings = settings or IKSettings()
+        description = robot.description
+        self._hand_frame = {arm.name: robot.frame_id(arm.hand_body) for arm in description.arms}
+        self._torso = robot.q_indices(description.torso_joints)
+        self._arm_joints = {arm.name: robot.q_indices(arm.joints) for arm in description.arms}
+        home = robot.home_q()
+        self.shoulder_posture = ShoulderPostureTask(
+            natural_rad=tuple(
+                (arm.name, robot.q_index(j), float(home[robot.q_index(j)]))
+                for arm in description.arms
+                for j in arm.shoulder_joints
+            )
+        )
+        sphere = description.elbow_sphere
+        self.tasks: tuple[NullSpaceTask, ...] = (
+            TorsoBoundsTask(
+                bounds_rad=tuple(
+                    (joint, robot.q_index(joint), bound)
+                    for joint, bound in description.torso_bounds_rad.items()
+                )
+            ),
+            self.shoulder_posture,
+            ElbowSphereTask(
+                elbow_frames=tuple(
+                    (arm.name, robot.frame_id(arm.elbow_body)) for arm in description.arms
+                ),
+                center_frame=robot.frame_id(sphere.center_body),
+                center_offset_m=sphere.center_offset_m,
+                radius_m=sphere.radius_m,
+            ),
+        )
+
+    def active_indices(self, arms: tuple[str, ...]) -> IntArray:
+        """Coordinates moved when ``arms`` have targets: the torso and those arms' chains."""
+        return np.concatenate([self._torso, *(self._arm_joints[arm] for arm in arms)])
+
+    def step(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> FloatArray:
+        """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched)."""
+        arms = self._known_arms(targets)
+        if not arms:
+            return q.copy()
+        active = self.active_indices(arms)
+        state = KinematicState(self.robot, q, active)
+        jacobian, error = self._stacked_task(state, targets, arms)
+        damping = self.settings.damping**2 * np.eye(len(error))
+        pseudo_inverse = jacobian.T @ np.linalg.solve(
+            jacobian @ jacobian.T + damping, np.eye(len(error))
+        )
+        secondary = sum((task.velocity(state, arms) for task in self.tasks), np.zeros(len(active)))
+        null_projector = np.eye(len(active)) - pseudo_inverse @ jacobian
+        step = pseudo_inverse @ error + null_projector @ secondary
+        q_next = q.copy()
+        q_next[active] = np.clip(
+            q[active] + step, self.robot.lower_rad[active], self.robot.upper_rad[active]
+        )
+        return q_next
+
+    def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
+        """Errors, violations and convergence of configuration ``q`` for ``targets``."""
+        arms = self._known_arms(targets)
+        state = KinematicState(self.robot, q, self.active_indices(arms))
+        errors = {}
+        for arm in arms:
+            linear, angular = self._hand_error(state, arm, targets[arm])
+            errors[arm] = ArmError(float(np.linalg.norm(linear)), float(np.linalg.norm(angular)))
+        violations = tuple(v for task in self.tasks for v in task.violations(state, arms))
+        converged = all(
+            e.position_m <= self.settings.position_tolerance_m
+            and e.orientation_rad <= self.settings.orientation_tolerance_rad
+            for e in errors.values()
+        )
+        return IKReport(
+            errors=errors, violations=violations, converged=converged, iterations=iterations
+        )
+
+    def solve(
+        self, q0: FloatArray, targets: Mapping[str, HandTarget], max_iterations: int | None = None
+    ) -> IKResult:
+        """Iterate from ``q0`` until the hands converge and the null-space motion settles.
+
+        Stops at ``max_iterations`` (settings' default) at the latest; the report says whether
+        it converged and which secondary tasks are violated.
+        """
+        limit = self.settings.max_iterations if max_iterations is None else max_iterations
+        q = q0.copy()
+        report = self.report(q, targets, 0)
+        for iteration in range(1, limit + 1):
+            q_next = self.step(q, targets)
+            settled = float(np.max(np.abs(q_next - q), initial=0.0)) < 1e-5
+            q = q_next
+            if settled or iteration == limit or iteration % 5 == 0:
+                report = self.report(q, targets, iteration)
+                if settled or (report.converged and not report.violations):
+                    break
+        return IKResult(q=q, report=report)
+
+    def solve_or_raise(
+        self, q0: FloatArray, targets: Mapping[str, HandTarget], max_iterations: int | None = None
+    ) -> IKResult:
+        """:meth:`solve`, raising :class:`UnreachableTargetError` when it does not converge."""
+        result = self.solve(q0, targets, max_iterations)
+        if not result.report.converged:
+            raise UnreachableTargetError(result.report.describe())
+        return result
+
+    def _known_arms(self, targets: Mapping[str, HandTarget]) -> tuple[str, ...]:
+        unknown = set(targets) - set(self._hand_frame)
+        if unknown:
+            raise SasError(
+                f"no arm {sorted(unknown)} on {self.robot.description.name}; "
+                f"arms: {', '.join(self._hand_frame)}"
+            )
+        return tuple(arm for arm in self._hand_frame if arm in targets)
+
+    def _hand_error(
+        self, state: KinematicState, arm: str, target: HandTarget
+    ) -> tuple[FloatArray, FloatArray]:
+        frame = self._hand_frame[arm]
+        linear = np.asarray(target.position_m, dtype=np.float64) - state.position(frame)
+        if target.rotation is None:
+            return linear, np.zeros(3)
+        angular = pin.log3(np.asarray(target.rotation) @ state.rotation(frame).T)
+        return linear, np.asarray(angular)
+
+    def _stacked_task(
+        self,
+        state: KinematicState,
+        targets: Mapping[str, HandTarget],
+        arms: tuple[str, ...],
+    ) -> tuple[FloatArray, FloatArray]:
+        """Hand Jacobians and errors (clipped per iteration) of the active arms, stacked."""
+        rows: list[FloatArray] = []
+        errors: list[FloatArray] = []
+        for arm in arms:
+            jacobian = state.jacobian(self._hand_frame[arm])
+            linear, angular = self._hand_error(state, arm, targets[arm])
+            linear = _clip_norm(linear, self.settings.max_step_m)
+            angular = _clip_norm(angular, self.settings.max_step_rad)
+            rows.append(jacobian[:3])
+            errors.append(linear)
+            if targets[arm].rotation is not None:
+                rows.append(jacobian[3:])
+                errors.append(angular)
+        return np.vstack(rows), np.concatenate(errors)
+
+
+def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
+    norm = float(np.linalg.norm(vector))
+    return vector if norm <= limit else vector * (limit / norm)

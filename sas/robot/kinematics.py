@@ -1,0 +1,60 @@
+"""Pinocchio kinematic quantities at one configuration, as the IK tasks need them.
+
+:class:`KinematicState` computes joint Jacobians and frame placements once per IK iteration
+and hands out the columns of the joints the IK currently drives (``active``), so every task
+sees the same, consistent linearisation.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from sas.robot.model import FloatArray, IntArray, RobotModel
+
+
+class KinematicState:
+    """Frame placements and Jacobians of ``robot`` at configuration ``q`` (Pinocchio order).
+
+    ``active`` (shape (n,)) are the coordinates the IK moves; Jacobians are restricted to those
+    columns, expressed in the LOCAL_WORLD_ALIGNED frame (origin velocity and angular velocity
+    in world axes), which matches position errors and ``log3(R_target R^T)``.
+    """
+
+    def __init__(self, robot: RobotModel, q: FloatArray, active: IntArray) -> None:
+        self.robot = robot
+        self.q = q
+        self.active = active
+        self._column = {int(index): column for column, index in enumerate(active)}
+        pin.computeJointJacobians(robot.model, robot.data, q)
+        pin.updateFramePlacements(robot.model, robot.data)
+
+    def column(self, q_index: int) -> int | None:
+        """Column of coordinate ``q_index`` among the active ones, ``None`` if it is fixed."""
+        return self._column.get(q_index)
+
+    def position(self, frame_id: int) -> FloatArray:
+        """World position (3,) m of a frame."""
+        return np.array(self.robot.data.oMf[frame_id].translation)
+
+    def rotation(self, frame_id: int) -> FloatArray:
+        """World rotation (3, 3) of a frame."""
+        return np.array(self.robot.data.oMf[frame_id].rotation)
+
+    def point(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
+        """World position (3,) m of a point given in a frame's coordinates."""
+        placement = self.robot.data.oMf[frame_id]
+        return np.array(placement.act(offset_m))
+
+    def point_jacobian(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
+        """Linear Jacobian (3, n_active) of a point fixed in a frame (``offset_m`` in its axes)."""
+        jacobian = self.jacobian(frame_id)
+        lever = self.robot.data.oMf[frame_id].rotation @ offset_m
+        return np.array(jacobian[:3] - np.cross(lever, jacobian[3:].T).T)
+
+    def jacobian(self, frame_id: int) -> FloatArray:
+        """Jacobian (6, n_active) of a frame: linear rows first, then angular."""
+        full = pin.getFrameJacobian(
+            self.robot.model, self.robot.data, frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        return np.array(full[:, self.active])

@@ -1,0 +1,7 @@
+"""The paper's secondary IK tasks, run in the null space of the hands' task (Section III-A).
+
+One task per module: :mod:`torso_bounds` (torso joints kept inside bounds),
+:mod:`shoulder_posture` (shoulders near a natural orientation) and :mod:`elbow_sphere` (elbows
+kept outside a sphere centred on the torso). Each gives a desired joint velocity over the
+active coordinates and, at a solution, the ways it does not hold.
+"""

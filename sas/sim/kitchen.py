@@ -1,0 +1,318 @@
+"""The MuJoCo kitchen world: physics, grasp welds, pouring, and facts read from the physics.
+
+Grasping is a weld, not friction: when a gripper closes with its hand frame within
+``grasp_tolerance_m`` of a bottle's axis (between the bottle's bottom and top), the weld
+between that hand and that bottle is activated with the relative pose they have at that instant
+(so the bottle does not jump), and the bottle stops colliding with the robot; closing far from
+every bottle grasps nothing; opening deactivates the weld and the bottle falls under gravity.
+
+Pouring: a held bottle whose axis is tilted more than ``pour_angle_deg`` from upright, with its
+mouth over the pizza disc (and above it), pours; after ``pour_duration_s`` of uninterrupted
+pouring its topping is used, and the pizza shows the topping's coloured disc.
+
+Facts (strings, as the executive reads them): ``<arm>.hand.free`` when the arm holds nothing,
+``<arm>.<bottle>.taken`` while it holds that bottle, ``<bottle>.used`` once poured.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import mujoco
+import numpy as np
+
+from sas.errors import InputError
+from sas.resources import robot_file
+from sas.robot.description import RobotDescription, rodyman
+from sas.sim.layout import (
+    BOTTLE_HEIGHT_M,
+    BOTTLE_MOUTH_OFFSET_M,
+    BOTTLES,
+    PIZZA,
+    PIZZA_RADIUS_M,
+    FloatArray,
+    draw_object_positions,
+    resting_height_m,
+)
+from sas.sim.render import SceneRenderer
+
+#: Collision bits: robot geoms have contype 2; movable objects accept it (conaffinity 3).
+_OBJECT_CONAFFINITY = 3
+_HELD_CONAFFINITY = 1
+
+
+@dataclass(frozen=True)
+class KitchenSettings:
+    """Thresholds of grasping and pouring (see the module docstring)."""
+
+    grasp_tolerance_m: float = 0.03
+    pour_angle_deg: float = 100.0
+    pour_duration_s: float = 1.0
+
+
+class Pose(NamedTuple):
+    """A frame's world position (3,) m and orientation as a unit quaternion (w, x, y, z)."""
+
+    position_m: FloatArray
+    quaternion_wxyz: FloatArray
+
+    def rotation(self) -> FloatArray:
+        """The orientation as a rotation matrix (3, 3)."""
+        matrix = np.zeros(9)
+        mujoco.mju_quat2Mat(matrix, self.quaternion_wxyz)
+        return matrix.reshape(3, 3)
+
+
+class KitchenSim:
+    """The simulated kitchen with the robot in it; build it with :meth:`KitchenSim.build`."""
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        data: mujoco.MjData,
+        robot: RobotDescription,
+        settings: KitchenSettings,
+    ) -> None:
+        self.model = model
+        self.data = data
+        self.robot = robot
+        self.settings = settings
+        self._body = {
+            name: model.body(name).id
+            for name in (PIZZA, *BOTTLES, *(arm.hand_body for arm in robot.arms))
+        }
+        self._weld = {
+            (arm, bottle): model.equality(f"{arm}_{bottle}").id
+            for arm in robot.arm_names
+            for bottle in BOTTLES
+        }
+        self._bottle_geoms = {
+            bottle: [g for g in range(model.ngeom) if model.geom_bodyid[g] == self._body[bottle]]
+            for bottle in BOTTLES
+        }
+        self._topping_geom = {bottle: model.geom(f"{bottle}_topping").id for bottle in BOTTLES}
+        self._gripper_actuators = {
+            arm.name: [model.actuator(a).id for a in arm.gripper_actuators] for arm in robot.arms
+        }
+        self._held: dict[str, str] = {}
+        self._pouring_s: dict[str, float] = {}
+        self._used: set[str] = set()
+        self._renderers: dict[tuple[int, int], SceneRenderer] = {}
+
+    @classmethod
+    def build(
+        cls,
+        object_positions: Mapping[str, FloatArray] | None = None,
+        seed: int = 0,
+        robot: RobotDescription | None = None,
+        settings: KitchenSettings | None = None,
+    ) -> KitchenSim:
+        """The kitchen with objects at ``object_positions`` (drawn from ``seed`` if ``None``).
+
+        Positions are (x, y) on the table, or (x, y, z) whose z is replaced by the height at
+        which the object rests on the table. Missing objects are drawn from ``seed``. The robot
+        (default: sas's RoDyMan-like one) starts in its home posture, holding targets there.
+        """
+        description = robot or rodyman()
+        positions = draw_object_positions(seed)
+        for name, position in (object_positions or {}).items():
+            if name not in positions:
+                raise InputError(f"no kitchen object {name!r}; objects: {', '.join(positions)}")
+            xy = np.asarray(position, dtype=np.float64)[:2]
+            positions[name] = np.array([xy[0], xy[1], resting_height_m(name)])
+        spec = _kitchen_spec(description)
+        for name, position in positions.items():
+            spec.body(name).pos = position
+        model = spec.compile()
+        data = mujoco.MjData(model)
+        kitchen = cls(model, data, description, settings or KitchenSettings())
+        kitchen._go_home()
+        return kitchen
+
+    @property
+    def dt_s(self) -> float:
+        """Physics time step (s)."""
+        return float(self.model.opt.timestep)
+
+    @property
+    def time_s(self) -> float:
+        """Simulated time since the start (s)."""
+        return float(self.data.time)
+
+    def step(self, n: int = 1) -> None:
+        """Advance the physics by ``n`` steps, then update pouring over the elapsed time."""
+        mujoco.mj_step(self.model, self.data, nstep=n)
+        self._update_pouring(n * self.dt_s)
+
+    def set_gripper(self, arm: str, closed: bool) -> str | None:
+        """Close or open ``arm``'s gripper; returns the bottle it now holds (``None`` if empty).
+
+        Closing within the grasp tolerance of a free bottle grasps the nearest one; opening
+        releases what the hand holds.
+        """
+        description = self.robot.arm(arm)
+        value = description.gripper_closed if closed else description.gripper_open
+        self.data.ctrl[self._gripper_actuators[arm]] = value
+        if not closed:
+            self._release(arm)
+        elif arm not in self._held:
+            bottle = self._graspable(arm)
+            if bottle is not None:
+                self._grasp(arm, bottle)
+        return self._held.get(arm)
+
+    def held(self, arm: str) -> str | None:
+        """The bottle ``arm`` holds, ``None`` if its hand is free."""
+        self.robot.arm(arm)
+        return self._held.get(arm)
+
+    @property
+    def used(self) -> frozenset[str]:
+        """Toppings poured on the pizza so far."""
+        return frozenset(self._used)
+
+    def facts(self) -> frozenset[str]:
+        """The symbolic state read from the physics (see the module docstring)."""
+        facts = {f"{bottle}.used" for bottle in self._used}
+        for arm in self.robot.arm_names:
+            bottle = self._held.get(arm)
+            facts.add(f"{arm}.hand.free" if bottle is None else f"{arm}.{bottle}.taken")
+        return frozenset(facts)
+
+    def positions(self) -> dict[str, FloatArray]:
+        """World positions (3,) m of the hands (by arm name) and of the objects (by name)."""
+        found = {
+            arm.name: self.data.xpos[self._body[arm.hand_body]].copy() for arm in self.robot.arms
+        }
+        found.update({name: self.data.xpos[self._body[name]].copy() for name in (PIZZA, *BOTTLES)})
+        return found
+
+    def object_pose(self, name: str) -> Pose:
+        """Pose of object ``name`` (a bottle or the pizza) or of a hand frame body."""
+        if name not in self._body:
+            raise InputError(f"no kitchen object {name!r}; objects: {', '.join(self._body)}")
+        body = self._body[name]
+        return Pose(self.data.xpos[body].copy(), self.data.xquat[body].copy())
+
+    def hand_pose(self, arm: str) -> Pose:
+        """Pose of ``arm``'s hand frame (x approach, y finger closing, z = x cross y)."""
+        return self.object_pose(self.robot.arm(arm).hand_body)
+
+    def bottle_tilt_rad(self, bottle: str) -> float:
+        """Angle (rad) between ``bottle``'s axis and the world's vertical."""
+        axis_z = self.data.xmat[self._body[bottle]].reshape(3, 3)[2, 2]
+        return float(np.arccos(np.clip(axis_z, -1.0, 1.0)))
+
+    def render(self, camera: str | None = None, width: int = 640, height: int = 480) -> np.ndarray:
+        """An RGB frame (height, width, 3) uint8 from ``camera`` (default: ``overview``)."""
+        key = (width, height)
+        if key not in self._renderers:
+            self._renderers[key] = SceneRenderer(self.model, width, height)
+        return self._renderers[key].render(self.data, camera or "overview")
+
+    def close(self) -> None:
+        """Free the renderers' GL contexts (the physics needs no closing)."""
+        for renderer in self._renderers.values():
+            renderer.close()
+        self._renderers.clear()
+
+    def _go_home(self) -> None:
+        """Put the robot in its home posture, actuators holding it, grippers open."""
+        for joint, angle in self.robot.home_rad.items():
+            self.data.qpos[self.model.jnt_qposadr[self.model.joint(joint).id]] = angle
+        for actuator in range(self.model.nu):
+            joint_id = int(self.model.actuator_trnid[actuator, 0])
+            self.data.ctrl[actuator] = self.data.qpos[self.model.jnt_qposadr[joint_id]]
+        for arm in self.robot.arm_names:
+            self.data.ctrl[self._gripper_actuators[arm]] = self.robot.arm(arm).gripper_open
+        mujoco.mj_forward(self.model, self.data)
+
+    def _graspable(self, arm: str) -> str | None:
+        """The free bottle whose axis segment is nearest the hand, if within tolerance."""
+        hand = self.data.xpos[self._body[self.robot.arm(arm).hand_body]]
+        best, best_distance = None, self.settings.grasp_tolerance_m
+        for bottle in BOTTLES:
+            if bottle in self._held.values():
+                continue
+            body = self._body[bottle]
+            axis = self.data.xmat[body].reshape(3, 3)[:, 2]
+            offset = hand - self.data.xpos[body]
+            along = float(np.clip(offset @ axis, -BOTTLE_HEIGHT_M / 2, BOTTLE_HEIGHT_M / 2))
+            distance = float(np.linalg.norm(offset - along * axis))
+            if distance <= best_distance:
+                best, best_distance = bottle, distance
+        return best
+
+    def _grasp(self, arm: str, bottle: str) -> None:
+        hand = self._body[self.robot.arm(arm).hand_body]
+        body = self._body[bottle]
+        rotation = self.data.xmat[hand].reshape(3, 3)
+        hand_inverse = np.zeros(4)
+        mujoco.mju_negQuat(hand_inverse, self.data.xquat[hand])
+        relative_quat = np.zeros(4)
+        mujoco.mju_mulQuat(relative_quat, hand_inverse, self.data.xquat[body])
+        weld = self._weld[(arm, bottle)]
+        self.model.eq_data[weld, 0:3] = 0.0
+        self.model.eq_data[weld, 3:6] = rotation.T @ (self.data.xpos[body] - self.data.xpos[hand])
+        self.model.eq_data[weld, 6:10] = relative_quat
+        self.data.eq_active[weld] = 1
+        self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _HELD_CONAFFINITY
+        self._held[arm] = bottle
+
+    def _release(self, arm: str) -> None:
+        bottle = self._held.pop(arm, None)
+        if bottle is None:
+            return
+        self.data.eq_active[self._weld[(arm, bottle)]] = 0
+        self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _OBJECT_CONAFFINITY
+        self._pouring_s.pop(bottle, None)
+
+    def _update_pouring(self, elapsed_s: float) -> None:
+        pizza = self.data.xpos[self._body[PIZZA]]
+        for bottle in self._held.values():
+            if bottle in self._used:
+                continue
+            body = self._body[bottle]
+            axis = self.data.xmat[body].reshape(3, 3)[:, 2]
+            mouth = self.data.xpos[body] + BOTTLE_MOUTH_OFFSET_M * axis
+            over_pizza = (
+                np.linalg.norm(mouth[:2] - pizza[:2]) <= PIZZA_RADIUS_M and mouth[2] > pizza[2]
+            )
+            tilted = self.bottle_tilt_rad(bottle) >= np.deg2rad(self.settings.pour_angle_deg)
+            if not (over_pizza and tilted):
+                self._pouring_s.pop(bottle, None)
+                continue
+            self._pouring_s[bottle] = self._pouring_s.get(bottle, 0.0) + elapsed_s
+            if self._pouring_s[bottle] >= self.settings.pour_duration_s - 1e-9:
+                self._used.add(bottle)
+                self.model.geom_rgba[self._topping_geom[bottle], 3] = 1.0
+
+
+def _kitchen_spec(robot: RobotDescription) -> mujoco.MjSpec:
+    """The kitchen scene with ``robot`` included and one inactive weld per (arm, bottle)."""
+    text = robot_file("kitchen.xml").read_text(encoding="utf-8")
+    include = 'file="rodyman.xml"'
+    if include not in text:
+        raise InputError(f"kitchen.xml must include the robot with <include {include}/>")
+    spec = mujoco.MjSpec.from_string(text.replace(include, f'file="{robot.model_file.resolve()}"'))
+    for arm in robot.arms:
+        for bottle in BOTTLES:
+            weld = spec.add_equality(
+                name=f"{arm.name}_{bottle}",
+                type=mujoco.mjtEq.mjEQ_WELD,
+                name1=arm.hand_body,
+                name2=bottle,
+                objtype=mujoco.mjtObj.mjOBJ_BODY,
+                active=False,
+            )
+            data = np.zeros(len(weld.data))
+            data[6] = 1.0  # identity relative quaternion until a grasp sets the real one
+            data[10] = 1.0  # torque scale
+            weld.data = data
+    return spec

@@ -1,0 +1,105 @@
+"""The kitchen's geometry as plain data: table, work areas, objects, and seeded placements.
+
+Shared by the MuJoCo kitchen and any symbolic scene so both agree (no MuJoCo import here).
+The robot base is the world origin facing +x with its left arm on +y; the table top is at
+z = 0.75 m. The paper divides the table into a left, a central and a right area (Section IV):
+objects in the left area are for the left arm, in the right area for the right arm, and the
+central one, with the pizza, is shared.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sas.errors import InputError
+
+FloatArray = NDArray[np.float64]
+
+#: Height of the table top (m).
+TABLE_TOP_Z_M = 0.75
+#: The four topping bottles of the paper's pizza task.
+BOTTLES: tuple[str, ...] = ("tomato", "oil", "cheese", "basil")
+#: Bottle radius and height (m); a bottle's position is its centre, half a height above the table.
+BOTTLE_RADIUS_M = 0.03
+BOTTLE_HEIGHT_M = 0.18
+#: Distance (m) from a bottle's centre to its mouth (top of the cap) along its axis.
+BOTTLE_MOUTH_OFFSET_M = 0.11
+#: The pizza: a fixed flat disc (radius, half thickness in m); its position is its centre.
+PIZZA = "pizza"
+PIZZA_RADIUS_M = 0.12
+PIZZA_HALF_THICKNESS_M = 0.005
+#: Smallest distance (m) between two bottle centres in a drawn layout (room for the fingers).
+MIN_BOTTLE_SEPARATION_M = 0.10
+
+
+@dataclass(frozen=True)
+class Area:
+    """A rectangle on the table: ``x_m`` and ``y_m`` are (low, high) in metres."""
+
+    name: str
+    x_m: tuple[float, float]
+    y_m: tuple[float, float]
+
+    def contains(self, position_m: FloatArray) -> bool:
+        """Whether the (x, y) of ``position_m`` lies inside the area."""
+        x, y = float(position_m[0]), float(position_m[1])
+        return self.x_m[0] <= x <= self.x_m[1] and self.y_m[0] <= y <= self.y_m[1]
+
+
+AREAS: Mapping[str, Area] = {
+    "left": Area("left", (0.35, 0.55), (0.20, 0.45)),
+    "central": Area("central", (0.35, 0.55), (-0.12, 0.12)),
+    "right": Area("right", (0.35, 0.55), (-0.45, -0.20)),
+}
+
+
+def resting_height_m(name: str) -> float:
+    """z (m) of the centre of object ``name`` standing on the table."""
+    if name == PIZZA:
+        return TABLE_TOP_Z_M + PIZZA_HALF_THICKNESS_M
+    if name in BOTTLES:
+        return TABLE_TOP_Z_M + BOTTLE_HEIGHT_M / 2
+    raise InputError(f"no kitchen object {name!r}; objects: {', '.join((PIZZA, *BOTTLES))}")
+
+
+def draw_object_positions(
+    seed: int, bottle_areas: Mapping[str, str] | None = None, max_tries: int = 1000
+) -> dict[str, FloatArray]:
+    """Positions (3,) m of the pizza and the four bottles, drawn from ``seed``.
+
+    The pizza's centre goes in the central area; each bottle in the area ``bottle_areas``
+    gives it (``"left"`` or ``"right"``), or, by default, two bottles drawn at random on each
+    side; every bottle at least :data:`MIN_BOTTLE_SEPARATION_M` from the others.
+    """
+    rng = np.random.default_rng(seed)
+    shuffled = [str(b) for b in rng.permutation(BOTTLES)]
+    sides = {b: ("left" if i < len(BOTTLES) // 2 else "right") for i, b in enumerate(shuffled)}
+    sides.update(bottle_areas or {})
+    central = AREAS["central"]
+    positions: dict[str, FloatArray] = {
+        PIZZA: np.array(
+            [rng.uniform(*central.x_m), rng.uniform(*central.y_m), resting_height_m(PIZZA)]
+        )
+    }
+    for bottle in BOTTLES:
+        side = sides[bottle]
+        if side not in ("left", "right"):
+            raise InputError(f"bottle {bottle} must go to the left or right area, not {side!r}")
+        area = AREAS[side]
+        for _ in range(max_tries):
+            candidate = np.array(
+                [rng.uniform(*area.x_m), rng.uniform(*area.y_m), resting_height_m(bottle)]
+            )
+            others = [p for name, p in positions.items() if name != PIZZA]
+            if all(
+                np.linalg.norm(candidate[:2] - p[:2]) >= MIN_BOTTLE_SEPARATION_M for p in others
+            ):
+                positions[bottle] = candidate
+                break
+        else:
+            raise InputError(f"no room for {bottle} in the {side} area after {max_tries} tries")
+    return positions
