@@ -41,8 +41,9 @@ from sas.language.ast import (
 )
 from sas.language.printer import condition_str, term_str
 from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines
+from sas.ltm.index import task_key
 from sas.ltm.loader import LoadedFiles
-from sas.ltm.repository import LTM, task_key
+from sas.ltm.repository import LTM
 from sas.ltm.unify import ANONYMOUS, variable_names, variables
 
 #: Beyond this many distinct atom shapes below a schema, it is assumed to make anything true.

@@ -22,7 +22,6 @@ the few heads of that name only.
 
 from __future__ import annotations
 
-from collections import defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -41,21 +40,15 @@ from sas.language.ast import (
     Var,
 )
 from sas.ltm.diagnostics import Diagnostic, SchemaCheckError
+from sas.ltm.index import HeadIndex, task_key
 from sas.ltm.loader import LoadedFiles, load_files, load_text
 from sas.ltm.unify import substitute, unify, variable_names
+
+__all__ = ["LTM", "Method", "task_key"]
 
 #: Prefix of the internal names that rename a schema's head variables apart from a task's
 #: variables during matching; ``%`` cannot start a variable in the language.
 _HEAD_PREFIX = "%"
-
-
-def task_key(task: Term) -> tuple[str, int] | None:
-    """Index key ``(functor, arity)`` of a task; None for a variable or a string."""
-    if isinstance(task, Const):
-        return (task.name, 0)
-    if isinstance(task, Compound):
-        return (task.functor, len(task.args))
-    return None
 
 
 @dataclass(frozen=True)
@@ -125,21 +118,13 @@ class LTM:
         self.sources: Mapping[str, str] = dict(sources or {})
         self._arm_set = frozenset(self.arms)
         self._object_set = frozenset(self.objects)
-        self._schemas_by_key: dict[tuple[str, int], list[tuple[Schema, _Prepared]]] = defaultdict(
-            list
-        )
+        self._schema_index: HeadIndex[tuple[Schema, _Prepared]] = HeadIndex()
         for schema in self.schemas:
-            key = task_key(schema.head)
-            assert key is not None
-            self._schemas_by_key[key].append((schema, self._prepare(schema)))
-        self._primitives_by_key: dict[tuple[str, int], list[tuple[Primitive, Term]]] = defaultdict(
-            list
-        )
+            self._schema_index.add(schema.head, (schema, self._prepare(schema)))
+        self._primitive_index: HeadIndex[tuple[Primitive, Term]] = HeadIndex()
         for primitive in self.primitives:
-            key = task_key(primitive.task)
-            if key is not None:
-                head = _rename_head(primitive.task, variable_names(primitive.task))
-                self._primitives_by_key[key].append((primitive, head))
+            head = _rename_head(primitive.task, variable_names(primitive.task))
+            self._primitive_index.add(primitive.task, (primitive, head))
 
     @staticmethod
     def _prepare(schema: Schema) -> _Prepared:
@@ -177,11 +162,8 @@ class LTM:
 
     # ----------------------------------------------------------------------------- queries
     def _matches(self, task: Term) -> list[tuple[Schema, _Prepared, dict[str, Term]]]:
-        key = task_key(task)
-        if key is None:
-            return []
         matches = []
-        for schema, prepared in self._schemas_by_key.get(key, ()):
+        for schema, prepared in self._schema_index.candidates(task):
             unifier = unify(prepared.head, task)
             if unifier is not None:
                 matches.append((schema, prepared, unifier))
@@ -231,10 +213,7 @@ class LTM:
 
     def primitive(self, task: Term) -> Primitive | None:
         """The first primitive whose task unifies with ``task``, with the bindings applied."""
-        key = task_key(task)
-        if key is None:
-            return None
-        for primitive, head in self._primitives_by_key.get(key, ()):
+        for primitive, head in self._primitive_index.candidates(task):
             unifier = unify(head, task)
             if unifier is not None:
                 names = variable_names(primitive.task)
