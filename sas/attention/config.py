@@ -1,0 +1,74 @@
+"""Every tunable of the attentional regulation in one frozen dataclass, with its defaults.
+
+The attentional system follows the paper's Sec. II-B (after Burattini, Rossi, Caccavale and
+Finzi): a behaviour ``b`` gets a stimulus ``σ_b`` (proximity of its target), an activation period
+``λ_b = g(σ_b, ε_b)`` (bottom-up), a magnitude ``μ_b`` from the working memory (top-down) and an
+emphasis ``e_b = μ_b / λ_b``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class AttentionConfig:
+    """Parameters of σ, λ = g(σ, ε) and μ; see ``docs/executive.md`` for the formulas.
+
+    - ``distance_scale_m`` (d0, 0.25 m): σ = exp(-d / d0) for hand-to-target distance d.
+    - ``period_min_s`` (λ_min, 0.05 s) and ``period_max_s`` (λ_max, 1.0 s): bounds of the period,
+      λ = λ_min + (λ_max - λ_min)(1 - σ) for a waiting behaviour.
+    - ``running_factor`` (0.5): the behaviour state ε scales λ by this while the behaviour runs,
+      so a running behaviour keeps a shorter period (higher emphasis) and is not dithered.
+    - ``weights`` (empty: every weight 1): w(schema) per task functor (``"add"``) or per ground
+      task string (``"add(left,tomato)"``, which wins over the functor).
+    - ``engaged_gain`` (1.5): a task whose subtree has started is more task-relevant; its
+      magnitude is multiplied by this until it retires.
+    - ``root_magnitude`` (1.0): μ of ``alive``.
+    """
+
+    distance_scale_m: float = 0.25
+    period_min_s: float = 0.05
+    period_max_s: float = 1.0
+    running_factor: float = 0.5
+    weights: tuple[tuple[str, float], ...] = ()
+    engaged_gain: float = 1.5
+    root_magnitude: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.distance_scale_m <= 0:
+            raise ValueError(f"distance_scale_m must be positive, not {self.distance_scale_m}")
+        if not 0 < self.period_min_s <= self.period_max_s:
+            raise ValueError("periods must satisfy 0 < period_min_s <= period_max_s")
+        if self.running_factor <= 0:
+            raise ValueError(f"running_factor must be positive, not {self.running_factor}")
+        if self.engaged_gain <= 0 or self.root_magnitude <= 0:
+            raise ValueError("engaged_gain and root_magnitude must be positive")
+        for key, weight in self.weights:
+            if weight <= 0:
+                raise ValueError(f"weight of {key} must be positive, not {weight}")
+
+    def weight(self, task: str, functor: str) -> float:
+        """w(schema) of a task: its own entry, else its functor's, else 1."""
+        table = dict(self.weights)
+        return table.get(task, table.get(functor, 1.0))
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data for a trace header."""
+        return {
+            "distance_scale_m": self.distance_scale_m,
+            "period_min_s": self.period_min_s,
+            "period_max_s": self.period_max_s,
+            "running_factor": self.running_factor,
+            "weights": [[k, w] for k, w in self.weights],
+            "engaged_gain": self.engaged_gain,
+            "root_magnitude": self.root_magnitude,
+        }
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> AttentionConfig:
+        """Inverse of :meth:`to_data`."""
+        fields = dict(data)
+        fields["weights"] = tuple((str(k), float(w)) for k, w in fields.get("weights", ()))
+        return cls(**fields)

@@ -1,0 +1,24 @@
+"""Stimulus σ_b: how accessible a behaviour's target is (paper Sec. II-B).
+
+As in the paper (and [4]), the distance of the target estimates accessibility: the stimulation
+is higher the closer the behaviour's arm hand is to its target,
+``σ_b = exp(-d_b / d0)`` with ``d_b = ||p_hand(arm_b) - p_target(b)||``, so σ ∈ (0, 1] and
+σ = 1 at the target (or for a behaviour without a target).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def distances_m(hands_m: np.ndarray, targets_m: np.ndarray) -> np.ndarray:
+    """Euclidean distances, metres, shape (n,), between rows of two (n, 3) arrays."""
+    difference = hands_m - targets_m
+    result: np.ndarray = np.sqrt(np.einsum("ij,ij->i", difference, difference))
+    return result
+
+
+def stimulus(distance_m: np.ndarray, distance_scale_m: float) -> np.ndarray:
+    """σ = exp(-d / d0) for distances d (metres, any shape); values in (0, 1]."""
+    result: np.ndarray = np.exp(-np.asarray(distance_m, dtype=float) / distance_scale_m)
+    return result

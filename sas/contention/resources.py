@@ -1,0 +1,81 @@
+"""Exclusive resources of contention scheduling: each arm and each object (paper Sec. III-C).
+
+Only one behaviour runs on an arm, and only one arm handles an object. A behaviour needs its arm
+and its objects (head objects and ``uses``), all of them or none, for its whole duration.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+
+class ResourceKind(enum.Enum):
+    """An arm, an object, or the choice among the open alternatives of a task.
+
+    A CHOICE resource (named by the alternatives group's node id) makes sure that at most one
+    instance of an uncommitted group starts in a cycle; once one has started, the others are
+    suppressed anyway (instance commitment).
+    """
+
+    ARM = "arm"
+    OBJECT = "object"
+    CHOICE = "choice"
+
+
+@dataclass(frozen=True, order=True)
+class Resource:
+    """One exclusive resource, e.g. ``Resource(ResourceKind.OBJECT, "pizza")``."""
+
+    kind: ResourceKind
+    name: str
+
+    def __str__(self) -> str:
+        if self.kind is ResourceKind.ARM:
+            return f"{self.name} arm"
+        if self.kind is ResourceKind.CHOICE:
+            return f"alternatives #{self.name}"
+        return self.name
+
+    @classmethod
+    def arm(cls, name: str) -> Resource:
+        return cls(ResourceKind.ARM, name)
+
+    @classmethod
+    def object(cls, name: str) -> Resource:
+        return cls(ResourceKind.OBJECT, name)
+
+    @classmethod
+    def choice(cls, group_id: int) -> Resource:
+        return cls(ResourceKind.CHOICE, str(group_id))
+
+
+class HoldKind(enum.Enum):
+    """Why a resource is taken: a running behaviour holds it, or an object is in a hand."""
+
+    RUNNING = "running"
+    HAND = "hand"
+
+
+@dataclass(frozen=True)
+class Holder:
+    """Who holds a resource: a running behaviour (node, task, arm, emphasis) or a hand.
+
+    An object in a hand (the world reports ``<arm>.<obj>.taken``) is held by that arm for as
+    long as it is in the hand: behaviours of the other arm cannot get it, the holding arm's can.
+    """
+
+    kind: HoldKind
+    arm: str
+    node_id: int | None = None
+    task: str = ""
+    emphasis: float | None = None
+
+    def blocks(self, arm: str) -> bool:
+        """Whether this hold keeps a behaviour on ``arm`` from the resource."""
+        return self.kind is HoldKind.RUNNING or self.arm != arm
+
+    def __str__(self) -> str:
+        if self.kind is HoldKind.HAND:
+            return f"the {self.arm} hand"
+        return f"{self.arm}: {self.task}"

@@ -1,0 +1,55 @@
+"""Configuration of the executive: attention, arms, rate, retries."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from sas.attention.config import AttentionConfig
+
+
+@dataclass(frozen=True)
+class ExecutiveConfig:
+    """Tunables of the executive cycle, with their defaults.
+
+    - ``attention``: σ, λ, μ parameters (:class:`~sas.attention.config.AttentionConfig`).
+    - ``arms`` (None: every arm that both the LTM declares and the world has): the arms the
+      executive may use, e.g. ``("left",)`` for a single-arm run.
+    - ``rate_hz`` (100 Hz, the suit's rate): cycle rate for physical worlds; the symbolic world
+      jumps from event to event instead.
+    - ``max_attempts`` (3): a behaviour that ends this many times without its postcondition fails.
+    """
+
+    attention: AttentionConfig = field(default_factory=AttentionConfig)
+    arms: tuple[str, ...] | None = None
+    rate_hz: float = 100.0
+    max_attempts: int = 3
+
+    def __post_init__(self) -> None:
+        if self.rate_hz <= 0:
+            raise ValueError(f"rate_hz must be positive, not {self.rate_hz}")
+        if self.max_attempts < 1:
+            raise ValueError(f"max_attempts must be at least 1, not {self.max_attempts}")
+
+    @property
+    def period_s(self) -> float:
+        """Seconds between two cycles at ``rate_hz``."""
+        return 1.0 / self.rate_hz
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data for a trace header."""
+        return {
+            "attention": self.attention.to_data(),
+            "arms": None if self.arms is None else list(self.arms),
+            "rate_hz": self.rate_hz,
+            "max_attempts": self.max_attempts,
+        }
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> ExecutiveConfig:
+        """Inverse of :meth:`to_data`."""
+        fields = dict(data)
+        fields["attention"] = AttentionConfig.from_data(fields["attention"])
+        if fields.get("arms") is not None:
+            fields["arms"] = tuple(fields["arms"])
+        return cls(**fields)

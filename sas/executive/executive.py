@@ -1,0 +1,346 @@
+"""The attentional executive: one cycle of alive, releasers, emphasis and contention.
+
+``Executive(ltm, world, config, task).cycle()`` runs one control cycle (paper Sec. II-B, III-C):
+
+1. read the world: time, changed facts and positions (:meth:`World.changes`), the status of
+   each running behaviour, and apply the magnitude cues raised since the last cycle;
+2. alive: behaviours that ended retire (postcondition true) or fail; releasers and
+   postconditions touched by a changed fact are re-evaluated; nodes enable, retire, fail and
+   get their children allocated (:class:`~sas.wm.alive.Alive`); running behaviours of retired
+   or failed subtrees are stopped;
+3. attention: μ top-down over the WM, then σ, λ = g(σ, ε) and e = μ/λ for every behaviour at
+   once (arrays), whenever anything moved or changed;
+4. contention: winner-takes-all over arms, objects and open alternatives among the enabled
+   behaviours that are not running; winners start on their arms.
+
+A cycle is a function of the WM and what it read, so a trace of the inputs replays it exactly
+(:mod:`sas.trace`). When nothing changed, steps 3 and 4 are skipped: their result could not
+differ.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from sas.attention.emphasis import emphasis
+from sas.attention.period import period_s
+from sas.attention.stimulus import distances_m, stimulus
+from sas.contention.decision import Decision, Outcome
+from sas.contention.resources import Holder, HoldKind, Resource
+from sas.contention.winner import Candidate, contend
+from sas.errors import InputError
+from sas.executive.config import ExecutiveConfig
+from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended
+from sas.executive.root import check_task, default_task, parse_task
+from sas.language.ast import Term
+from sas.ltm import LTM
+from sas.wm.alive import Alive, RunOutcome
+from sas.wm.table import NONE
+from sas.wm.tree import WorkingMemory
+from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
+
+
+class Executive:
+    """The executive of one run of ``task`` (default: the LTM's top-level task) on ``world``."""
+
+    def __init__(
+        self,
+        ltm: LTM,
+        world: World,
+        config: ExecutiveConfig | None = None,
+        task: Term | str | None = None,
+    ) -> None:
+        self.config = config or ExecutiveConfig()
+        self.ltm = ltm
+        self.world = world
+        self.arms = _choose_arms(ltm, world, self.config.arms)
+        root = (
+            default_task(ltm)
+            if task is None
+            else parse_task(task)
+            if isinstance(task, str)
+            else task
+        )
+        check_task(ltm, root)
+        self.task = root
+        self.wm = WorkingMemory()
+        self.alive = Alive(self.wm, ltm, self.arms, self.config.attention, self.config.max_attempts)
+        self.objects = self.alive.objects
+        self._arm_order = {arm: i for i, arm in enumerate(self.arms)}
+        self._object_index = {name: i for i, name in enumerate(self.objects)}
+        self._hands_m = np.zeros((max(len(self.arms), 1), 3))
+        self._objects_m = np.full((max(len(self.objects), 1), 3), np.nan)
+        self._hand_facts = {
+            f"{arm}.{obj}.taken": (arm, obj) for arm in self.arms for obj in self.objects
+        }
+        self._in_hand: dict[str, str] = {}
+        self._running: dict[str, int] = {}
+        self._last_wait: dict[int, tuple[object, ...]] = {}
+        self._cues: list[tuple[int | str, float]] = []
+        self._cycle = 0
+        self.alive.allocate_root(root)
+
+    # ------------------------------------------------------------------------ public
+
+    @property
+    def outcome(self) -> RunOutcome:
+        """RUNNING until the root task retires (DONE) or fails (FAILED)."""
+        return self.alive.outcome
+
+    @property
+    def cycles(self) -> int:
+        """Number of cycles run so far."""
+        return self._cycle
+
+    def running(self) -> Mapping[str, int]:
+        """Arm -> node id of the behaviour running on it."""
+        return dict(self._running)
+
+    def facts(self) -> frozenset[str]:
+        """The facts as the executive last read them."""
+        return frozenset(self.alive.facts)
+
+    def raise_magnitude(self, node_or_task: int | str, factor: float) -> None:
+        """Raise μ of a node (by id) or of every node of a task (by task string) by ``factor``.
+
+        The teacher's cues (pointing, verbal cueing) use this. A cue takes effect at the start of
+        the next cycle and is recorded in its inputs; a task cue also applies to nodes of that
+        task allocated later.
+        """
+        if factor <= 0:
+            raise InputError(f"a magnitude factor must be positive, not {factor}")
+        if isinstance(node_or_task, int) and node_or_task not in self.wm:
+            raise InputError(f"no node {node_or_task} in the working memory")
+        self._cues.append((node_or_task, factor))
+
+    def cycle(self) -> CycleReport:
+        """Run one executive cycle and report what it read and did."""
+        number = self._cycle
+        self._cycle += 1
+        inputs, ended = self._read_world()
+        self.alive.settle()
+        stopped = self._stop_dropped()
+        moved = bool(inputs.positions_m)
+        events = self.alive.events
+        changed = bool(
+            moved
+            or inputs.facts_added
+            or inputs.facts_removed
+            or inputs.ended
+            or inputs.cues
+            or events.allocated
+            or events.deallocated
+            or events.failed
+            or number == 0
+        )
+        decisions: list[Decision] = []
+        started: list[BehaviourSpec] = []
+        if changed and self.outcome is RunOutcome.RUNNING:
+            self.alive.refresh_magnitudes()
+            self._attend()
+            decisions, started = self._contend()
+            if started:
+                self.alive.settle()
+                self.alive.refresh_magnitudes()
+                self._attend()
+        stopped += self._stop_dropped()
+        events = self.alive.take_events()
+        return CycleReport(
+            cycle=number,
+            time_s=inputs.time_s,
+            inputs=inputs,
+            allocated=tuple(Allocation(*a) for a in events.allocated),
+            deallocated=tuple(events.deallocated),
+            decisions=tuple(decisions),
+            started=tuple(started),
+            stopped=tuple(stopped),
+            ended=tuple(ended),
+            retired=tuple(events.retired),
+            failed=tuple(events.failed),
+            outcome=self.outcome,
+        )
+
+    # ---------------------------------------------------------------------- reading
+
+    def _read_world(self) -> tuple[CycleInputs, list[Ended]]:
+        world = self.world
+        time_s = world.time_s()
+        cues = tuple(self._cues)
+        self._cues.clear()
+        for target, factor in cues:
+            if isinstance(target, int):
+                if target in self.wm:
+                    self.alive.cue_node(target, factor)
+            else:
+                self.alive.cue(target, factor)
+        changes = world.changes()
+        added = tuple(sorted(changes.facts_added))
+        removed = tuple(sorted(changes.facts_removed))
+        self.alive.apply_facts(added, removed)
+        for fact in removed:
+            if fact in self._hand_facts:
+                self._in_hand.pop(self._hand_facts[fact][1], None)
+        for fact in added:
+            if fact in self._hand_facts:
+                arm, obj = self._hand_facts[fact]
+                self._in_hand[obj] = arm
+        positions = self._read_positions(changes.positions_m)
+        ended: list[Ended] = []
+        statuses: list[tuple[str, BehaviourStatus, str]] = []
+        for arm in self.arms:
+            node_id = self._running.get(arm)
+            if node_id is None:
+                continue
+            status = world.status(arm)
+            if status is BehaviourStatus.RUNNING:
+                continue
+            reason = world.failure_reason(arm) if status is BehaviourStatus.FAILURE else ""
+            statuses.append((arm, status, reason))
+            del self._running[arm]
+            task = self.wm[node_id].task
+            ended.append(Ended(node_id, task, arm, status, reason))
+            if status is BehaviourStatus.IDLE:
+                status, reason = BehaviourStatus.FAILURE, "the world stopped the behaviour"
+            self.alive.ended(node_id, status, reason)
+        inputs = CycleInputs(time_s, added, removed, positions, tuple(statuses), cues)
+        return inputs, ended
+
+    def _read_positions(
+        self, moved: Mapping[str, np.ndarray]
+    ) -> tuple[tuple[str, tuple[float, float, float]], ...]:
+        positions = []
+        for name in sorted(moved):
+            x, y, z = (float(v) for v in np.asarray(moved[name], dtype=float).reshape(3))
+            positions.append((name, (x, y, z)))
+            if name in self._arm_order:
+                self._hands_m[self._arm_order[name]] = (x, y, z)
+            elif name in self._object_index:
+                self._objects_m[self._object_index[name]] = (x, y, z)
+        return tuple(positions)
+
+    def _stop_dropped(self) -> list[Ended]:
+        """Stop, on the world, running behaviours whose subtree alive retired or failed."""
+        stopped = []
+        for node_id, arm, task in self.alive.events.stop:
+            if self._running.get(arm) == node_id:
+                self.world.stop(arm)
+                del self._running[arm]
+                stopped.append(Ended(node_id, task, arm, BehaviourStatus.IDLE, "retired or failed"))
+        self.alive.events.stop.clear()
+        return stopped
+
+    # -------------------------------------------------------------------- attention
+
+    def _attend(self) -> None:
+        """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once."""
+        table = self.wm.table
+        hands = self._hands_m[table.arm]
+        has_target = table.target != NONE
+        targets = np.where(has_target[:, None], self._objects_m[np.maximum(table.target, 0)], hands)
+        distance = np.nan_to_num(distances_m(hands, targets), nan=0.0)
+        config = self.config.attention
+        table.stimulus[:] = stimulus(distance, config.distance_scale_m)
+        table.period_s[:] = period_s(table.stimulus, table.running, config)
+        table.emphasis[:] = emphasis(table.magnitude, table.period_s)
+
+    # ------------------------------------------------------------------- contention
+
+    def _contend(self) -> tuple[list[Decision], list[BehaviourSpec]]:
+        table = self.wm.table
+        table.blocker[~table.candidate] = NONE
+        slots = np.flatnonzero(table.candidate)
+        if slots.size == 0:
+            self._last_wait.clear()
+            return [], []
+        busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
+        for arm, node_id in self._running.items():
+            busy[self._arm_order[arm]] = node_id
+        blocker = busy[table.arm[slots]]
+        arm_blocked = blocker != NONE
+        decisions = self._arm_waits(slots[arm_blocked], blocker[arm_blocked])
+        table.blocker[slots[~arm_blocked]] = NONE
+        candidates = [self._candidate(int(table.node[s]), int(s)) for s in slots[~arm_blocked]]
+        outcome = contend(candidates, self._held())
+        waiting: dict[int, tuple[object, ...]] = {}
+        started: list[BehaviourSpec] = []
+        for decision in outcome:
+            if decision.won:
+                decisions.append(decision)
+                spec = self.wm[decision.node_id].spec
+                assert spec is not None
+                self.world.start(spec)
+                self._running[spec.arm] = spec.node_id
+                self.alive.started(spec.node_id)
+                started.append(spec)
+                continue
+            key = decision.key()
+            waiting[decision.node_id] = key
+            if self._last_wait.get(decision.node_id) != key:
+                decisions.append(decision)
+        self._last_wait = waiting
+        return decisions, started
+
+    def _arm_waits(self, slots: np.ndarray, blockers: np.ndarray) -> list[Decision]:
+        """Waiting decisions of behaviours whose arm is busy, recorded when the blocker changes."""
+        table = self.wm.table
+        changed = table.blocker[slots] != blockers
+        table.blocker[slots] = blockers
+        decisions = []
+        for slot, blocker in zip(slots[changed], blockers[changed], strict=True):
+            node = self.wm[int(table.node[slot])]
+            holder = self.wm[int(blocker)]
+            arm = node.arm or ""
+            decisions.append(
+                Decision(
+                    node.id,
+                    node.task,
+                    arm,
+                    Outcome.WAITS,
+                    float(table.emphasis[slot]),
+                    Resource.arm(arm),
+                    holder.id,
+                    f"{arm}: {node.task} waits: {arm} arm held by {arm}: {holder.task}",
+                )
+            )
+        return decisions
+
+    def _candidate(self, node_id: int, slot: int) -> Candidate:
+        node = self.wm[node_id]
+        choices = tuple(Resource.choice(g) for g in self.alive.open_choices(node_id))
+        arm = node.arm or ""
+        return Candidate(
+            node_id,
+            node.task,
+            arm,
+            node.resources + choices,
+            float(self.wm.table.emphasis[slot]),
+            (self._arm_order.get(arm, 0), node.task, node_id),
+        )
+
+    def _held(self) -> dict[Resource, Holder]:
+        held: dict[Resource, Holder] = {
+            Resource.object(obj): Holder(HoldKind.HAND, arm) for obj, arm in self._in_hand.items()
+        }
+        table = self.wm.table
+        for arm, node_id in self._running.items():
+            node = self.wm[node_id]
+            holder = Holder(
+                HoldKind.RUNNING, arm, node_id, node.task, float(table.emphasis[node.slot])
+            )
+            for resource in node.resources:
+                held[resource] = holder
+        return held
+
+
+def _choose_arms(ltm: LTM, world: World, wanted: tuple[str, ...] | None) -> tuple[str, ...]:
+    available = tuple(arm for arm in ltm.arms if arm in world.arms)
+    if wanted is None:
+        return available
+    unknown = [arm for arm in wanted if arm not in available]
+    if unknown:
+        raise InputError(
+            f"unknown arm {', '.join(unknown)} (arms: {', '.join(available) or 'none'})"
+        )
+    return tuple(arm for arm in available if arm in wanted)

@@ -1,0 +1,67 @@
+"""Truth of releasers and postconditions against the world's facts and the executive's state.
+
+A ground dotted atom holds when the world reports it (``left.hand.free``); ``done(Task)`` holds
+when the executive has retired an instance of ``Task`` (for a task with variables: one that
+unifies with it); ``!``, ``&``, ``|`` and ``true`` are as usual. An atom with an unbound variable
+never holds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from collections.abc import Set as AbstractSet
+
+from sas.language.ast import And, Atom, Condition, Const, Done, Not, Or, Term, TrueCond
+from sas.ltm import ground_atom, term_str, unify
+
+
+def atom_key(atom: Atom) -> str | None:
+    """The ground dotted string of an atom, or ``None`` if a part is still a variable."""
+    if all(isinstance(part, Const) for part in atom.parts):
+        return ground_atom(atom)
+    return None
+
+
+def holds(condition: Condition, facts: AbstractSet[str], retired: Mapping[str, Term]) -> bool:
+    """Whether ``condition`` holds given ``facts`` and the ``retired`` tasks (string -> term)."""
+    if isinstance(condition, TrueCond):
+        return True
+    if isinstance(condition, Atom):
+        key = atom_key(condition)
+        return key is not None and key in facts
+    if isinstance(condition, Done):
+        text = term_str(condition.task)
+        if text in retired:
+            return True
+        return any(unify(condition.task, task) is not None for task in retired.values())
+    if isinstance(condition, Not):
+        return not holds(condition.operand, facts, retired)
+    if isinstance(condition, And):
+        return all(holds(c, facts, retired) for c in condition.operands)
+    if isinstance(condition, Or):
+        return any(holds(c, facts, retired) for c in condition.operands)
+    raise TypeError(f"not a condition: {condition!r}")
+
+
+def atoms(condition: Condition) -> Iterator[str]:
+    """The ground atoms a condition reads (its truth can change only when one of them does)."""
+    if isinstance(condition, Atom):
+        key = atom_key(condition)
+        if key is not None:
+            yield key
+    elif isinstance(condition, Not):
+        yield from atoms(condition.operand)
+    elif isinstance(condition, And | Or):
+        for operand in condition.operands:
+            yield from atoms(operand)
+
+
+def reads_done(condition: Condition) -> bool:
+    """Whether a condition reads the executive's ``done(...)`` state."""
+    if isinstance(condition, Done):
+        return True
+    if isinstance(condition, Not):
+        return reads_done(condition.operand)
+    if isinstance(condition, And | Or):
+        return any(reads_done(c) for c in condition.operands)
+    return False

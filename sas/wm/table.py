@@ -1,0 +1,95 @@
+"""Hot per-behaviour data of the WM in numpy arrays, one row (slot) per concrete behaviour.
+
+Attention and contention run every cycle over every allocated behaviour, so their inputs and
+outputs live in flat arrays indexed by slot: the executive recomputes σ, λ and e for all
+behaviours at once when anything moved. Slots of deallocated behaviours are reused.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Marker for "none" in the integer columns (no target object, no blocker, free slot).
+NONE = -1
+
+
+class BehaviourTable:
+    """Columns, each of shape (capacity,):
+
+    - ``node``: WM node id of the slot's behaviour (NONE for a free slot);
+    - ``arm``: index of its arm in the executive's arms; ``target``: index of its target object
+      in the executive's objects (NONE: no target, σ = 1);
+    - ``magnitude`` μ, ``stimulus`` σ, ``period_s`` λ, ``emphasis`` e;
+    - ``running`` (ε: a behaviour runs on its arm), ``candidate`` (enabled and not running: it
+      competes this cycle);
+    - ``blocker``: node id of the running behaviour that last kept it waiting for its arm
+      (NONE if none), used to record a waiting decision only when its reason changes.
+    """
+
+    def __init__(self, capacity: int = 64) -> None:
+        self.node = np.full(capacity, NONE, dtype=np.int64)
+        self.arm = np.zeros(capacity, dtype=np.int64)
+        self.target = np.full(capacity, NONE, dtype=np.int64)
+        self.magnitude = np.ones(capacity)
+        self.stimulus = np.ones(capacity)
+        self.period_s = np.ones(capacity)
+        self.emphasis = np.ones(capacity)
+        self.running = np.zeros(capacity, dtype=bool)
+        self.candidate = np.zeros(capacity, dtype=bool)
+        self.blocker = np.full(capacity, NONE, dtype=np.int64)
+        self._free: list[int] = list(range(capacity - 1, -1, -1))
+
+    @property
+    def capacity(self) -> int:
+        return int(self.node.shape[0])
+
+    def used(self) -> np.ndarray:
+        """Mask of slots that hold a behaviour, shape (capacity,)."""
+        mask: np.ndarray = self.node != NONE
+        return mask
+
+    def add(self, node_id: int, arm: int, target: int, magnitude: float) -> int:
+        """A fresh slot for behaviour ``node_id`` (arm and target indices, μ); returns it."""
+        if not self._free:
+            self._grow()
+        slot = self._free.pop()
+        self.node[slot] = node_id
+        self.arm[slot] = arm
+        self.target[slot] = target
+        self.magnitude[slot] = magnitude
+        self.stimulus[slot] = 1.0
+        self.period_s[slot] = 1.0
+        self.emphasis[slot] = 1.0
+        self.running[slot] = False
+        self.candidate[slot] = False
+        self.blocker[slot] = NONE
+        return slot
+
+    def remove(self, slot: int) -> None:
+        """Free ``slot``, the slot is reused by a later :meth:`add`."""
+        self.node[slot] = NONE
+        self.running[slot] = False
+        self.candidate[slot] = False
+        self.blocker[slot] = NONE
+        self._free.append(slot)
+
+    def _grow(self) -> None:
+        old = self.capacity
+        new = max(2 * old, 16)
+        for name, fill in (
+            ("node", NONE),
+            ("arm", 0),
+            ("target", NONE),
+            ("magnitude", 1.0),
+            ("stimulus", 1.0),
+            ("period_s", 1.0),
+            ("emphasis", 1.0),
+            ("running", False),
+            ("candidate", False),
+            ("blocker", NONE),
+        ):
+            column = getattr(self, name)
+            grown = np.full(new, fill, dtype=column.dtype)
+            grown[:old] = column
+            setattr(self, name, grown)
+        self._free.extend(range(new - 1, old - 1, -1))

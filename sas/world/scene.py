@@ -1,0 +1,297 @@
+"""Scenes as data: areas, objects, arms and what each action verb does, read from TOML.
+
+A scene file (``ltm/pizza.scene.toml`` is the shipped one) describes a table top in the robot's
+base frame (base at the origin facing +x, left arm on +y, metres)::
+
+    table_height_m = 0.75
+    speed_m_s = 0.25                       # hand speed of the symbolic world
+    separation_m = 0.08                    # least distance between drawn object positions
+
+    [areas.central]
+    min_m = [0.35, -0.12]                  # x, y box on the table
+    max_m = [0.55, 0.12]
+    capacity = 1                           # optional: at most this many objects
+
+    [arms.left]
+    home_m = [0.25, 0.30, 0.95]
+    reaches = ["left", "central", "right"]
+    facts = ["{A}.hand.free"]              # facts that hold for this arm at the start
+
+    [objects.pizza]
+    areas = ["central"]
+
+    [actions.take]                         # effects of a leaf whose verb is take
+    duration_s = 1.5                       # time spent at the target, on top of the travel
+    moves_to = "target"                    # target | origin (where the subject was taken from)
+    adds = ["{A}.{O}.taken"]
+    removes = ["{A}.hand.free"]
+
+In effect templates ``{A}`` is the arm, ``{O}`` the subject object (the first object of the
+behaviour) and ``{T}`` its target. Object positions are drawn from a seed inside their areas
+(:func:`draw_positions`), so a scene plus a seed fixes a trial.
+"""
+
+from __future__ import annotations
+
+import enum
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sas.errors import InputError
+
+
+class MoveTarget(enum.Enum):
+    """Where an action moves the hand: to its target object, or back to the subject's origin."""
+
+    TARGET = "target"
+    ORIGIN = "origin"
+
+
+@dataclass(frozen=True)
+class Area:
+    """An axis-aligned box on the table: x, y bounds in metres."""
+
+    name: str
+    min_m: tuple[float, float]
+    max_m: tuple[float, float]
+    capacity: int | None = None
+
+    def contains(self, position_m: np.ndarray) -> bool:
+        """Whether a position (shape (3,), metres) lies over this area."""
+        x, y = float(position_m[0]), float(position_m[1])
+        return bool(self.min_m[0] <= x <= self.max_m[0] and self.min_m[1] <= y <= self.max_m[1])
+
+
+@dataclass(frozen=True)
+class ArmSpec:
+    """An arm of the scene: hand home position (metres, shape (3,)), reachable areas, facts."""
+
+    name: str
+    home_m: tuple[float, float, float]
+    reaches: tuple[str, ...]
+    facts: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """An object and the areas it may be placed in."""
+
+    name: str
+    areas: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class ActionEffect:
+    """What a leaf with this verb does in the symbolic world: travel, wait, change facts."""
+
+    verb: str
+    duration_s: float = 1.0
+    moves_to: MoveTarget = MoveTarget.TARGET
+    adds: tuple[str, ...] = ()
+    removes: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A whole scene: table, areas, arms, objects and action effects (see module docstring)."""
+
+    areas: Mapping[str, Area]
+    arms: Mapping[str, ArmSpec]
+    objects: Mapping[str, ObjectSpec]
+    actions: Mapping[str, ActionEffect]
+    table_height_m: float = 0.75
+    speed_m_s: float = 0.25
+    separation_m: float = 0.08
+    hover_m: float = 0.10
+    source: str = field(default="", compare=False)
+
+    def area_of(self, position_m: np.ndarray) -> str | None:
+        """Name of the area a position lies over, or ``None``."""
+        for area in self.areas.values():
+            if area.contains(position_m):
+                return area.name
+        return None
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and validate a scene file; :class:`~sas.errors.InputError` if it is malformed."""
+    scene_path = Path(path)
+    try:
+        text = scene_path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise InputError(f"cannot read scene file {scene_path}: {error.strerror}") from error
+    return scene_from_text(text, str(scene_path))
+
+
+def scene_from_text(text: str, source: str = "<scene>") -> Scene:
+    """Parse scene TOML ``text`` (``source`` names it in error messages)."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise InputError(f"{source}: not valid TOML: {error}") from error
+    try:
+        return _scene_from_data(data, source)
+    except (KeyError, TypeError, ValueError) as error:
+        raise InputError(f"{source}: malformed scene: {error}") from error
+
+
+def scene_to_data(scene: Scene) -> dict[str, Any]:
+    """The scene as plain data (the TOML document's structure), e.g. for a trace header."""
+    return {
+        "table_height_m": scene.table_height_m,
+        "speed_m_s": scene.speed_m_s,
+        "separation_m": scene.separation_m,
+        "hover_m": scene.hover_m,
+        "areas": {
+            a.name: {"min_m": list(a.min_m), "max_m": list(a.max_m)}
+            | ({"capacity": a.capacity} if a.capacity is not None else {})
+            for a in scene.areas.values()
+        },
+        "arms": {
+            a.name: {"home_m": list(a.home_m), "reaches": list(a.reaches), "facts": list(a.facts)}
+            for a in scene.arms.values()
+        },
+        "objects": {o.name: {"areas": list(o.areas)} for o in scene.objects.values()},
+        "actions": {
+            e.verb: {
+                "duration_s": e.duration_s,
+                "moves_to": e.moves_to.value,
+                "adds": list(e.adds),
+                "removes": list(e.removes),
+            }
+            for e in scene.actions.values()
+        },
+    }
+
+
+def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
+    """Inverse of :func:`scene_to_data`."""
+    try:
+        return _scene_from_data(data, source)
+    except (KeyError, TypeError, ValueError) as error:
+        raise InputError(f"{source}: malformed scene: {error}") from error
+
+
+def _scene_from_data(data: Mapping[str, Any], source: str) -> Scene:
+    areas = {
+        name: Area(
+            name,
+            _pair(spec["min_m"]),
+            _pair(spec["max_m"]),
+            int(spec["capacity"]) if "capacity" in spec else None,
+        )
+        for name, spec in data.get("areas", {}).items()
+    }
+    arms = {
+        name: ArmSpec(
+            name,
+            _triple(spec["home_m"]),
+            tuple(str(a) for a in spec.get("reaches", list(areas))),
+            tuple(str(f) for f in spec.get("facts", ())),
+        )
+        for name, spec in data.get("arms", {}).items()
+    }
+    objects = {
+        name: ObjectSpec(name, tuple(str(a) for a in spec["areas"]))
+        for name, spec in data.get("objects", {}).items()
+    }
+    actions = {
+        verb: ActionEffect(
+            verb,
+            float(spec.get("duration_s", 1.0)),
+            MoveTarget(spec.get("moves_to", "target")),
+            tuple(str(f) for f in spec.get("adds", ())),
+            tuple(str(f) for f in spec.get("removes", ())),
+        )
+        for verb, spec in data.get("actions", {}).items()
+    }
+    scene = Scene(
+        areas,
+        arms,
+        objects,
+        actions,
+        float(data.get("table_height_m", 0.75)),
+        float(data.get("speed_m_s", 0.25)),
+        float(data.get("separation_m", 0.08)),
+        float(data.get("hover_m", 0.10)),
+        source,
+    )
+    _validate(scene)
+    return scene
+
+
+def _pair(values: Any) -> tuple[float, float]:
+    x, y = (float(v) for v in values)
+    return (x, y)
+
+
+def _triple(values: Any) -> tuple[float, float, float]:
+    x, y, z = (float(v) for v in values)
+    return (x, y, z)
+
+
+def _validate(scene: Scene) -> None:
+    if not scene.arms:
+        raise ValueError("no [arms.*] table")
+    if scene.speed_m_s <= 0:
+        raise ValueError(f"speed_m_s must be positive, not {scene.speed_m_s}")
+    for area in scene.areas.values():
+        if not (area.min_m[0] <= area.max_m[0] and area.min_m[1] <= area.max_m[1]):
+            raise ValueError(f"area {area.name}: min_m must not exceed max_m")
+    known = ", ".join(sorted(scene.areas)) or "none"
+    for arm in scene.arms.values():
+        for name in arm.reaches:
+            if name not in scene.areas:
+                raise ValueError(f"arm {arm.name} reaches unknown area {name!r} (areas: {known})")
+    for obj in scene.objects.values():
+        if not obj.areas:
+            raise ValueError(f"object {obj.name} has no areas")
+        for name in obj.areas:
+            if name not in scene.areas:
+                raise ValueError(f"object {obj.name} in unknown area {name!r} (areas: {known})")
+    for effect in scene.actions.values():
+        if effect.duration_s < 0:
+            raise ValueError(f"action {effect.verb}: duration_s must not be negative")
+
+
+def draw_positions(scene: Scene, seed: int) -> dict[str, np.ndarray]:
+    """Object positions (metres, shape (3,), on the table) drawn from ``seed`` in their areas.
+
+    Objects are placed in declaration order; each picks one of its allowed areas that still has
+    capacity, uniformly, then a point in it uniformly, redrawn (up to 200 times) while it lies
+    closer than ``separation_m`` to an object already placed.
+    """
+    rng = np.random.default_rng(seed)
+    placed: dict[str, np.ndarray] = {}
+    count = dict.fromkeys(scene.areas, 0)
+    for obj in scene.objects.values():
+        open_areas = [
+            a
+            for a in obj.areas
+            if scene.areas[a].capacity is None or count[a] < (scene.areas[a].capacity or 0)
+        ]
+        if not open_areas:
+            raise InputError(f"scene {scene.source}: no area with room left for {obj.name}")
+        area = scene.areas[open_areas[int(rng.integers(len(open_areas)))]]
+        position = _draw_in(area, scene, rng, placed)
+        placed[obj.name] = position
+        count[area.name] += 1
+    return placed
+
+
+def _draw_in(
+    area: Area, scene: Scene, rng: np.random.Generator, placed: Mapping[str, np.ndarray]
+) -> np.ndarray:
+    position = np.zeros(3)
+    for _ in range(200):
+        x = rng.uniform(area.min_m[0], area.max_m[0])
+        y = rng.uniform(area.min_m[1], area.max_m[1])
+        position = np.array([x, y, scene.table_height_m])
+        if all(np.linalg.norm(position - p) >= scene.separation_m for p in placed.values()):
+            break
+    return position

@@ -1,0 +1,301 @@
+"""A discrete-event world: hands travel in straight lines, actions change facts, time jumps.
+
+Each started behaviour becomes a :class:`TimedAction`: the hand travels from where it is to the
+action's goal (its target object, hovering ``hover_m`` above it, or the subject's origin for a
+``moves_to = "origin"`` action such as putting a bottle back) at the scene's ``speed_m_s``, dwells
+``duration_s``, and then the verb's effects from the scene apply to the facts (``take`` adds
+``left.tomato.taken`` and removes ``left.hand.free``). So a duration is
+``distance / speed + duration_s``. An object is carried by the hand of arm ``A`` while the fact
+``A.O.taken`` holds, and is set down on the table when it stops holding.
+
+``advance(None)`` jumps to the next completion; ``advance(dt_s)`` moves time by ``dt_s`` (hands
+in between are interpolated), so the same world also runs under a fixed executive rate.
+
+A behaviour fails (status FAILURE with a reason) when its arm is disabled
+(:meth:`SymbolicWorld.disable_arm`), when its target lies in an area the arm does not reach, when
+the scene does not say what its verb does, or when its subject is in the other hand.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.world.behaviour import Behaviour
+from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
+from sas.world.scene import ActionEffect, MoveTarget, Scene, draw_positions
+
+
+class TimedAction(Behaviour):
+    """A straight-line travel from ``start_m`` to ``goal_m`` then a dwell of ``dwell_s``."""
+
+    def __init__(
+        self,
+        spec: BehaviourSpec,
+        start_m: np.ndarray,
+        goal_m: np.ndarray,
+        speed_m_s: float,
+        dwell_s: float,
+    ) -> None:
+        super().__init__(spec)
+        self.start_m = start_m.copy()
+        self.goal_m = goal_m.copy()
+        self.travel_s = float(np.linalg.norm(goal_m - start_m)) / speed_m_s
+        self.dwell_s = dwell_s
+        self.started_s = 0.0
+
+    @property
+    def end_s(self) -> float:
+        """World time at which the action completes."""
+        return self.started_s + self.travel_s + self.dwell_s
+
+    def initialise(self, time_s: float) -> None:
+        self.started_s = time_s
+
+    def update(self, time_s: float) -> BehaviourStatus:
+        return BehaviourStatus.SUCCESS if time_s >= self.end_s - 1e-12 else BehaviourStatus.RUNNING
+
+    def terminate(self, status: BehaviourStatus) -> None:
+        """Nothing to release: a symbolic action holds no simulator resources."""
+
+    def hand_at(self, time_s: float) -> np.ndarray:
+        """Hand position (metres, shape (3,)) at ``time_s``: linear travel, then at the goal."""
+        if self.travel_s <= 0.0:
+            return self.goal_m.copy()
+        fraction = min(1.0, max(0.0, (time_s - self.started_s) / self.travel_s))
+        position: np.ndarray = self.start_m + fraction * (self.goal_m - self.start_m)
+        return position
+
+
+class SymbolicWorld:
+    """The :class:`~sas.world.protocol.World` of a scene with object positions from a seed."""
+
+    def __init__(self, scene: Scene, seed: int, arms: tuple[str, ...] | None = None) -> None:
+        chosen = tuple(scene.arms) if arms is None else arms
+        unknown = [a for a in chosen if a not in scene.arms]
+        if unknown:
+            raise InputError(
+                f"scene has no arm {', '.join(unknown)} (arms: {', '.join(scene.arms)})"
+            )
+        self.scene = scene
+        self.seed = seed
+        self._arms = chosen
+        self._time_s = 0.0
+        self._origins_m = draw_positions(scene, seed)
+        self._positions_m: dict[str, np.ndarray] = {
+            name: p.copy() for name, p in self._origins_m.items()
+        }
+        for arm in chosen:
+            self._positions_m[arm] = np.array(scene.arms[arm].home_m, dtype=float)
+        self._facts: set[str] = {
+            fact.replace("{A}", arm) for arm in chosen for fact in scene.arms[arm].facts
+        }
+        self._actions: dict[str, TimedAction] = {}
+        self._disabled: dict[str, str] = {}
+        self._added: set[str] = set(self._facts)
+        self._removed: set[str] = set()
+        self._moved: set[str] = set(self._positions_m)
+
+    # -------------------------------------------------------------------- World protocol
+
+    @property
+    def arms(self) -> tuple[str, ...]:
+        return self._arms
+
+    def time_s(self) -> float:
+        return self._time_s
+
+    def facts(self) -> frozenset[str]:
+        return frozenset(self._facts)
+
+    def positions(self) -> Mapping[str, np.ndarray]:
+        return {name: p.copy() for name, p in self._positions_m.items()}
+
+    def changes(self) -> WorldChanges:
+        changes = WorldChanges(
+            frozenset(self._added),
+            frozenset(self._removed),
+            {name: self._positions_m[name].copy() for name in sorted(self._moved)},
+        )
+        self._added.clear()
+        self._removed.clear()
+        self._moved.clear()
+        return changes
+
+    def start(self, behaviour: BehaviourSpec) -> None:
+        arm = self._arm(behaviour.arm)
+        current = self._actions.get(arm)
+        if current is not None and current.status is BehaviourStatus.RUNNING:
+            raise RuntimeError(f"arm {arm} is busy with {current.spec.task}")
+        action = TimedAction(
+            behaviour,
+            self._positions_m[arm],
+            self._goal_of(behaviour),
+            self.scene.speed_m_s,
+            self._effect(behaviour.action).duration_s
+            if behaviour.action in self.scene.actions
+            else 0.0,
+        )
+        self._actions[arm] = action
+        action.tick(self._time_s)
+        reason = self._refusal(behaviour)
+        if reason:
+            action.fail(reason)
+
+    def stop(self, arm: str) -> None:
+        action = self._actions.pop(self._arm(arm), None)
+        if action is not None:
+            action.stop()
+
+    def status(self, arm: str) -> BehaviourStatus:
+        action = self._actions.get(self._arm(arm))
+        return BehaviourStatus.IDLE if action is None else action.status
+
+    def failure_reason(self, arm: str) -> str:
+        action = self._actions.get(self._arm(arm))
+        return "" if action is None else action.failure_reason
+
+    def advance(self, dt_s: float | None) -> None:
+        if dt_s is None:
+            running = [
+                a.end_s for a in self._actions.values() if a.status is BehaviourStatus.RUNNING
+            ]
+            if not running:
+                return
+            self._time_s = max(self._time_s, min(running))
+        else:
+            if dt_s < 0:
+                raise ValueError(f"dt_s must not be negative, not {dt_s}")
+            self._time_s += dt_s
+        for arm in self._arms:
+            action = self._actions.get(arm)
+            if action is None or action.status is not BehaviourStatus.RUNNING:
+                continue
+            self._move_hand(arm, action.hand_at(self._time_s))
+            if action.tick(self._time_s) is BehaviourStatus.SUCCESS:
+                self._apply(action.spec)
+
+    # ------------------------------------------------------------------- world events
+
+    def disable_arm(self, arm: str, reason: str = "arm disabled") -> None:
+        """Fail the behaviour running on ``arm`` and every later one (a fault)."""
+        self._disabled[self._arm(arm)] = reason
+        action = self._actions.get(arm)
+        if action is not None:
+            action.fail(reason)
+
+    def move_object(self, name: str, position_m: np.ndarray) -> None:
+        """Put object ``name`` at ``position_m`` (metres, shape (3,)) unless a hand holds it."""
+        if name not in self._origins_m:
+            raise InputError(f"scene has no object {name!r}")
+        if self._holder(name) is None:
+            self._positions_m[name] = np.asarray(position_m, dtype=float).copy()
+            self._moved.add(name)
+
+    def set_fact(self, fact: str, holds: bool) -> None:
+        """Make ``fact`` hold or not, as an outside event would (a person using a bottle)."""
+        if holds:
+            self._add(fact)
+        else:
+            self._remove(fact)
+
+    # -------------------------------------------------------------------------- inside
+
+    def _arm(self, arm: str) -> str:
+        if arm not in self._arms:
+            raise InputError(f"world has no arm {arm!r} (arms: {', '.join(self._arms)})")
+        return arm
+
+    def _effect(self, verb: str) -> ActionEffect:
+        return self.scene.actions[verb]
+
+    def _goal_of(self, spec: BehaviourSpec) -> np.ndarray:
+        effect = self.scene.actions.get(spec.action)
+        hover = np.array([0.0, 0.0, self.scene.hover_m])
+        if effect is not None and effect.moves_to is MoveTarget.ORIGIN and spec.subject:
+            goal: np.ndarray = self._origins_m[spec.subject] + hover
+            return goal
+        if spec.target is not None and spec.target in self._positions_m:
+            if self._holder(spec.target) == spec.arm:
+                return self._positions_m[spec.arm].copy()
+            goal = self._positions_m[spec.target] + hover
+            return goal
+        return self._positions_m[spec.arm].copy()
+
+    def _refusal(self, spec: BehaviourSpec) -> str:
+        if spec.arm in self._disabled:
+            return self._disabled[spec.arm]
+        if spec.action not in self.scene.actions:
+            return f"the scene does not say what {spec.action!r} does"
+        for name in spec.objects:
+            holder = self._holder(name)
+            if holder is not None and holder != spec.arm:
+                return f"{name} is in the {holder} hand"
+        if spec.target is not None and spec.target in self._origins_m:
+            area = self.scene.area_of(self._positions_m[spec.target])
+            reach = self.scene.arms[spec.arm].reaches
+            if self._holder(spec.target) is None and area is not None and area not in reach:
+                return f"{spec.arm} cannot reach {spec.target} in the {area} area"
+        return ""
+
+    def _apply(self, spec: BehaviourSpec) -> None:
+        effect = self._effect(spec.action)
+        values = {"{A}": spec.arm, "{O}": spec.subject or "", "{T}": spec.target or ""}
+        for template in effect.removes:
+            self._remove(_fill(template, values))
+        for template in effect.adds:
+            self._add(_fill(template, values))
+
+    def _holder(self, name: str) -> str | None:
+        for arm in self._arms:
+            if f"{arm}.{name}.taken" in self._facts:
+                return arm
+        return None
+
+    def _move_hand(self, arm: str, position_m: np.ndarray) -> None:
+        if not np.array_equal(position_m, self._positions_m[arm]):
+            self._positions_m[arm] = position_m
+            self._moved.add(arm)
+        for name in self._origins_m:
+            if self._holder(name) == arm:
+                self._carry(name, position_m)
+
+    def _carry(self, name: str, hand_m: np.ndarray) -> None:
+        below = hand_m - np.array([0.0, 0.0, self.scene.hover_m])
+        if not np.array_equal(below, self._positions_m[name]):
+            self._positions_m[name] = below
+            self._moved.add(name)
+
+    def _add(self, fact: str) -> None:
+        if fact not in self._facts:
+            self._facts.add(fact)
+            if fact in self._removed:
+                self._removed.discard(fact)
+            else:
+                self._added.add(fact)
+
+    def _remove(self, fact: str) -> None:
+        if fact in self._facts:
+            self._facts.discard(fact)
+            if fact in self._added:
+                self._added.discard(fact)
+            else:
+                self._removed.add(fact)
+        self._settle_released()
+
+    def _settle_released(self) -> None:
+        for name, position in self._positions_m.items():
+            if name in self._origins_m and self._holder(name) is None:
+                on_table = position.copy()
+                on_table[2] = self.scene.table_height_m
+                if not np.array_equal(on_table, position):
+                    self._positions_m[name] = on_table
+                    self._moved.add(name)
+
+
+def _fill(template: str, values: Mapping[str, str]) -> str:
+    for key, value in values.items():
+        template = template.replace(key, value)
+    return template
