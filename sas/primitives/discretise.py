@@ -24,13 +24,13 @@ import numpy.typing as npt
 
 from sas.primitives.base import FloatArray
 
-_TAYLOR_TERMS = 18
+_TAYLOR_TERMS = 13
 
 
 def expm(matrices: FloatArray) -> FloatArray:
     """Matrix exponential of a batch of small square matrices, shape (..., n, n).
 
-    Scaling and squaring with a Taylor series: after scaling the norm is ≤ 1/4, where 18 terms are
+    Scaling and squaring with a Taylor series: after scaling the norm is ≤ 1/4, where 13 terms are
     exact to double precision. (Kept here so the core package needs no SciPy.)
     """
     norm = float(np.max(np.sum(np.abs(matrices), axis=-1))) if matrices.size else 0.0
