@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from sas.errors import InputError, SasError
-from sas.language.ast import Compound, Const, Schema, Term
-from sas.language.parser import parse_text
+from sas.language import parser as language_parser
+from sas.language.ast import Compound, Const, Term
 from sas.ltm import LTM, term_str
 from sas.ltm.repository import task_key
 
@@ -12,13 +12,9 @@ from sas.ltm.repository import task_key
 def parse_task(text: str) -> Term:
     """The task term written in ``text`` (``pizza``, ``add(left,tomato)``, ``add(A,oil)``)."""
     try:
-        tree = parse_text(f"schema({text}, <>, true).", "<task>")
+        return language_parser.parse_task(text, "<task>")
     except SasError as error:
-        raise InputError(f"not a task term: {text!r}") from error
-    statement = tree.statements[0] if len(tree.statements) == 1 else None
-    if not isinstance(statement, Schema):
-        raise InputError(f"not a task term: {text!r}")
-    return statement.head
+        raise InputError(f"not a task term: {text!r} ({error})") from error
 
 
 def top_level_tasks(ltm: LTM) -> tuple[Term, ...]:
@@ -41,8 +37,30 @@ def default_task(ltm: LTM) -> Term:
 
 
 def check_task(ltm: LTM, task: Term) -> None:
-    """:class:`InputError` unless some schema or primitive matches ``task``."""
+    """:class:`InputError` unless some schema or primitive matches ``task`` and every constant
+    of ``task`` is an arm, an object or a name the LTM uses."""
+    known = set(ltm.arms) | set(ltm.objects)
+    for schema in ltm.schemas:
+        known.update(_constants(schema.head))
+        for item in schema.body:
+            known.update(_constants(item.task))
+    for primitive in ltm.primitives:
+        known.update(_constants(primitive.task))
+    unknown = sorted(set(_constants(task)) - known)
+    if unknown:
+        raise InputError(
+            f"task {term_str(task)} names {', '.join(unknown)}, which is no arm, object or "
+            f"name of the LTM (arms: {', '.join(ltm.arms)}; objects: {', '.join(ltm.objects)})"
+        )
     if ltm.methods(task) or ltm.primitive(task) is not None:
         return
     names = ", ".join(term_str(t) for t in top_level_tasks(ltm)) or "none"
     raise InputError(f"no schema matches task {term_str(task)} (top-level tasks: {names})")
+
+
+def _constants(term: Term) -> list[str]:
+    if isinstance(term, Const):
+        return [term.name]
+    if isinstance(term, Compound):
+        return [name for arg in term.args for name in _constants(arg)]
+    return []

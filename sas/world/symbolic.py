@@ -19,6 +19,7 @@ the scene does not say what its verb does, or when its subject is in the other h
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -26,6 +27,9 @@ from sas.errors import InputError
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 from sas.world.scene import ActionEffect, MoveTarget, Scene, draw_positions
+
+if TYPE_CHECKING:
+    from sas.world.factory import WorldRequest
 
 
 class TimedAction(Behaviour):
@@ -229,6 +233,12 @@ class SymbolicWorld:
             return self._disabled[spec.arm]
         if spec.action not in self.scene.actions:
             return f"the scene does not say what {spec.action!r} does"
+        effect = self.scene.actions[spec.action]
+        templates = " ".join((*effect.adds, *effect.removes))
+        if ("{O}" in templates and spec.subject is None) or (
+            "{T}" in templates and spec.target is None
+        ):
+            return f"{spec.action} needs an object, and {spec.task} names none"
         for name in spec.objects:
             holder = self._holder(name)
             if holder is not None and holder != spec.arm:
@@ -299,3 +309,14 @@ def _fill(template: str, values: Mapping[str, str]) -> str:
     for key, value in values.items():
         template = template.replace(key, value)
     return template
+
+
+def from_request(request: WorldRequest) -> SymbolicWorld:
+    """The symbolic world of a request, after checking that the scene fits the LTM."""
+    missing = [name for name in request.ltm.objects if name not in request.scene.objects]
+    if missing:
+        raise InputError(
+            f"scene {request.scene.source} has no object {', '.join(missing)} that the task uses"
+        )
+    arms = tuple(arm for arm in request.ltm.arms if arm in request.scene.arms)
+    return SymbolicWorld(request.scene, request.seed, arms)

@@ -1,0 +1,152 @@
+"""``sas run FILE.schema --world symbolic``: run a task to completion under the executive.
+
+Prints per-arm timelines and the decision log, and with ``--trace FILE.jsonl`` streams a JSON
+Lines trace that ``sas replay`` rebuilds any cycle's working memory from. The scene defaults to
+the one named like the task file (``pizza.schema`` -> ``pizza.scene.toml``) next to it, else the
+shipped one of that name. Worlds are built by name through :mod:`sas.world.factory`.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from sas.errors import InputError
+
+
+def register(subparsers: Any) -> None:
+    from sas.world.factory import world_names
+
+    parser = subparsers.add_parser(
+        "run",
+        help="run a task to completion on a world",
+        description="Run TASK of FILE (default: its top-level task) under the attentional "
+        "executive, print per-arm timelines and the decision log.",
+    )
+    parser.add_argument("file", metavar="FILE", help=".schema file with the task")
+    parser.add_argument(
+        "--world", default="symbolic", choices=world_names(), help="world to run on"
+    )
+    parser.add_argument(
+        "--arms", default="both", help="both, or one arm name (left, right): the arms to use"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed of the object positions")
+    parser.add_argument("--task", help="task to run, e.g. pizza or add(A,tomato)")
+    parser.add_argument("--scene", help="scene file (default: FILE's .scene.toml)")
+    parser.add_argument("--trace", metavar="FILE.jsonl", help="write a JSON Lines trace")
+    parser.add_argument(
+        "--max-cycles", type=int, default=1_000_000, help="give up after this many cycles"
+    )
+    parser.add_argument("--quiet", action="store_true", help="print only the summary")
+    parser.set_defaults(handler=run)
+
+
+def scene_path_for(schema_file: Path, scene: str | None) -> Path:
+    """The scene file of a run: ``--scene``, else FILE's sibling, else the shipped one."""
+    from sas.resources import shipped_ltm
+
+    if scene is not None:
+        return Path(scene)
+    name = schema_file.name.removesuffix(".schema") + ".scene.toml"
+    sibling = schema_file.with_name(name)
+    if sibling.is_file():
+        return sibling
+    shipped = shipped_ltm(name)
+    if shipped.is_file():
+        return shipped
+    raise InputError(f"no scene file {name} next to {schema_file} or shipped; pass --scene")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sas.executive import Executive, ExecutiveConfig, run_until_done
+    from sas.executive.timeline import Timeline
+    from sas.ltm import LTM
+    from sas.trace import TraceWriter, trace_header
+    from sas.world.factory import WorldRequest, make_world
+    from sas.world.scene import load_scene
+
+    if args.seed < 0:
+        raise InputError(f"--seed must not be negative, not {args.seed}")
+    if args.max_cycles < 1:
+        raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")
+    schema_file = Path(args.file)
+    ltm = LTM.load(schema_file)
+    arms = _arms(args.arms, ltm.arms)
+    scene_file = scene_path_for(schema_file, args.scene)
+    scene = load_scene(scene_file)
+    world = make_world(args.world, WorldRequest(ltm, scene, args.seed, arms))
+    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), args.task)
+    timeline = Timeline()
+    start_positions = dict(world.positions())
+    dt_s = None if args.world == "symbolic" else executive.config.period_s
+    if args.trace is None:
+        result = run_until_done(executive, dt_s, args.max_cycles, timeline.add)
+    else:
+        header = trace_header(
+            executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
+        )
+        with TraceWriter(args.trace, header) as writer:
+
+            def record(report: Any) -> None:
+                timeline.add(report)
+                writer.write(report)
+
+            result = run_until_done(executive, dt_s, args.max_cycles, record)
+            writer.close(result)
+    _print(executive, world, start_positions, timeline, result, args)
+    return 0 if result.status.value == "done" else 1
+
+
+def _arms(choice: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
+    if choice == "both":
+        return None
+    if choice not in declared:
+        raise InputError(f"unknown arm {choice!r} (use both, {', '.join(declared)})")
+    return (choice,)
+
+
+def _print(
+    executive: Any, world: Any, positions: Any, timeline: Any, result: Any, args: Any
+) -> None:
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    from sas.language.printer import term_str
+
+    console = Console(highlight=False)
+    arms = ", ".join(executive.arms)
+    console.print(
+        f"[bold]sas run[/bold] {args.file}  task {term_str(executive.task)}  world {args.world}"
+        f"  seed {args.seed}  arms {arms}"
+    )
+    if not args.quiet:
+        placed = Table(title="objects at the start", show_edge=False)
+        for column in ("object", "x m", "y m", "area"):
+            placed.add_column(column)
+        scene = getattr(world, "scene", None)
+        for name in executive.objects:
+            if name in positions:
+                p = positions[name]
+                area = scene.area_of(p) if scene is not None else ""
+                placed.add_row(name, f"{p[0]:.3f}", f"{p[1]:.3f}", area or "")
+        console.print(placed)
+        for arm in executive.arms:
+            table = Table(title=f"{arm} arm", show_edge=False)
+            for column in ("start s", "end s", "behaviour", "outcome"):
+                table.add_column(column)
+            for entry in timeline.of_arm(arm):
+                end = "" if entry.end_s is None else f"{entry.end_s:.2f}"
+                table.add_row(f"{entry.start_s:.2f}", end, entry.task, entry.status)
+            console.print(table)
+        console.print("[bold]decisions[/bold]")
+        for time_s, decision in timeline.decisions:
+            console.print(f"  {time_s:8.2f}  {escape(decision.reason)}", soft_wrap=True)
+    status = result.status.value
+    colour = "green" if status == "done" else "red"
+    busy = "  ".join(f"{arm} busy {timeline.busy_s(arm):.1f} s" for arm in executive.arms)
+    console.print(
+        f"[{colour}]{status}[/{colour}] in {result.time_s:.2f} s of world time, "
+        f"{result.cycles} cycles  {busy}" + (f"  ({result.reason})" if result.reason else "")
+    )

@@ -1,0 +1,122 @@
+"""Streaming a run's trace to disk, one JSON line per cycle, appearing atomically at the end.
+
+Lines go to a temporary file next to the target as they come (a long MuJoCo run is never held
+in memory); :meth:`TraceWriter.close` fsyncs it and renames it over the target, so a reader
+never sees half a trace (:mod:`sas.io.atomic`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from contextlib import AbstractContextManager
+from pathlib import Path
+from types import TracebackType
+from typing import IO, Any, cast
+
+from sas.executive.executive import Executive
+from sas.executive.report import CycleReport
+from sas.executive.run import RunResult
+from sas.io.atomic import atomic_open
+from sas.language.ast import ArmsDecl, ObjectsDecl, Statement
+from sas.language.printer import statement_str
+from sas.ltm import LTM, term_str
+from sas.trace.format import TRACE_VERSION, cycle_line
+from sas.world.scene import Scene, scene_to_data
+
+
+def ltm_text(ltm: LTM) -> str:
+    """The LTM's declarations, schemata and primitives in canonical form, in file order."""
+    statements: list[Statement] = [ArmsDecl(ltm.arms), ObjectsDecl(ltm.objects)]
+    statements += [*ltm.schemas, *ltm.primitives]
+    return "\n".join(statement_str(s) for s in statements) + "\n"
+
+
+def trace_header(
+    executive: Executive,
+    world: str,
+    seed: int,
+    scene: Scene | None = None,
+    scene_file: str | None = None,
+    ltm_files: tuple[str, ...] = (),
+) -> dict[str, Any]:
+    """The header line of a trace of ``executive``'s run (call it before the first cycle)."""
+    config = executive.config.to_data()
+    config["arms"] = list(executive.arms)
+    return {
+        "type": "header",
+        "version": TRACE_VERSION,
+        "world": world,
+        "task": term_str(executive.task),
+        "seed": seed,
+        "scene_file": scene_file,
+        "scene": None if scene is None else scene_to_data(scene),
+        "ltm_files": list(ltm_files),
+        "ltm_text": ltm_text(executive.ltm),
+        "world_arms": list(executive.world.arms),
+        "config": config,
+    }
+
+
+class TraceWriter:
+    """Writes a header, then :meth:`write` per cycle, then :meth:`close` with the run's result.
+
+    Use it as a context manager; if the block raises, the partial trace is discarded and an
+    existing file at ``path`` is left untouched.
+    """
+
+    def __init__(self, path: str | os.PathLike[str], header: dict[str, Any]) -> None:
+        self.path = Path(path)
+        self._context: AbstractContextManager[IO[str] | IO[bytes]] = atomic_open(self.path, "w")
+        self._handle = cast(IO[str], self._context.__enter__())
+        self._closed = False
+        self._line(header)
+
+    def write(self, report: CycleReport) -> None:
+        """Append the line of one cycle."""
+        self._line(cycle_line(report))
+
+    def close(self, result: RunResult | None = None) -> None:
+        """Write the end line (if ``result``) and make the trace appear at its path."""
+        if self._closed:
+            return
+        if result is not None:
+            self._line(
+                {
+                    "type": "end",
+                    "status": result.status.value,
+                    "cycles": result.cycles,
+                    "time_s": result.time_s,
+                    "reason": result.reason,
+                }
+            )
+        self._closed = True
+        self._context.__exit__(None, None, None)
+
+    def discard(self, error: BaseException) -> None:
+        """Abandon the trace: the temporary file is removed, the target left as it was."""
+        if not self._closed:
+            self._closed = True
+            try:
+                self._context.__exit__(type(error), error, error.__traceback__)
+            except BaseException as raised:
+                if raised is not error:
+                    raise
+
+    def __enter__(self) -> TraceWriter:
+        return self
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        if error is None:
+            self.close()
+        else:
+            self.discard(error)
+
+    def _line(self, data: dict[str, Any]) -> None:
+        text = json.dumps(data, separators=(",", ":"), allow_nan=False) + "\n"
+        self._handle.write(text)
