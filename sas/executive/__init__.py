@@ -2,7 +2,7 @@
 
 from sas.executive.config import ExecutiveConfig
 from sas.executive.executive import Executive
-from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended
+from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended, Retired
 from sas.executive.run import RunResult, RunStatus, run_until_done
 
 __all__ = [
@@ -12,6 +12,7 @@ __all__ = [
     "Ended",
     "Executive",
     "ExecutiveConfig",
+    "Retired",
     "RunResult",
     "RunStatus",
     "run_until_done",

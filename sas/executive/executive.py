@@ -32,7 +32,7 @@ from sas.contention.resources import Holder, HoldKind, Resource
 from sas.contention.winner import Candidate, contend
 from sas.errors import InputError
 from sas.executive.config import ExecutiveConfig
-from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended
+from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended, Retired
 from sas.executive.root import check_task, default_task, parse_task
 from sas.language.ast import Term
 from sas.ltm import LTM
@@ -157,7 +157,7 @@ class Executive:
             started=tuple(started),
             stopped=tuple(stopped),
             ended=tuple(ended),
-            retired=tuple(events.retired),
+            retired=tuple(Retired(*r) for r in events.retired),
             failed=tuple(events.failed),
             outcome=self.outcome,
         )

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from sas.contention.decision import Decision
+from sas.language.ast import Condition
 from sas.wm.alive import RunOutcome
 from sas.wm.node import NodeKind
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
@@ -49,13 +50,23 @@ class Ended:
 
 
 @dataclass(frozen=True)
+class Retired:
+    """A node that retired because its postcondition held (None for an alternatives group,
+    which retires with its member)."""
+
+    node_id: int
+    task: str
+    postcondition: Condition | None
+
+
+@dataclass(frozen=True)
 class CycleReport:
     """One cycle: its inputs and its effects.
 
     ``decisions`` are the contention decisions that are new this cycle: every winner, and each
     waiting behaviour whose reason (contested resource, rival) changed since its last decision.
     ``stopped`` are behaviours the executive stopped (their subtree retired or failed, or they
-    were preempted); ``retired`` and ``failed`` are (node id, task[, reason]).
+    were preempted); ``failed`` are (node id, task, reason).
     """
 
     cycle: int
@@ -67,7 +78,7 @@ class CycleReport:
     started: tuple[BehaviourSpec, ...]
     stopped: tuple[Ended, ...]
     ended: tuple[Ended, ...]
-    retired: tuple[tuple[int, str], ...]
+    retired: tuple[Retired, ...]
     failed: tuple[tuple[int, str, str], ...]
     outcome: RunOutcome
 

@@ -63,7 +63,7 @@ class AliveEvents:
 
     allocated: list[tuple[int, int | None, NodeKind, str]] = field(default_factory=list)
     deallocated: list[int] = field(default_factory=list)
-    retired: list[tuple[int, str]] = field(default_factory=list)
+    retired: list[tuple[int, str, Condition | None]] = field(default_factory=list)
     failed: list[tuple[int, str, str]] = field(default_factory=list)
     stop: list[tuple[int, str, str]] = field(default_factory=list)
 
@@ -419,7 +419,7 @@ class Alive:
         top = self.wm[node.group] if node.group is not None else node
         for done in (node, top) if top is not node else (node,):
             done.state = NodeState.DONE
-            self.events.retired.append((done.id, done.task))
+            self.events.retired.append((done.id, done.task, done.postcondition))
         self.retired[node.task] = node.term
         self._touch(self._done_readers)
         if top.id == self.root_task:

@@ -143,10 +143,12 @@ class SymbolicWorld:
             else 0.0,
         )
         self._actions[arm] = action
-        action.tick(self._time_s)
         reason = self._refusal(behaviour)
         if reason:
             action.fail(reason)
+        elif action.tick(self._time_s) is BehaviourStatus.SUCCESS:
+            self._move_hand(arm, action.hand_at(self._time_s))
+            self._apply(behaviour)
 
     def stop(self, arm: str) -> None:
         action = self._actions.pop(self._arm(arm), None)

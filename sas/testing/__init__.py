@@ -1,0 +1,40 @@
+"""Public Hypothesis strategies and invariant checks for property-testing task hierarchies.
+
+Needs Hypothesis (``pip install 'sas[test]'``). See :mod:`sas.testing.strategies` and
+:mod:`sas.testing.invariants`.
+"""
+
+from sas.testing.events import DisableArm, MoveObject, WorldEvent, apply_event
+from sas.testing.generated import GeneratedTask, StepPlan, TaskPlan, build_task
+from sas.testing.invariants import (
+    InvariantViolation,
+    check_arms,
+    check_cycle,
+    check_resources,
+    check_retirements,
+    check_tree,
+    run_checked,
+)
+from sas.testing.strategies import arm_choices, generated_tasks, task_plans, world_events
+
+__all__ = [
+    "DisableArm",
+    "GeneratedTask",
+    "InvariantViolation",
+    "MoveObject",
+    "StepPlan",
+    "TaskPlan",
+    "WorldEvent",
+    "apply_event",
+    "arm_choices",
+    "build_task",
+    "check_arms",
+    "check_cycle",
+    "check_resources",
+    "check_retirements",
+    "check_tree",
+    "generated_tasks",
+    "run_checked",
+    "task_plans",
+    "world_events",
+]
