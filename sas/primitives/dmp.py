@@ -58,6 +58,8 @@ DEFAULT_RIDGE = 1e-12
 """Ridge term of the least-squares fit, relative to the mean diagonal of the normal matrix."""
 FIT_TAIL = 0.5
 """Length of the at-rest tail added to the fitted samples, in durations."""
+MAX_FIT_SAMPLES = 300
+"""The fit uses at most this many samples (the demonstration resampled on a uniform grid)."""
 UNIFORM_TOLERANCE = 1e-9
 """Time stamps within this fraction of the duration from a uniform grid count as uniform."""
 
@@ -87,6 +89,7 @@ class DMP:
         damping: npt.ArrayLike | None = None,
         final_phase: float = DEFAULT_FINAL_PHASE,
         ridge: float = DEFAULT_RIDGE,
+        max_fit_samples: int = MAX_FIT_SAMPLES,
     ) -> Self:
         """Learn from one demonstration: times shape (n,) in s, positions shape (n, d).
 
@@ -99,9 +102,9 @@ class DMP:
         canonical = CanonicalSystem.reaching(final_phase)
         basis = GaussianBasis.spread(n_basis, canonical, DEFAULT_OVERLAP)
         duration = float(times[-1])
-        count = times.shape[0]
+        count = min(times.shape[0], max_fit_samples)
         grid = np.linspace(0.0, duration, count)
-        if np.max(np.abs(times - grid)) > UNIFORM_TOLERANCE * duration:
+        if count != times.shape[0] or np.max(np.abs(times - grid)) > UNIFORM_TOLERANCE * duration:
             points = np.stack([np.interp(grid, times, points[:, j]) for j in range(dims)], axis=1)
         start, goal = points[0].copy(), points[-1].copy()
         weights = _fit_weights(points, gains_k, gains_d, canonical, basis, ridge)
