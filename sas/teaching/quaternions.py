@@ -95,3 +95,51 @@ def axis_angle_matrix(axis: FloatArray, angle_rad: float | FloatArray) -> FloatA
     sin = np.sin(angle)[..., None, None]
     cos = np.cos(angle)[..., None, None]
     return np.eye(3) + sin * k + (1.0 - cos) * (k @ k)
+
+
+def rotation_vector(matrix: FloatArray) -> FloatArray:
+    """The rotation vector (axis times angle, rad), shape (3,), of one rotation matrix (3, 3)."""
+    m = np.asarray(matrix, dtype=float)
+    q = wxyz_from_matrix(m)
+    sin_half = float(np.linalg.norm(q[1:]))
+    if sin_half < 1e-12:
+        return np.zeros(3)
+    angle = 2.0 * np.arctan2(sin_half, float(q[0]))
+    return np.asarray(q[1:] / sin_half * angle)
+
+
+def slerp_matrices(start: FloatArray, end: FloatArray, phase: FloatArray) -> FloatArray:
+    """Rotations on the shortest arc from ``start`` to ``end`` (3, 3) at ``phase`` (n,) in [0, 1].
+
+    Returns shape (n, 3, 3): ``start @ exp(phase * log(start^T end))``.
+    """
+    relative = rotation_vector(np.asarray(start).T @ np.asarray(end))
+    angle = float(np.linalg.norm(relative))
+    steps = np.asarray(phase, dtype=float)
+    if angle < 1e-12:
+        return np.broadcast_to(np.asarray(start, dtype=float), (*steps.shape, 3, 3)).copy()
+    return np.asarray(start) @ axis_angle_matrix(relative / angle, steps * angle)
+
+
+def rotation_between(source: FloatArray, target: FloatArray) -> FloatArray:
+    """Rotations (n, 3, 3) taking the unit vector ``source`` (3,) onto rows of ``target`` (n, 3).
+
+    The rotation about the axis ``source × target`` (the smallest one); for opposite vectors
+    any perpendicular axis.
+    """
+    a = np.asarray(source, dtype=float) / np.linalg.norm(source)
+    b = np.asarray(target, dtype=float)
+    b = b / np.linalg.norm(b, axis=1, keepdims=True)
+    axes = np.cross(a, b)
+    sines = np.linalg.norm(axes, axis=1)
+    cosines = b @ a
+    fallback = np.cross(a, [1.0, 0.0, 0.0])
+    if np.linalg.norm(fallback) < 1e-6:
+        fallback = np.cross(a, [0.0, 1.0, 0.0])
+    axes[sines < 1e-9] = fallback / np.linalg.norm(fallback)
+    axes = axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = np.arctan2(sines, cosines)
+    out = np.empty((b.shape[0], 3, 3))
+    for row, (axis, angle) in enumerate(zip(axes, angles, strict=True)):
+        out[row] = axis_angle_matrix(axis, float(angle))
+    return out

@@ -1,0 +1,145 @@
+"""One teaching session: a one-arm demonstration streamed sample by sample through its arm manager.
+
+The suit's frames are retargeted (Eq. (1)), then fed in time order, as they would arrive live,
+together with the teacher's commands (each at the sample nearest its time stamp) to the arm's
+:class:`~sas.teaching.arm_manager.ArmManager`. The :class:`~sas.teaching.world.TeachingWorld`
+moves carried objects with the hand and keeps the facts; an optional :class:`SessionListener`
+(the attentional binding) hears every segment, hand action and cue the moment it happens, with
+the world as it is at that moment: a segment before the hand action that ends it, and both
+before the facts that action changes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.language.ast import PrimitiveKind
+from sas.teaching.arm_manager import ArmManager, Emitted, HandAction, Segment, SegmentationConfig
+from sas.teaching.events import Command, CommandKind
+from sas.teaching.mvnx import MotionCapture
+from sas.teaching.retarget import HandTrajectory, RobotGeometry, retarget_arm
+from sas.teaching.world import TeachingWorld
+
+
+class SessionListener(Protocol):
+    """What hears a session as it runs (the attentional binding)."""
+
+    def on_sample(self, sample: int, world: TeachingWorld) -> None:
+        """Every sample, after the hand moved and before the arm manager saw it."""
+
+    def on_segment(self, segment: Segment, world: TeachingWorld) -> None:
+        """A segment has just been closed by the arm manager."""
+
+    def on_action(self, action: HandAction, world: TeachingWorld) -> None:
+        """A grasp or release, before the world applies it."""
+
+    def on_cue(self, command: Command, world: TeachingWorld) -> None:
+        """A verbal cue or a pointing gesture."""
+
+
+@dataclass(frozen=True, eq=False)
+class SessionResult:
+    """What one session produced: the retargeted hand and everything its arm manager emitted."""
+
+    arm: str
+    hand: HandTrajectory
+    emitted: tuple[Emitted, ...]
+    final_facts: frozenset[str]
+
+    @property
+    def segments(self) -> tuple[Segment, ...]:
+        return tuple(e for e in self.emitted if isinstance(e, Segment))
+
+    @property
+    def actions(self) -> tuple[HandAction, ...]:
+        return tuple(e for e in self.emitted if isinstance(e, HandAction))
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.hand.times_s[-1] - self.hand.times_s[0])
+
+
+def command_samples(
+    commands: Sequence[Command], times_s: np.ndarray, arm: str, frame_rate_hz: float
+) -> dict[int, list[Command]]:
+    """This arm's commands by the sample nearest their time (cues without an arm included)."""
+    by_sample: dict[int, list[Command]] = {}
+    last = float(times_s[-1]) + 1.0 / frame_rate_hz
+    for command in commands:
+        if not command.concerns(arm):
+            continue
+        if command.time_s > last:
+            raise InputError(
+                f"the {command.kind.value} command at {command.time_s} s comes after the "
+                f"demonstration ends ({times_s[-1]:.3f} s)"
+            )
+        sample = int(np.searchsorted(times_s, command.time_s - 0.5 / frame_rate_hz))
+        by_sample.setdefault(min(sample, len(times_s) - 1), []).append(command)
+    return by_sample
+
+
+def run_session(
+    arm: str,
+    capture: MotionCapture,
+    commands: Sequence[Command],
+    objects_m: Mapping[str, Sequence[float]],
+    geometry: RobotGeometry | None = None,
+    config: SegmentationConfig | None = None,
+    listener: SessionListener | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> SessionResult:
+    """Stream the demonstration of ``arm`` through its arm manager (see the module docstring).
+
+    ``objects_m`` gives each object's position at the start (robot base frame). ``progress``
+    is called as ``progress(done, total)`` every second of demonstration.
+    """
+    hand = retarget_arm(capture, geometry or RobotGeometry.paper_rodyman(), arm)
+    world = TeachingWorld(objects_m, arms=(arm,))
+    manager = ArmManager(arm, world.objects, config)
+    by_sample = command_samples(commands, hand.times_s, arm, capture.frame_rate_hz)
+    positions = hand.positions_m.tolist()
+    times = hand.times_s.tolist()
+    emitted: list[Emitted] = []
+    total = len(times)
+    report_every = max(1, round(capture.frame_rate_hz))
+    for sample in range(total):
+        world.move_hand(arm, times[sample], positions[sample])
+        if listener is not None:
+            listener.on_sample(sample, world)
+        these = by_sample.get(sample, ())
+        for item in manager.step(
+            times[sample], positions[sample], hand.rotations[sample], world.object_rows(), these
+        ):
+            emitted.append(item)
+            _dispatch(item, world, listener)
+        if listener is not None:
+            for command in these:
+                if command.kind in (CommandKind.CUE, CommandKind.POINT):
+                    listener.on_cue(command, world)
+        if progress is not None and (sample % report_every == 0 or sample == total - 1):
+            progress(sample + 1, total)
+    for item in manager.finish():
+        emitted.append(item)
+        _dispatch(item, world, listener)
+    return SessionResult(arm, hand, tuple(emitted), world.facts())
+
+
+def _dispatch(item: Emitted, world: TeachingWorld, listener: SessionListener | None) -> None:
+    if isinstance(item, Segment):
+        if listener is not None:
+            listener.on_segment(item, world)
+        held = world.held_by(item.arm)
+        if item.kind is PrimitiveKind.NOA and held is not None and item.target not in (None, held):
+            world.mark_used(held)
+        return
+    if listener is not None:
+        listener.on_action(item, world)
+    if item.kind is PrimitiveKind.GRASP and item.object is not None:
+        world.grasp(item.arm, item.object)
+    elif item.kind is PrimitiveKind.RELEASE:
+        world.release(item.arm)
