@@ -82,7 +82,7 @@ class TeachingWorld:
         self._used.add(name)
 
     def facts(self) -> frozenset[str]:
-        """Ground atoms that hold now: ``left.hand.free``, ``left.tomato.taken``, ``tomato.used``."""
+        """Ground atoms that hold now, e.g. ``left.hand.free``, ``left.tomato.taken``."""
         facts = {f"{name}.used" for name in self._used}
         for arm in self.arms:
             held = self.held_by(arm)
