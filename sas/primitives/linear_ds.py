@@ -67,6 +67,8 @@ class LinearDS:
     goal: FloatArray
 
     def __post_init__(self) -> None:
+        if not np.all(np.isfinite(self.gain)):
+            raise InputError(f"LinearDS gain must be finite, got {self.gain}")
         eigenvalues = np.linalg.eigvalsh(0.5 * (self.gain + self.gain.T))
         if not np.allclose(self.gain, self.gain.T) or eigenvalues.min() <= 0.0:
             raise InputError(f"LinearDS gain must be symmetric positive definite, got {self.gain}")
@@ -83,17 +85,22 @@ class LinearDS:
     ) -> Self:
         """Learn from one demonstration: times shape (n,) in s, positions shape (n, d).
 
-        ``max_speed`` defaults to SPEED_LIMIT_FACTOR × the demonstration's peak speed.
+        ``max_speed`` (position units per second; pass the robot's limit) defaults to
+        SPEED_LIMIT_FACTOR × the larger of the demonstration's peak speed and the min-jerk
+        path's (1.875 |g − p0| / T).
         """
         times, points = validate_demonstration(times_s, positions)
         duration = float(times[-1])
         start, goal = points[0].copy(), points[-1].copy()
         velocities = np.gradient(points, times, axis=0)
         gain = _fit_gain(points - goal, velocities, duration)
-        peak = float(np.max(np.linalg.norm(velocities, axis=1)))
         if max_speed is None:
-            distance = float(np.linalg.norm(goal - start))
-            max_speed = SPEED_LIMIT_FACTOR * max(peak, 1.875 * distance / duration, 1e-9)
+            demo_peak = float(np.max(np.linalg.norm(velocities, axis=1)))
+            path_peak = 1.875 * float(np.linalg.norm(goal - start)) / duration
+            extent = float(np.max(np.abs(points - start)))
+            if extent <= 1e-12 * max(1.0, float(np.max(np.abs(start)))):
+                raise InputError("the demonstration does not move: pass max_speed explicitly")
+            max_speed = SPEED_LIMIT_FACTOR * max(demo_peak, path_peak)
         return cls(gain, float(max_speed), duration, start, goal)
 
     @property
@@ -206,12 +213,14 @@ def _fit_gain(errors: FloatArray, velocities: FloatArray, duration_s: float) -> 
     (spread above EXCITATION of the largest); the others get the mean fitted gain.
     """
     spreads, directions = np.linalg.eigh(errors.T @ errors)
-    excited = spreads > EXCITATION * max(float(spreads.max()), 1e-300)
+    low, high = GAIN_RANGE[0] / duration_s, GAIN_RANGE[1] / duration_s
+    excited = spreads > EXCITATION * float(spreads.max())
+    if not np.any(excited):
+        return low * np.eye(errors.shape[1])  # the hand stood still: the slowest allowed gain
     basis = directions[:, excited]
     coordinates, rates = errors @ basis, velocities @ basis
     raw = -np.linalg.lstsq(coordinates, rates, rcond=None)[0].T
     eigenvalues, vectors = np.linalg.eigh(0.5 * (raw + raw.T))
-    low, high = GAIN_RANGE[0] / duration_s, GAIN_RANGE[1] / duration_s
     clipped = np.clip(eigenvalues, low, high)
     excited_axes = basis @ vectors
     rest = directions[:, ~excited]

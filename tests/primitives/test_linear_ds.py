@@ -146,3 +146,13 @@ def test_a_gain_that_is_not_positive_definite_is_rejected() -> None:
         LinearDS(np.diag([1.0, -1.0]), 1.0, 1.0, np.zeros(2), np.ones(2))
     with pytest.raises(InputError, match="speed limit"):
         LinearDS(np.eye(2), 0.0, 1.0, np.zeros(2), np.ones(2))
+
+
+def test_a_demonstration_that_does_not_move_needs_an_explicit_speed_limit() -> None:
+    times, still = np.linspace(0.0, 1.0, 20), np.ones((20, 3))
+    with pytest.raises(InputError, match="does not move"):
+        LinearDS.fit(times, still)
+    model = LinearDS.fit(times, still, max_speed=0.5)
+    assert np.linalg.eigvalsh(model.gain).min() > 0.0
+    trajectory = model.rollout(model.start, model.goal + 0.1, 0.01, horizon_s=5.0)
+    assert np.linalg.norm(trajectory.positions[-1] - (model.goal + 0.1)) < 1e-3
