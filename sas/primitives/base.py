@@ -88,7 +88,7 @@ class Primitive(Protocol):
         ...
 
     @classmethod
-    def fit(cls, times_s: npt.ArrayLike, positions: npt.ArrayLike) -> Self:
+    def fit(cls, times_s: npt.ArrayLike, positions: npt.ArrayLike, /) -> Self:
         """Learn from one demonstration: times shape (n,), positions shape (n, d)."""
         ...
 

@@ -27,7 +27,7 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.io.atomic import write_atomic
-from sas.primitives.base import FloatArray
+from sas.primitives.base import FloatArray, Primitive
 from sas.primitives.dmp import DMP
 from sas.primitives.euler_dmp import EulerDMP
 from sas.primitives.linear_ds import LinearDS
@@ -38,8 +38,7 @@ FORMAT_VERSION = 1
 META_KEY = "__meta__"
 SINGLE_NAME = "primitive"
 
-Saved = LinearDS | DMP | EulerDMP | QuaternionDMP
-CLASSES: dict[str, type[Saved]] = {
+CLASSES: dict[str, type[Primitive]] = {
     "LinearDS": LinearDS,
     "DMP": DMP,
     "EulerDMP": EulerDMP,
@@ -47,12 +46,12 @@ CLASSES: dict[str, type[Saved]] = {
 }
 
 
-def save(path: str | os.PathLike[str], primitive: Saved) -> None:
+def save(path: str | os.PathLike[str], primitive: Primitive) -> None:
     """Write one primitive to ``path`` (.npz) atomically."""
     save_many(path, {SINGLE_NAME: primitive})
 
 
-def load(path: str | os.PathLike[str]) -> Saved:
+def load(path: str | os.PathLike[str]) -> Primitive:
     """Read the one primitive in ``path``."""
     primitives = load_many(path)
     if len(primitives) != 1:
@@ -60,12 +59,12 @@ def load(path: str | os.PathLike[str]) -> Saved:
     return next(iter(primitives.values()))
 
 
-def save_many(path: str | os.PathLike[str], primitives: Mapping[str, Saved]) -> None:
+def save_many(path: str | os.PathLike[str], primitives: Mapping[str, Primitive]) -> None:
     """Write named primitives to one ``.npz`` file atomically (names must not contain '/')."""
     write_atomic(path, to_bytes(primitives))
 
 
-def to_bytes(primitives: Mapping[str, Saved]) -> bytes:
+def to_bytes(primitives: Mapping[str, Primitive]) -> bytes:
     """The ``.npz`` content of :func:`save_many`."""
     arrays: dict[str, np.ndarray[Any, Any]] = {}
     meta: dict[str, Any] = {"format": FORMAT_NAME, "version": FORMAT_VERSION, "primitives": {}}
@@ -85,7 +84,7 @@ def to_bytes(primitives: Mapping[str, Saved]) -> bytes:
     return buffer.getvalue()
 
 
-def load_many(path: str | os.PathLike[str]) -> dict[str, Saved]:
+def load_many(path: str | os.PathLike[str]) -> dict[str, Primitive]:
     """Read every primitive in ``path``, by name."""
     source = Path(path)
     try:
@@ -96,7 +95,7 @@ def load_many(path: str | os.PathLike[str]) -> dict[str, Saved]:
     except (OSError, ValueError, zipfile.BadZipFile) as error:
         raise InputError(f"{source}: not a sas primitive file (.npz): {error}") from error
     meta = _meta(source, arrays)
-    loaded: dict[str, Saved] = {}
+    loaded: dict[str, Primitive] = {}
     for name, entry in meta["primitives"].items():
         if not isinstance(entry, dict) or entry.get("class") not in CLASSES:
             found = entry.get("class") if isinstance(entry, dict) else entry

@@ -184,3 +184,11 @@ def test_bad_gains_and_steps_are_rejected() -> None:
         dmp.rollout(dmp.start, dmp.goal, 0.0)
     with pytest.raises(InputError, match="goal must have shape"):
         dmp.rollout(dmp.start, dmp.goal[:2], 0.01)
+
+
+def test_a_new_goal_of_the_wrong_shape_is_rejected() -> None:
+    times, positions = curved_demo(1, samples=50)
+    dmp = DMP.fit(times, positions)
+    state = dmp.initial_state(dmp.start, dmp.goal)
+    with pytest.raises(InputError, match="new goal has shape"):
+        state.with_goal([0.0, 1.0])
