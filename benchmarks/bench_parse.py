@@ -5,19 +5,24 @@ pour subtasks and its two leaves), then measures in the same run:
 
 * bare Lark: an LALR parse of the same text with a minimal grammar (Lark's default parse tree,
   no transformer, no checks) - the ceiling;
-* sas: parse + AST (one pass) + every static check (``LTM.from_text``);
+* sas: parse + AST (one pass) + every static check (``LTM.from_text``, which pauses the cyclic
+  garbage collector while it allocates); the pair is timed once as a user runs them and once
+  with the collector paused for both, to show what is left of the comparison;
 * ``sas check FILE`` in a fresh process, end to end (target < 5 s);
 * ``sas check`` on a ~1 MB file of deep and wide schemata (no blow-up: target a few seconds).
 
-Prints schemata/s for both and the ratio (target >= 50 %). Run: ``python benchmarks/bench_parse.py``.
+Prints schemata/s for both and the ratio (target >= 50 %).
+Run: ``python benchmarks/bench_parse.py``.
 """
 
 from __future__ import annotations
 
+import gc
 import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from lark import Lark
@@ -31,7 +36,8 @@ MINIMAL_GRAMMAR = r"""
 start: statement*
 ?statement: "arms" NAME ("," NAME)* "." -> arms
           | "objects" NAME ("," NAME)* "." -> objects
-          | "schema" "(" term "," "<" [item ("," item)*] ">" "," cond ["," "uses" "(" term ("," term)* ")"] ")" "." -> schema
+          | "schema" "(" term "," "<" [item ("," item)*] ">" "," cond [uses] ")" "." -> schema
+uses: "," "uses" "(" term ("," term)* ")"
 item: "(" term "," cond ")"
 ?term: VAR | NAME | NAME "(" term ("," term)* ")" -> compound
 ?cond: conj ("|" conj)*
@@ -78,13 +84,19 @@ def large_file(target_bytes: int) -> str:
     return "\n".join(lines) + "\n"
 
 
-def best_seconds(action: object, repeats: int = REPEATS) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        action()  # type: ignore[operator]
-        times.append(time.perf_counter() - start)
-    return min(times)
+def best_seconds(actions: dict[str, Callable[[], object]], gc_paused: bool) -> dict[str, float]:
+    """Best of REPEATS wall times of each action, interleaved so that load noise hits all."""
+    best = dict.fromkeys(actions, float("inf"))
+    for _ in range(REPEATS):
+        for name, action in actions.items():
+            gc.collect()
+            if gc_paused:
+                gc.disable()
+            start = time.perf_counter()
+            action()
+            best[name] = min(best[name], time.perf_counter() - start)
+            gc.enable()
+    return best
 
 
 def check_seconds(path: Path) -> tuple[float, int]:
@@ -102,12 +114,18 @@ def main() -> None:
     text = generated_file(SCHEMATA)
     count = text.count("schema(")
     bare = Lark(MINIMAL_GRAMMAR, parser="lalr")
-    bare_s = best_seconds(lambda: bare.parse(text))
-    sas_s = best_seconds(lambda: LTM.from_text(text, "bench.schema"))
+    actions: dict[str, Callable[[], object]] = {
+        "bare": lambda: bare.parse(text),
+        "sas": lambda: LTM.from_text(text, "bench.schema"),
+    }
     print(f"file: {count} schemata, {len(text) / 1e6:.2f} MB")
-    print(f"bare Lark LALR parse : {count / bare_s:10.0f} schemata/s ({bare_s:.3f} s)")
-    print(f"sas parse+AST+checks : {count / sas_s:10.0f} schemata/s ({sas_s:.3f} s)")
-    print(f"ratio sas / bare     : {bare_s / sas_s:10.1%} (target >= 50 %)")
+    for label, paused in (("as run", False), ("both with gc paused", True)):
+        best = best_seconds(actions, paused)
+        bare_s, sas_s = best["bare"], best["sas"]
+        print(f"[{label}]")
+        print(f"  bare Lark LALR parse : {count / bare_s:8.0f} schemata/s ({bare_s:.3f} s)")
+        print(f"  sas parse+AST+checks : {count / sas_s:8.0f} schemata/s ({sas_s:.3f} s)")
+        print(f"  ratio sas / bare     : {bare_s / sas_s:8.1%} (target >= 50 %)")
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "bench.schema"
         path.write_text(text, encoding="utf-8")

@@ -12,7 +12,7 @@ from typing import Any
 
 from sas.ltm.checks import check
 from sas.ltm.diagnostics import Severity
-from sas.ltm.loader import load_files
+from sas.ltm.loader import bulk_allocation, load_files
 
 
 def register(subparsers: Any) -> None:
@@ -28,7 +28,8 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     errors = warnings = 0
     for file in args.files:
-        _, diagnostics = check(load_files([file]))
+        with bulk_allocation():
+            _, diagnostics = check(load_files([file]))
         for diagnostic in diagnostics:
             print(diagnostic)
             if diagnostic.severity is Severity.ERROR:

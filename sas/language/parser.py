@@ -93,24 +93,22 @@ class _AstBuilder:
     def __init__(self) -> None:
         self.file = "<string>"
         self.comments: list[Comment] = []
-        self._open: list[int] = []  # nesting added by each open parenthesis
-        self._nesting = 0  # sum of self._open
-        self._negations = 0  # '!' since the last parenthesis or primary
+        self._open = 0  # parentheses open
+        self._negations = 0  # '!' read but not yet reduced into a negation
 
     def reset(self, file: str) -> None:
         self.file = file
         self.comments = []
-        self._open = []
-        self._nesting = 0
+        self._open = 0
         self._negations = 0
 
     def _span(self, token: Token) -> Span:
         return Span(
             self.file,
-            token.line or 1,
-            token.column or 1,
-            token.end_line or 1,
-            (token.end_column or 2) - 1,
+            token.line,  # type: ignore[arg-type]
+            token.column,  # type: ignore[arg-type]
+            token.end_line,  # type: ignore[arg-type]
+            token.end_column - 1,  # type: ignore[operator]
         )
 
     def _join(self, first: Span | None, last: Span | None) -> Span | None:
@@ -118,48 +116,37 @@ class _AstBuilder:
             return first or last
         return Span(self.file, first.line, first.column, last.end_line, last.end_column)
 
-    def _too_deep(self, token: Token) -> None:
-        if self._nesting + self._negations > MAX_NESTING:
-            raise _LocatedProblem(
-                f"nesting deeper than {MAX_NESTING} levels", token.line or 1, token.column or 1
-            )
-
-    # ------------------------------------------------------------------ terminal callbacks
-    def NAME(self, token: Token) -> Token:
+    def _name(self, token: Token) -> str:
+        """The text of a NAME token; keywords are refused (the contextual lexer lets them in)."""
         if token.value in KEYWORDS:
             raise _LocatedProblem(
                 f"'{token.value}' is a keyword and cannot be used as a name",
                 token.line or 1,
                 token.column or 1,
             )
-        self._negations = 0
-        return token
+        return token.value
 
-    def VAR(self, token: Token) -> Token:
-        self._negations = 0
-        return token
+    def _too_deep(self, token: Token) -> None:
+        if self._open + self._negations > MAX_NESTING:
+            raise _LocatedProblem(
+                f"nesting deeper than {MAX_NESTING} levels", token.line or 1, token.column or 1
+            )
 
-    def TRUE(self, token: Token) -> Token:
-        self._negations = 0
-        return token
-
+    # ------------------------------------------------------------------ terminal callbacks
+    # Nesting = open parentheses + '!' not yet reduced into a negation; both are known when
+    # the token is read, before any recursive structure exists.
     def BANG(self, token: Token) -> Token:
         self._negations += 1
         self._too_deep(token)
         return token
 
     def LPAR(self, token: Token) -> Token:
-        level = 1 + self._negations
-        self._open.append(level)
-        self._nesting += level
-        self._negations = 0
+        self._open += 1
         self._too_deep(token)
         return token
 
     def RPAR(self, token: Token) -> Token:
-        if self._open:
-            self._nesting -= self._open.pop()
-        self._negations = 0
+        self._open -= 1
         return token
 
     def COMMENT(self, token: Token) -> Token:
@@ -170,25 +157,25 @@ class _AstBuilder:
     def start(self, children: list[Statement]) -> tuple[Statement, ...]:
         return tuple(children)
 
-    def task_text(self, children: list[Term]) -> Term:
-        return children[0]
+    def task_text(self, children: list[Any]) -> Term:
+        return self._term(children[0])
 
     def include(self, children: list[Token]) -> Include:
         keyword, path = children
         return Include(_unquote(path.value), self._join(self._span(keyword), self._span(path)))
 
     def arms(self, children: list[Token]) -> ArmsDecl:
-        names = tuple(token.value for token in children[1:])
+        names = tuple(self._name(token) for token in children[1:])
         return ArmsDecl(names, self._join(self._span(children[0]), self._span(children[-1])))
 
     def objects(self, children: list[Token]) -> ObjectsDecl:
-        names = tuple(token.value for token in children[1:])
+        names = tuple(self._name(token) for token in children[1:])
         return ObjectsDecl(names, self._join(self._span(children[0]), self._span(children[-1])))
 
     def schema(self, children: list[Any]) -> Schema:
         keyword, head, body, postcondition, uses, closing = children
         return Schema(
-            head,
+            self._term(head),  # type: ignore[arg-type]
             body,
             postcondition,
             uses or (),
@@ -198,10 +185,10 @@ class _AstBuilder:
     def primitive(self, children: list[Any]) -> Primitive:
         keyword, task, kind, arm, target, ref, closing = children
         return Primitive(
-            task,
+            self._term(task),
             PrimitiveKind(kind.value),
-            arm,
-            target,
+            self._term(arm),
+            self._term(target),
             _unquote(ref.value),
             self._join(self._span(keyword), self._span(closing)),
         )
@@ -211,27 +198,31 @@ class _AstBuilder:
 
     def body_item(self, children: list[Any]) -> BodyItem:
         opening, task, releaser, closing = children
-        return BodyItem(task, releaser, self._join(self._span(opening), self._span(closing)))
+        return BodyItem(
+            self._term(task), releaser, self._join(self._span(opening), self._span(closing))
+        )
 
     def uses(self, children: list[Any]) -> tuple[Term, ...]:
-        return tuple(children[1:])
+        return tuple(self._term(child) for child in children[1:])
 
-    def const(self, children: list[Token]) -> Const:
-        (token,) = children
-        return Const(token.value, self._span(token))
-
-    def var(self, children: list[Token]) -> Var:
-        (token,) = children
-        return Var(token.value, self._span(token))
-
-    def string(self, children: list[Token]) -> Str:
-        (token,) = children
-        return Str(_unquote(token.value), self._span(token))
+    def _term(self, node: Token | Term) -> Term:
+        """A term from a child: single tokens arrive unwrapped (the grammar does not wrap them,
+        which saves a reduction per leaf)."""
+        if not isinstance(node, Token):
+            return node
+        kind = node.type
+        if kind == "VAR":
+            return Var(node.value, self._span(node))
+        if kind == "STRING":
+            return Str(_unquote(node.value), self._span(node))
+        return Const(self._name(node), self._span(node))
 
     def compound(self, children: list[Any]) -> Compound:
         functor, *args, closing = children
         return Compound(
-            functor.value, tuple(args), self._join(self._span(functor), self._span(closing))
+            self._name(functor),
+            tuple(self._term(arg) for arg in args),
+            self._join(self._span(functor), self._span(closing)),
         )
 
     def disjunction(self, children: list[Condition]) -> Or:
@@ -242,6 +233,7 @@ class _AstBuilder:
 
     def negation(self, children: list[Any]) -> Not:
         bang, operand = children
+        self._negations -= 1
         return Not(operand, self._join(self._span(bang), operand.span))
 
     def true_(self, children: list[Token]) -> TrueCond:
@@ -249,14 +241,20 @@ class _AstBuilder:
 
     def done(self, children: list[Any]) -> Done:
         keyword, task, closing = children
-        return Done(task, self._join(self._span(keyword), self._span(closing)))
+        return Done(self._term(task), self._join(self._span(keyword), self._span(closing)))
 
     def parenthesised(self, children: list[Any]) -> Condition:
         condition: Condition = children[0]
         return condition
 
-    def atom(self, children: list[Var | Const]) -> Atom:
-        return Atom(tuple(children), self._join(children[0].span, children[-1].span))
+    def atom(self, children: list[Token]) -> Atom:
+        parts = tuple(
+            Var(token.value, self._span(token))
+            if token.type == "VAR"
+            else Const(self._name(token), self._span(token))
+            for token in children
+        )
+        return Atom(parts, self._join(parts[0].span, parts[-1].span))
 
 
 def _source_line(text: str, line: int) -> str:

@@ -8,7 +8,9 @@ before the statements after the include.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import contextlib
+import gc
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -26,6 +28,23 @@ class LoadedFiles:
     files: list[SchemaFile] = field(default_factory=list)
     sources: dict[str, str] = field(default_factory=dict)
     diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+@contextlib.contextmanager
+def bulk_allocation() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while a large LTM is parsed and checked.
+
+    A parse allocates millions of small acyclic objects (tokens, AST nodes, spans); each
+    generation-2 collection would rescan all of them, which makes loading grow faster than
+    linearly. The AST has no reference cycles, so nothing is lost by collecting afterwards.
+    """
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def load_files(paths: Sequence[str | Path]) -> LoadedFiles:

@@ -41,7 +41,7 @@ from sas.language.ast import (
 )
 from sas.ltm.diagnostics import Diagnostic, SchemaCheckError
 from sas.ltm.index import HeadIndex, task_key
-from sas.ltm.loader import LoadedFiles, load_files, load_text
+from sas.ltm.loader import LoadedFiles, bulk_allocation, load_files, load_text
 from sas.ltm.unify import substitute, unify, variable_names
 
 __all__ = ["LTM", "Method", "task_key"]
@@ -144,12 +144,14 @@ class LTM:
         Raises :class:`SchemaCheckError` (with all diagnostics) if any error is found; the
         warnings of a successful load are in :attr:`diagnostics`.
         """
-        return cls._checked(load_files(paths))
+        with bulk_allocation():
+            return cls._checked(load_files(paths))
 
     @classmethod
     def from_text(cls, text: str, file: str = "<string>") -> LTM:
         """Like :meth:`load` for text; includes are resolved relative to ``file``'s folder."""
-        return cls._checked(load_text(text, file))
+        with bulk_allocation():
+            return cls._checked(load_text(text, file))
 
     @classmethod
     def _checked(cls, loaded: LoadedFiles) -> LTM:

@@ -103,23 +103,32 @@ def substitute(x: Condition, bindings: Bindings) -> Condition: ...
 def substitute(x: BodyItem, bindings: Bindings) -> BodyItem: ...
 def substitute(x: Term | Condition | BodyItem, bindings: Bindings) -> Term | Condition | BodyItem:
     """``x`` with every bound variable replaced by its binding (applied once; spans kept)."""
-    if isinstance(x, Var):
-        return bindings.get(x.name, x)
-    if isinstance(x, Const | Str | TrueCond):
+    kind = type(x)
+    if kind is Var:
+        return bindings.get(x.name, x)  # type: ignore[union-attr]
+    if kind is Compound:
+        return Compound(
+            x.functor,  # type: ignore[union-attr]
+            tuple([substitute(a, bindings) for a in x.args]),  # type: ignore[union-attr]
+            x.span,
+        )
+    if kind is Const or kind is Str or kind is TrueCond:
         return x
-    if isinstance(x, Compound):
-        return Compound(x.functor, tuple(substitute(a, bindings) for a in x.args), x.span)
-    if isinstance(x, Atom):
-        return Atom(tuple(_substitute_part(p, bindings) for p in x.parts), x.span)
-    if isinstance(x, Done):
-        return Done(substitute(x.task, bindings), x.span)
-    if isinstance(x, Not):
-        return Not(substitute(x.operand, bindings), x.span)
-    if isinstance(x, And):
-        return And(tuple(substitute(op, bindings) for op in x.operands), x.span)
-    if isinstance(x, Or):
-        return Or(tuple(substitute(op, bindings) for op in x.operands), x.span)
-    return BodyItem(substitute(x.task, bindings), substitute(x.releaser, bindings), x.span)
+    if kind is Atom:
+        return Atom(tuple([_substitute_part(p, bindings) for p in x.parts]), x.span)  # type: ignore[union-attr]
+    if kind is BodyItem:
+        return BodyItem(
+            substitute(x.task, bindings),  # type: ignore[union-attr]
+            substitute(x.releaser, bindings),  # type: ignore[union-attr]
+            x.span,
+        )
+    if kind is Done:
+        return Done(substitute(x.task, bindings), x.span)  # type: ignore[union-attr]
+    if kind is Not:
+        return Not(substitute(x.operand, bindings), x.span)  # type: ignore[union-attr]
+    if kind is And:
+        return And(tuple([substitute(op, bindings) for op in x.operands]), x.span)  # type: ignore[union-attr]
+    return Or(tuple([substitute(op, bindings) for op in x.operands]), x.span)  # type: ignore[union-attr]
 
 
 def _substitute_part(part: Var | Const, bindings: Bindings) -> Var | Const:
@@ -139,25 +148,52 @@ def variables(x: Term | Condition | BodyItem) -> Iterator[Var]:
     stack: list[Term | Condition | BodyItem] = [x]
     while stack:
         node = stack.pop()
-        if isinstance(node, Var):
-            yield node
-        elif isinstance(node, Compound):
-            stack.extend(reversed(node.args))
-        elif isinstance(node, Atom):
-            stack.extend(reversed(node.parts))
-        elif isinstance(node, Done):
-            stack.append(node.task)
-        elif isinstance(node, Not):
-            stack.append(node.operand)
-        elif isinstance(node, And | Or):
-            stack.extend(reversed(node.operands))
-        elif isinstance(node, BodyItem):
-            stack.extend((node.releaser, node.task))
+        kind = type(node)
+        if kind is Var:
+            yield node  # type: ignore[misc]
+        elif kind is Compound or kind is Atom:
+            children = node.args if kind is Compound else node.parts  # type: ignore[union-attr]
+            stack.extend(reversed(children))
+        elif kind is Done:
+            stack.append(node.task)  # type: ignore[union-attr]
+        elif kind is Not:
+            stack.append(node.operand)  # type: ignore[union-attr]
+        elif kind is And or kind is Or:
+            stack.extend(reversed(node.operands))  # type: ignore[union-attr]
+        elif kind is BodyItem:
+            stack.extend((node.releaser, node.task))  # type: ignore[union-attr]
 
 
 def variable_names(x: Term | Condition | BodyItem) -> list[str]:
     """Distinct variable names of ``x`` (``_`` excluded) in order of first appearance."""
-    return list(dict.fromkeys(v.name for v in variables(x) if v.name != ANONYMOUS))
+    found: dict[str, None] = {}
+    _collect_names(x, found)
+    found.pop(ANONYMOUS, None)
+    return list(found)
+
+
+def _collect_names(node: Term | Condition | BodyItem, found: dict[str, None]) -> None:
+    """Add the variable names of ``node`` to ``found`` (recursion bounded by the nesting limit)."""
+    kind = type(node)
+    if kind is Var:
+        found[node.name] = None  # type: ignore[union-attr]
+    elif kind is Compound:
+        for arg in node.args:  # type: ignore[union-attr]
+            _collect_names(arg, found)
+    elif kind is Atom:
+        for part in node.parts:  # type: ignore[union-attr]
+            if type(part) is Var:
+                found[part.name] = None
+    elif kind is BodyItem:
+        _collect_names(node.task, found)  # type: ignore[union-attr]
+        _collect_names(node.releaser, found)  # type: ignore[union-attr]
+    elif kind is Done:
+        _collect_names(node.task, found)  # type: ignore[union-attr]
+    elif kind is Not:
+        _collect_names(node.operand, found)  # type: ignore[union-attr]
+    elif kind is And or kind is Or:
+        for operand in node.operands:  # type: ignore[union-attr]
+            _collect_names(operand, found)
 
 
 def is_ground(term: Term) -> bool:
