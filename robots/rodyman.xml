@@ -61,7 +61,7 @@
       <geom name="pedestal" type="cylinder" size="0.11 0.39" pos="0 0 0.39" rgba="0.35 0.35 0.4 1"/>
       <body name="torso_yaw_link" pos="0 0 0.80" gravcomp="1">
         <inertial pos="0 0 0" mass="2.0" diaginertia="0.01 0.01 0.01"/>
-        <joint name="torso_yaw" class="torso" axis="0 0 1" range="-1.0 1.0"/>
+        <joint name="torso_yaw" class="torso" axis="0 0 1" range="-1.3 1.3"/>
         <geom type="cylinder" size="0.10 0.02" rgba="0.35 0.35 0.4 1"/>
         <body name="torso" gravcomp="1">
           <inertial pos="0 0 0.15" mass="8.0" diaginertia="0.15 0.12 0.06"/>
@@ -180,7 +180,7 @@
   </worldbody>
 
   <actuator>
-    <position class="torso" name="torso_yaw" joint="torso_yaw" ctrlrange="-1.0 1.0"/>
+    <position class="torso" name="torso_yaw" joint="torso_yaw" ctrlrange="-1.3 1.3"/>
     <position class="torso" name="torso_pitch" joint="torso_pitch" ctrlrange="-0.3 0.8"/>
     <position class="head" name="head_yaw" joint="head_yaw" ctrlrange="-1.2 1.2"/>
     <position class="head" name="head_pitch" joint="head_pitch" ctrlrange="-0.4 1.0"/>

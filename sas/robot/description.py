@@ -86,6 +86,7 @@ class RobotDescription:
     head_joints: tuple[str, ...]
     torso_bounds_rad: Mapping[str, Interval] = field(hash=False)
     home_rad: Mapping[str, float] = field(hash=False)
+    natural_shoulder_rad: Mapping[str, float] = field(hash=False)
     elbow_sphere: ElbowSphere
     head_camera: str
 
@@ -161,19 +162,22 @@ def _body_id(model: mujoco.MjModel, name: str) -> int:
     return int(body)
 
 
-#: RoDyMan-like home posture of the left arm (rad): the hand beside the table's near edge at
-#: about (0.28, 0.30, 0.98) m, pointing forward (hand frame = world axes), elbow bent. The right
-#: arm mirrors it (angles about x and z change sign). The shoulder angles are the "natural
-#: orientation" of the shoulder-posture task.
+#: RoDyMan-like home posture of the left arm (rad): the hand above the table's near edge at
+#: about (0.28, 0.32, 1.05) m (clear of the bottles' caps), pointing forward and slightly up,
+#: elbow bent, every joint at least 0.3 rad inside its limits. The right
+#: arm mirrors it (angles about x and z change sign).
 _RODYMAN_HOME_ARM_RAD = {
-    "shoulder_pitch": 0.0,
-    "shoulder_roll": 0.4,
-    "shoulder_yaw": 0.65,
-    "elbow": -2.25,
-    "wrist_yaw": 0.5,
-    "wrist_pitch": 0.9,
-    "wrist_roll": -0.3,
+    "shoulder_pitch": -0.25,
+    "shoulder_roll": 0.41,
+    "shoulder_yaw": 0.75,
+    "elbow": -2.26,
+    "wrist_yaw": 0.53,
+    "wrist_pitch": 0.86,
+    "wrist_roll": -0.36,
 }
+#: The "natural orientation" of the left shoulder (rad) for the shoulder-posture task: upper arm
+#: forward and down, as a person working at a table holds it.
+_RODYMAN_NATURAL_SHOULDER_RAD = {"shoulder_pitch": -0.6, "shoulder_roll": 0.15, "shoulder_yaw": 0.0}
 _MIRRORED_JOINTS = ("shoulder_roll", "shoulder_yaw", "wrist_yaw", "wrist_roll")
 
 
@@ -188,6 +192,7 @@ def rodyman(model_file: Path | None = None) -> RobotDescription:
     model = mujoco.MjModel.from_xml_path(str(path))
     arms = []
     home: dict[str, float] = {}
+    natural: dict[str, float] = {}
     for side, sign in (("left", 1.0), ("right", -1.0)):
         joints = chain_joints(model, f"{side}_hand_tcp", "torso")
         if len(joints) != ARM_DOF:
@@ -207,6 +212,8 @@ def rodyman(model_file: Path | None = None) -> RobotDescription:
         for suffix, angle in _RODYMAN_HOME_ARM_RAD.items():
             mirrored = sign * angle if suffix in _MIRRORED_JOINTS else angle
             home[f"{side}_{suffix}"] = mirrored
+        for suffix, angle in _RODYMAN_NATURAL_SHOULDER_RAD.items():
+            natural[f"{side}_{suffix}"] = sign * angle if suffix in _MIRRORED_JOINTS else angle
     torso = chain_joints(model, "torso", "pedestal")
     home.update({joint: 0.0 for joint in torso})
     home.update({"head_yaw": 0.0, "head_pitch": 0.55})
@@ -217,8 +224,9 @@ def rodyman(model_file: Path | None = None) -> RobotDescription:
         torso_body="torso",
         torso_joints=torso,
         head_joints=chain_joints(model, "head", "torso"),
-        torso_bounds_rad={"torso_yaw": Interval(-0.8, 0.8), "torso_pitch": Interval(-0.15, 0.6)},
+        torso_bounds_rad={"torso_yaw": Interval(-1.0, 1.0), "torso_pitch": Interval(-0.15, 0.6)},
         home_rad=home,
+        natural_shoulder_rad=natural,
         elbow_sphere=ElbowSphere(
             center_body="torso", center_offset_m=(0.0, 0.0, 0.15), radius_m=0.25
         ),

@@ -5,15 +5,16 @@ together instead of two controllers fighting over the torso joints):
 
     e   = [p_t - p ; log3(R_t R^T)] per active hand (clipped per iteration)
     J#  = J^T (J J^T + lambda^2 I)^-1                     damped pseudo-inverse
-    dq  = J# e + (I - J# J) sum_k dq_k                   secondary tasks in the null space
+    dq  = J# e + (I - J+ J) sum_k dq_k                   secondary tasks in the null space
     q  <- clip(q + dq, q_min, q_max)                      joint limits inside the iteration
 
 over the coordinates of the torso and of the active arms (an arm without a target keeps its
-joints). Without the clamp inside the loop a joint stuck at a limit leaves a steady error of
-centimetres. The secondary tasks are torso bounds, shoulder posture and the elbow sphere; they
-are not guaranteed, so the report lists their violations at the result. An unreachable target
-ends after ``max_iterations`` with ``converged = False`` (or :class:`UnreachableTargetError`
-from :meth:`WholeBodyIK.solve_or_raise`), never a hang.
+joints); J+ is the undamped pseudo-inverse, so the projector is exact. Without the clamp
+inside the loop a joint stuck at a limit leaves a steady error of centimetres. The secondary
+tasks are torso bounds, shoulder posture and the elbow sphere; they are not guaranteed, so the
+report lists their violations at the result. An unreachable target ends after
+``max_iterations`` with ``converged = False`` (or :class:`UnreachableTargetError` from
+:meth:`WholeBodyIK.solve_or_raise`), never a hang.
 """
 
 from __future__ import annotations
@@ -112,10 +113,10 @@ class WholeBodyIK:
         self._hand_frame = {arm.name: robot.frame_id(arm.hand_body) for arm in description.arms}
         self._torso = robot.q_indices(description.torso_joints)
         self._arm_joints = {arm.name: robot.q_indices(arm.joints) for arm in description.arms}
-        home = robot.home_q()
+        natural = description.natural_shoulder_rad
         self.shoulder_posture = ShoulderPostureTask(
             natural_rad=tuple(
-                (arm.name, robot.q_index(j), float(home[robot.q_index(j)]))
+                (arm.name, robot.q_index(j), float(natural[j]))
                 for arm in description.arms
                 for j in arm.shoulder_joints
             )
@@ -156,7 +157,9 @@ class WholeBodyIK:
             jacobian @ jacobian.T + damping, np.eye(len(error))
         )
         secondary = sum((task.velocity(state, arms) for task in self.tasks), np.zeros(len(active)))
-        null_projector = np.eye(len(active)) - pseudo_inverse @ jacobian
+        # The projector uses the undamped pseudo-inverse: with the damped one, J N != 0 and the
+        # secondary tasks would leave a steady error of a millimetre or so on the hands.
+        null_projector = np.eye(len(active)) - np.linalg.pinv(jacobian, rcond=1e-4) @ jacobian
         step = pseudo_inverse @ error + null_projector @ secondary
         q_next = q.copy()
         q_next[active] = np.clip(

@@ -76,6 +76,11 @@ class RobotModel:
             q[self.q_index(joint)] = angle
         return q
 
+    def joint_origin(self, q: FloatArray, joint: str) -> FloatArray:
+        """World position (3,) m of ``joint``'s origin at configuration ``q``."""
+        pin.forwardKinematics(self.model, self.data, q)
+        return np.array(self.data.oMi[self.model.getJointId(joint)].translation)
+
     def frame_pose(self, q: FloatArray, body: str) -> tuple[FloatArray, FloatArray]:
         """World position (3,) m and rotation (3, 3) of body frame ``body`` at configuration q."""
         pin.framesForwardKinematics(self.model, self.data, q)

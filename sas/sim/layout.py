@@ -34,6 +34,8 @@ PIZZA_RADIUS_M = 0.12
 PIZZA_HALF_THICKNESS_M = 0.005
 #: Smallest distance (m) between two bottle centres in a drawn layout (room for the fingers).
 MIN_BOTTLE_SEPARATION_M = 0.10
+#: Smallest horizontal gap (m) between a bottle and the pizza's rim in a drawn layout.
+MIN_PIZZA_GAP_M = 0.02
 
 
 @dataclass(frozen=True)
@@ -73,7 +75,8 @@ def draw_object_positions(
 
     The pizza's centre goes in the central area; each bottle in the area ``bottle_areas``
     gives it (``"left"`` or ``"right"``), or, by default, two bottles drawn at random on each
-    side; every bottle at least :data:`MIN_BOTTLE_SEPARATION_M` from the others.
+    side; every bottle at least :data:`MIN_BOTTLE_SEPARATION_M` from the others and
+    :data:`MIN_PIZZA_GAP_M` clear of the pizza's rim.
     """
     rng = np.random.default_rng(seed)
     shuffled = [str(b) for b in rng.permutation(BOTTLES)]
@@ -94,12 +97,35 @@ def draw_object_positions(
             candidate = np.array(
                 [rng.uniform(*area.x_m), rng.uniform(*area.y_m), resting_height_m(bottle)]
             )
-            others = [p for name, p in positions.items() if name != PIZZA]
-            if all(
-                np.linalg.norm(candidate[:2] - p[:2]) >= MIN_BOTTLE_SEPARATION_M for p in others
-            ):
+            if not overlaps(bottle, candidate, positions, MIN_BOTTLE_SEPARATION_M, MIN_PIZZA_GAP_M):
                 positions[bottle] = candidate
                 break
         else:
             raise InputError(f"no room for {bottle} in the {side} area after {max_tries} tries")
     return positions
+
+
+def overlaps(
+    name: str,
+    position_m: FloatArray,
+    placed: Mapping[str, FloatArray],
+    bottle_separation_m: float = 2 * BOTTLE_RADIUS_M,
+    pizza_gap_m: float = 0.0,
+) -> bool:
+    """Whether object ``name`` at ``position_m`` comes too close to any object in ``placed``.
+
+    Bottles need ``bottle_separation_m`` between centres; a bottle and the pizza need
+    ``pizza_gap_m`` between the bottle's side and the pizza's rim (horizontal distances).
+    """
+    for other, other_position in placed.items():
+        if other == name:
+            continue
+        distance = float(
+            np.linalg.norm(np.asarray(position_m)[:2] - np.asarray(other_position)[:2])
+        )
+        if PIZZA in (name, other):
+            if distance < PIZZA_RADIUS_M + BOTTLE_RADIUS_M + pizza_gap_m:
+                return True
+        elif distance < bottle_separation_m:
+            return True
+    return False
