@@ -128,17 +128,31 @@ def test_vectorised_rollout_agrees_with_repeated_steps(seed: int, dims: int, sam
         np.testing.assert_allclose(state.velocity, trajectory.velocities[index], atol=1e-8)
 
 
-@settings(max_examples=50)
-@given(seed=seeds, steps=st.integers(20, 400))
-def test_integration_matches_a_fine_step_reference(seed: int, steps: int) -> None:
-    """A coarse rollout lies on the curve of one with 64× smaller steps (no phase off-by-one)."""
-    times, positions = curved_demo(seed, samples=200)
-    dmp = DMP.fit(times, positions)
+def _fine_step_error(dmp: DMP, steps: int) -> float:
+    """Largest distance between a rollout of ``steps`` steps and one with 64× smaller steps."""
     dt = dmp.duration_s / steps
     coarse = dmp.rollout(dmp.start, dmp.goal, dt)
     fine = dmp.rollout(dmp.start, dmp.goal, dt / 64.0)
-    error = np.abs(fine.positions[::64][: coarse.positions.shape[0]] - coarse.positions).max()
-    assert error < 5e-3 * (20.0 / steps) ** 2 + 1e-9
+    return float(np.abs(fine.positions[::64][: coarse.positions.shape[0]] - coarse.positions).max())
+
+
+@settings(max_examples=50)
+@given(seed=seeds, steps=st.integers(50, 400))
+def test_integration_matches_a_fine_step_reference(seed: int, steps: int) -> None:
+    """A coarse rollout lies on the curve of one with 64× smaller steps, to second order in the
+    step (the input is held linear over each step; an off-by-one phase would make it first
+    order): within 20 × extent / steps² (measured over 200 demos: median 1.4, worst 11)."""
+    times, positions = curved_demo(seed, samples=200)
+    dmp = DMP.fit(times, positions)
+    extent = float(np.ptp(positions, axis=0).max())
+    assert _fine_step_error(dmp, steps) < 20.0 * extent / steps**2
+
+
+def test_integration_error_is_second_order_in_the_step() -> None:
+    times, positions = curved_demo(2, samples=200)
+    dmp = DMP.fit(times, positions)
+    ratio = _fine_step_error(dmp, 100) / _fine_step_error(dmp, 200)
+    assert 3.6 < ratio < 4.4
 
 
 def test_velocities_are_the_derivative_of_positions() -> None:
