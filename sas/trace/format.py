@@ -55,7 +55,7 @@ def cycle_line(report: CycleReport) -> dict[str, Any]:
     if report.ended:
         line["behaviours_ended"] = [_ended(e) for e in report.ended]
     if report.retired:
-        line["retired"] = [[node_id, task] for node_id, task in report.retired]
+        line["retired"] = [[r.node_id, r.task] for r in report.retired]
     if report.failed:
         line["failed"] = [[node_id, task, reason] for node_id, task, reason in report.failed]
     line["outcome"] = report.outcome.value

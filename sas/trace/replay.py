@@ -2,7 +2,8 @@
 
 A fresh executive is built from the LTM text and the configuration in the header and driven by
 a :class:`ReplayWorld` that hands back, cycle by cycle, exactly what the recorded executive read
-(time, changed facts and positions, ended behaviours, cues). Since a cycle is a function of the
+(time, changed facts and positions, ended behaviours), and re-raises the recorded magnitude
+cues before their cycle. Since a cycle is a function of the
 WM and its inputs, the rebuilt WM equals the recorded one; each replayed cycle's outputs are
 also compared with the recorded ones and a difference raises :class:`TraceMismatchError`. A
 MuJoCo trace replays without MuJoCo.
@@ -123,6 +124,8 @@ class Trace:
             raise InputError(f"{self.path}: malformed trace header: {error}") from error
         for line in self.cycle_lines():
             world.load(line)
+            for target, factor in line.get("cues", ()):
+                executive.raise_magnitude(target, factor)
             report = executive.cycle()
             replayed = outputs_of(cycle_line(report))
             if replayed != outputs_of(line):

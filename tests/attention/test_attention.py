@@ -1,0 +1,106 @@
+"""Each attentional term moves emphasis e = μ/λ the right way (paper Sec. II-B)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from sas.attention import AttentionConfig, emphasis, magnitude, period_s, stimulus
+from sas.attention.stimulus import distances_m
+
+CONFIG = AttentionConfig()
+distance = st.floats(0.0, 5.0, allow_nan=False)
+positive = st.floats(0.01, 100.0, allow_nan=False)
+
+
+@given(distance, distance)
+def test_stimulus_is_in_unit_interval_and_falls_with_distance(d1: float, d2: float) -> None:
+    near, far = sorted((d1, d2))
+    s_near, s_far = stimulus(np.array([near, far]), CONFIG.distance_scale_m)
+    assert 0.0 < s_far <= s_near <= 1.0
+    if far - near > 1e-6:
+        assert s_far < s_near
+
+
+def test_stimulus_is_one_at_the_target() -> None:
+    assert stimulus(np.array([0.0]), 0.25)[0] == 1.0
+
+
+@given(st.floats(0.0, 1.0), st.floats(0.0, 1.0), st.booleans())
+def test_period_is_positive_bounded_and_shrinks_with_stimulus(
+    a: float, b: float, running: bool
+) -> None:
+    low, high = sorted((a, b))
+    flags = np.array([running, running])
+    p_low, p_high = period_s(np.array([low, high]), flags, CONFIG)
+    factor = CONFIG.running_factor if running else 1.0
+    assert CONFIG.period_min_s * factor <= p_high <= p_low <= CONFIG.period_max_s * factor
+    assert p_high > 0
+
+
+@given(st.floats(0.0, 1.0))
+def test_running_shortens_the_period(sigma: float) -> None:
+    waiting, running = period_s(np.array([sigma, sigma]), np.array([False, True]), CONFIG)
+    assert running < waiting
+
+
+@given(positive, positive, st.floats(1.01, 10.0), st.booleans())
+def test_magnitude_grows_with_parent_weight_cue_and_engagement(
+    parent: float, weight: float, factor: float, engaged: bool
+) -> None:
+    base = magnitude(parent, weight, 1.0, engaged, CONFIG)
+    assert magnitude(parent * factor, weight, 1.0, engaged, CONFIG) > base
+    assert magnitude(parent, weight * factor, 1.0, engaged, CONFIG) > base
+    assert magnitude(parent, weight, factor, engaged, CONFIG) > base
+    assert magnitude(parent, weight, 1.0, True, CONFIG) > magnitude(
+        parent, weight, 1.0, False, CONFIG
+    )
+
+
+@given(positive, positive, st.floats(1.01, 10.0))
+def test_emphasis_rises_with_magnitude_and_falls_with_period(
+    mu: float, lam: float, factor: float
+) -> None:
+    e = emphasis(np.array([mu]), np.array([lam]))[0]
+    assert e == pytest.approx(mu / lam)
+    assert emphasis(np.array([mu * factor]), np.array([lam]))[0] > e
+    assert emphasis(np.array([mu]), np.array([lam * factor]))[0] < e
+
+
+@given(distance, distance)
+def test_closer_target_gives_higher_emphasis_end_to_end(d1: float, d2: float) -> None:
+    near, far = sorted((d1, d2))
+    sigma = stimulus(np.array([near, far]), CONFIG.distance_scale_m)
+    lam = period_s(sigma, np.array([False, False]), CONFIG)
+    e_near, e_far = emphasis(np.ones(2), lam)
+    assert e_near >= e_far
+
+
+def test_distances_of_rows() -> None:
+    a = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
+    b = np.array([[3.0, 4.0, 0.0], [1.0, 1.0, 1.0]])
+    assert distances_m(a, b).tolist() == [5.0, 0.0]
+
+
+def test_weights_by_task_then_functor() -> None:
+    config = AttentionConfig(weights=(("add", 2.0), ("add(left,tomato)", 3.0)))
+    assert config.weight("add(left,tomato)", "add") == 3.0
+    assert config.weight("add(left,oil)", "add") == 2.0
+    assert config.weight("subtask(left,take,oil)", "subtask") == 1.0
+
+
+def test_config_round_trip_and_validation() -> None:
+    config = AttentionConfig(distance_scale_m=0.5, weights=(("add", 2.0),))
+    assert AttentionConfig.from_data(config.to_data()) == config
+    for bad in (
+        {"distance_scale_m": 0.0},
+        {"period_min_s": 0.0},
+        {"period_min_s": 2.0, "period_max_s": 1.0},
+        {"running_factor": 0.0},
+        {"engaged_gain": -1.0},
+        {"weights": (("add", 0.0),)},
+    ):
+        with pytest.raises(ValueError):
+            AttentionConfig(**bad)  # type: ignore[arg-type]

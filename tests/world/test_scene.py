@@ -1,0 +1,91 @@
+"""Scenes as data: the shipped pizza scene, seeded placements, validation errors."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from sas.errors import InputError
+from sas.resources import shipped_ltm
+from sas.world.scene import (
+    MoveTarget,
+    draw_positions,
+    load_scene,
+    scene_from_data,
+    scene_from_text,
+    scene_to_data,
+)
+
+PIZZA = load_scene(shipped_ltm("pizza.scene.toml"))
+
+
+def test_shipped_scene_has_the_paper_layout() -> None:
+    assert set(PIZZA.areas) == {"left", "central", "right"}
+    assert PIZZA.areas["central"].min_m == (0.35, -0.12)
+    assert PIZZA.areas["left"].max_m == (0.55, 0.45)
+    assert PIZZA.table_height_m == 0.75
+    assert PIZZA.objects["pizza"].areas == ("central",)
+    for arm in PIZZA.arms.values():
+        assert set(arm.reaches) == set(PIZZA.areas)
+    assert PIZZA.actions["place"].moves_to is MoveTarget.ORIGIN
+    assert PIZZA.actions["take"].adds == ("{A}.{O}.taken",)
+
+
+@given(st.integers(0, 2**32 - 1))
+def test_positions_lie_in_allowed_areas_with_capacity(seed: int) -> None:
+    positions = draw_positions(PIZZA, seed)
+    counts = dict.fromkeys(PIZZA.areas, 0)
+    for name, position in positions.items():
+        area = PIZZA.area_of(position)
+        assert area in PIZZA.objects[name].areas
+        assert position[2] == PIZZA.table_height_m
+        counts[area] += 1
+    for name, count in counts.items():
+        capacity = PIZZA.areas[name].capacity
+        assert capacity is None or count <= capacity
+
+
+@given(st.integers(0, 2**32 - 1))
+def test_same_seed_same_positions(seed: int) -> None:
+    first, second = draw_positions(PIZZA, seed), draw_positions(PIZZA, seed)
+    assert all(np.array_equal(first[n], second[n]) for n in first)
+
+
+def test_different_seeds_move_objects() -> None:
+    layouts = {tuple(np.round(draw_positions(PIZZA, s)["tomato"], 6)) for s in range(20)}
+    assert len(layouts) == 20
+
+
+def test_data_round_trip() -> None:
+    assert scene_from_data(scene_to_data(PIZZA)) == PIZZA
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("speed_m_s = 1\n[arms.left]\nhome_m = [0, 0]\n", "malformed scene"),
+        ("[arms.left\n", "not valid TOML"),
+        (
+            "[areas.a]\nmin_m=[0,0]\nmax_m=[1,1]\n[arms.left]\nhome_m=[0,0,0]\nreaches=['b']\n",
+            "unknown area 'b'",
+        ),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[objects.x]\nareas=['nowhere']\n",
+            "unknown area 'nowhere'",
+        ),
+        ("speed_m_s = 0\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n", "speed_m_s must be positive"),
+        ("", "no [arms.*] table"),
+    ],
+)
+def test_malformed_scenes_are_input_errors(text: str, message: str) -> None:
+    with pytest.raises(InputError, match=re.escape(message)):
+        scene_from_text(text, "bad.scene.toml")
+
+
+def test_missing_scene_file() -> None:
+    with pytest.raises(InputError, match="cannot read scene file"):
+        load_scene("/nonexistent/x.scene.toml")
