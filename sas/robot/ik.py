@@ -52,7 +52,10 @@ class IKSettings:
 
     ``damping`` is lambda; ``max_step_m`` / ``max_step_rad`` clip the hand error used in one
     iteration (large errors are taken in several steps); converged means every active hand
-    within ``position_tolerance_m`` and ``orientation_tolerance_rad``.
+    within ``position_tolerance_m`` and ``orientation_tolerance_rad``. A solve that does not
+    converge from its start is restarted up to ``restarts`` times from configurations drawn
+    (with ``restart_seed``) inside the joint limits and the torso bounds: a local method can
+    stall at joint limits while a solution exists in another posture.
     """
 
     damping: float = 0.02
@@ -61,6 +64,8 @@ class IKSettings:
     position_tolerance_m: float = 1e-3
     orientation_tolerance_rad: float = np.deg2rad(1.0)
     max_iterations: int = 300
+    restarts: int = 6
+    restart_seed: int = 0
 
 
 @dataclass(frozen=True)
@@ -139,6 +144,11 @@ class WholeBodyIK:
                 radius_m=sphere.radius_m,
             ),
         )
+        self._restart_low = robot.lower_rad.copy()
+        self._restart_high = robot.upper_rad.copy()
+        for joint, bound in description.torso_bounds_rad.items():
+            self._restart_low[robot.q_index(joint)] = bound.low
+            self._restart_high[robot.q_index(joint)] = bound.high
 
     def active_indices(self, arms: tuple[str, ...]) -> IntArray:
         """Coordinates moved when ``arms`` have targets: the torso and those arms' chains."""
@@ -188,12 +198,36 @@ class WholeBodyIK:
     def solve(
         self, q0: FloatArray, targets: Mapping[str, HandTarget], max_iterations: int | None = None
     ) -> IKResult:
-        """Iterate from ``q0`` until the hands converge and the null-space motion settles.
+        """Iterate from ``q0`` until the hands converge and the null-space tasks hold.
 
-        Stops at ``max_iterations`` (settings' default) at the latest; the report says whether
-        it converged and which secondary tasks are violated.
+        Each attempt stops at ``max_iterations`` (settings' default) at the latest; if it does
+        not converge with every task holding, up to ``settings.restarts`` more attempts start
+        from drawn configurations. Returns the first clean solution, else the attempt with the
+        smallest hand error; ``report.iterations`` counts every attempt's iterations.
         """
         limit = self.settings.max_iterations if max_iterations is None else max_iterations
+        rng = np.random.default_rng(self.settings.restart_seed)
+        active = self.active_indices(self._known_arms(targets))
+        best: IKResult | None = None
+        total = 0
+        start = q0.copy()
+        for _attempt in range(self.settings.restarts + 1):
+            result = self._attempt(start, targets, limit)
+            total += result.report.iterations
+            if best is None or _worst_error(result.report) < _worst_error(best.report):
+                best = result
+            if result.report.converged and not result.report.violations:
+                best = result
+                break
+            start = q0.copy()
+            start[active] = rng.uniform(self._restart_low[active], self._restart_high[active])
+        assert best is not None
+        report = best.report
+        final = IKReport(report.errors, report.violations, report.converged, total)
+        return IKResult(q=best.q, report=final)
+
+    def _attempt(self, q0: FloatArray, targets: Mapping[str, HandTarget], limit: int) -> IKResult:
+        """One local DLS descent from ``q0`` (at most ``limit`` iterations)."""
         q = q0.copy()
         report = self.report(q, targets, 0)
         for iteration in range(1, limit + 1):
@@ -254,6 +288,13 @@ class WholeBodyIK:
                 rows.append(jacobian[3:])
                 errors.append(angular)
         return np.vstack(rows), np.concatenate(errors)
+
+
+def _worst_error(report: IKReport) -> float:
+    """Largest hand error of a report, orientation weighted as 0.1 m per rad."""
+    return max(
+        (e.position_m + 0.1 * e.orientation_rad for e in report.errors.values()), default=0.0
+    )
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:

@@ -1,0 +1,99 @@
+"""The whole-body Cartesian controller drives the MuJoCo robot: ramps, tracking, idle arms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sas.errors import InputError
+from sas.robot.controller import ControllerSettings, WholeBodyController
+from sas.sim.grasping import side_grasp_rotation
+from sas.sim.kitchen import KitchenSim
+
+
+def _run(kitchen: KitchenSim, controller: WholeBodyController, seconds: float) -> None:
+    for _ in range(round(seconds / controller.settings.control_period_s)):
+        controller.update()
+        kitchen.step(controller.substeps)
+
+
+def test_substeps_cover_the_control_period() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    assert controller.substeps * kitchen.dt_s == pytest.approx(0.01)
+
+
+def test_hand_reaches_a_target_in_the_physics_to_a_millimetre() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    target = np.array([0.45, 0.10, 1.05])
+    rotation = side_grasp_rotation(np.array([1.0, 0.0, 0.0]))
+    controller.set_target("left", target, rotation)
+    _run(kitchen, controller, 2.0)
+    report = controller.update()
+    assert report.converged, report.describe()
+    pose = kitchen.hand_pose("left")
+    assert np.linalg.norm(pose.position_m - target) < 1e-3
+    assert np.allclose(pose.rotation(), rotation, atol=0.02)
+
+
+def test_commanded_pose_is_ramped_not_jumped() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    settings = ControllerSettings()
+    controller = WholeBodyController(kitchen, settings)
+    start = kitchen.hand_pose("right").position_m
+    controller.set_target("right", start + np.array([0.2, 0.0, 0.0]), None)
+    step_limit = settings.max_speed_m_s * settings.control_period_s
+    previous = start
+    for _ in range(20):
+        controller.update()
+        kitchen.step(controller.substeps)
+        position, _ = controller.robot.frame_pose(controller.q_command, "right_hand_tcp")
+        assert np.linalg.norm(position - previous) <= step_limit + 1e-4
+        previous = position
+    assert np.linalg.norm(previous - start) > 10 * step_limit
+
+
+def test_idle_arm_holds_its_hand_while_the_other_uses_the_torso() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    idle_start = kitchen.hand_pose("right").position_m
+    controller.set_target("left", np.array([0.5, -0.35, 0.95]), None)  # across: torso turns
+    _run(kitchen, controller, 2.5)
+    torso_yaw = kitchen.data.qpos[kitchen.model.jnt_qposadr[kitchen.model.joint("torso_yaw").id]]
+    assert abs(torso_yaw) > 0.05
+    assert np.linalg.norm(kitchen.hand_pose("right").position_m - idle_start) < 5e-3
+
+
+def test_clear_target_stops_the_arm_where_it_is() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    controller.set_target("left", np.array([0.45, 0.25, 1.1]), None)
+    _run(kitchen, controller, 0.3)
+    controller.clear_target("left")
+    stopped, _ = controller.robot.frame_pose(controller.q_command, "left_hand_tcp")
+    assert np.linalg.norm(stopped - np.array([0.45, 0.25, 1.1])) > 0.05  # stopped on the way
+    _run(kitchen, controller, 0.5)
+    assert "left" not in controller.targets()
+    assert np.linalg.norm(kitchen.hand_pose("left").position_m - stopped) < 2e-3
+
+
+def test_unreachable_target_is_reported_not_converged() -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    controller.set_target("left", np.array([1.5, 0.3, 1.0]), None)
+    _run(kitchen, controller, 3.0)
+    report = controller.update()
+    assert not report.converged
+    assert report.errors["left"].position_m > 0.3
+
+
+@pytest.mark.parametrize(
+    ("position", "rotation"),
+    [(np.zeros(2), None), (np.array([0.4, np.nan, 1.0]), None), (np.zeros(3), np.ones((3, 3)))],
+)
+def test_bad_targets_are_refused(position: np.ndarray, rotation: np.ndarray | None) -> None:
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    with pytest.raises(InputError):
+        controller.set_target("left", position, rotation)
