@@ -64,6 +64,20 @@ class Discretisation:
             + self.gamma_next * input_next[:, None]
         )
 
+    def advance(self, states: FloatArray, inputs: FloatArray) -> FloatArray:
+        """Advance states shape (d, 2) by n steps with inputs shape (n + 1, d) at the step
+        boundaries: x_n = Φ^n x_0 + Σ_j Φ^(n−1−j) (Γa b_j + Γb b_(j+1)), vectorised."""
+        count = inputs.shape[0] - 1
+        powers = transition_powers(self.transition, count + 1)
+        drives = (
+            self.gamma_now[:, None, :] * inputs[:-1].T[:, :, None]
+            + self.gamma_next[:, None, :] * inputs[1:].T[:, :, None]
+        )
+        advanced: FloatArray = np.einsum("dij,dj->di", powers[:, count], states) + np.einsum(
+            "dkij,dkj->di", np.flip(powers[:, :count], axis=1), drives
+        )
+        return advanced
+
 
 def discretise(stiffness: FloatArray, damping: FloatArray, step: float) -> Discretisation:
     """Exact first-order-hold discretisation of x' = [[0,1],[−K,−D]] x + (0,1) b per dimension.

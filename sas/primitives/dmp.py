@@ -14,7 +14,8 @@ to 0, what is left is the stable spring-damper K(g − p) − D v: every rollout
 any start, goal and weights, and keeps converging if g is changed while running.
 
 Integration is exact for inputs that are linear over a step (:mod:`sas.primitives.discretise`),
-so ``rollout`` and ``step`` agree and do not depend on the step size beyond O(h²) of the input.
+with steps of at most MAX_SUBSTEP of the duration (a coarser ``dt`` is split into substeps), so
+``rollout`` and ``step`` agree and depend on the step only through the O(h²) input hold.
 
 Fitting (least squares on the trajectory): the rollout from the demonstration's start at rest
 is *linear* in the weights, p_k = c_k + M_k w. The weights minimise Σ_k |p_k − p_demo,k|² over
@@ -58,6 +59,9 @@ DEFAULT_RIDGE = 1e-12
 """Ridge term of the least-squares fit, relative to the mean diagonal of the normal matrix."""
 FIT_TAIL = 0.5
 """Length of the at-rest tail added to the fitted samples, in durations."""
+MAX_SUBSTEP = 1e-3
+"""Largest integration step in normalised time: coarser ``dt`` are split into substeps, which
+keeps the second-order error of the input hold below ~1e-5 of the motion's extent."""
 MAX_FIT_SAMPLES = 300
 """The fit uses at most this many samples (the demonstration resampled on a uniform grid)."""
 UNIFORM_TOLERANCE = 1e-9
@@ -144,15 +148,17 @@ class DMP:
         )
         horizon = tau if horizon_s is None else float(horizon_s)
         times = sample_times(dt_s, horizon)
-        phase = self.canonical.phase(times / tau)
+        substeps = substep_count(dt_s / tau)
+        fine_count = (times.shape[0] - 1) * substeps + 1
+        phase = self.canonical.phase(np.arange(fine_count) * (dt_s / tau / substeps))
         inputs = self.stiffness * (self.forcing(phase) - (target - origin) * phase[:, None])
         kernel = response_kernel(
-            discretise(self.stiffness, self.damping, dt_s / tau), times.shape[0]
+            discretise(self.stiffness, self.damping, dt_s / tau / substeps), fine_count
         )
         initial = np.stack([origin - target, tau * velocity], axis=1)
         states = (
             free_response(kernel, initial) + forced_response(kernel, inputs.T[:, None, :])[:, 0]
-        )
+        )[:, :, ::substeps]
         return Trajectory(times, states[:, 0, :].T + target, states[:, 1, :].T / tau)
 
     def initial_state(
@@ -179,17 +185,17 @@ class DMP:
         """Advance by ``dt_s`` with the state's current goal (exact for the spring-damper)."""
         tau = state.duration_s
         validate_step(dt_s, tau)
-        phase = self.canonical.phase(np.array([state.time_s, state.time_s + dt_s]) / tau)
+        substeps = substep_count(dt_s / tau)
+        substep = dt_s / tau / substeps
+        phase = self.canonical.phase(state.time_s / tau + substep * np.arange(substeps + 1.0))
         inputs = self.stiffness * (
             self.forcing(phase) - (state.goal - state.start) * phase[:, None]
         )
         current = np.stack([state.position - state.goal, tau * state.velocity], axis=1)
-        following = discretise(self.stiffness, self.damping, dt_s / tau).step(
-            current, inputs[0], inputs[1]
-        )
+        current = discretise(self.stiffness, self.damping, substep).advance(current, inputs)
         return PrimitiveState(
-            following[:, 0] + state.goal,
-            following[:, 1] / tau,
+            current[:, 0] + state.goal,
+            current[:, 1] / tau,
             state.time_s + dt_s,
             state.start,
             state.goal,
@@ -237,6 +243,11 @@ class DMP:
             arrays["start"],
             arrays["goal"],
         )
+
+
+def substep_count(step: float) -> int:
+    """Substeps that keep each integration step within MAX_SUBSTEP (normalised time)."""
+    return max(1, int(np.ceil(step / MAX_SUBSTEP - 1e-9)))
 
 
 def _gains(

@@ -137,21 +137,23 @@ def _fine_step_error(dmp: DMP, steps: int) -> float:
 
 
 @settings(max_examples=50)
-@given(seed=seeds, steps=st.integers(50, 400))
+@given(seed=seeds, steps=st.integers(5, 400))
 def test_integration_matches_a_fine_step_reference(seed: int, steps: int) -> None:
-    """A coarse rollout lies on the curve of one with 64× smaller steps, to second order in the
-    step (the input is held linear over each step; an off-by-one phase would make it first
-    order): within 20 × extent / steps² (measured over 200 demos: median 1.4, worst 11)."""
+    """A coarse rollout lies on the curve of one with 64× smaller steps: coarse steps are split
+    into substeps of at most a thousandth of the duration, where the second-order input hold
+    is within 1e-4 of the extent (measured over 150 demos: median 1e-6, worst 1e-5)."""
     times, positions = curved_demo(seed, samples=200)
     dmp = DMP.fit(times, positions)
     extent = float(np.ptp(positions, axis=0).max())
-    assert _fine_step_error(dmp, steps) < 20.0 * extent / steps**2
+    assert _fine_step_error(dmp, steps) < 1e-4 * extent
 
 
 def test_integration_error_is_second_order_in_the_step() -> None:
+    """Halving the step (beyond the substep size) quarters the error; an off-by-one phase in
+    the forcing term would make it first order (halve it)."""
     times, positions = curved_demo(2, samples=200)
     dmp = DMP.fit(times, positions)
-    ratio = _fine_step_error(dmp, 100) / _fine_step_error(dmp, 200)
+    ratio = _fine_step_error(dmp, 1000) / _fine_step_error(dmp, 2000)
     assert 3.6 < ratio < 4.4
 
 
