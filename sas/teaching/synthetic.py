@@ -47,32 +47,13 @@ from sas.teaching.quaternions import (
     wxyz_from_matrix,
 )
 from sas.teaching.retarget import RobotGeometry
+from sas.teaching.scene import TeachingScene, write_scene
 
 FRAME_RATE_HZ = 100.0
 _Z = np.array([0.0, 0.0, 1.0])
 
 
 # ------------------------------------------------------------------------------------- scene
-
-
-@dataclass(frozen=True)
-class TeachingScene:
-    """Where things are during a teaching session (robot base frame, metres).
-
-    ``objects`` maps each object to its position (the point its proximity sphere is centred
-    on: the bottle's centre, the pizza's); ``home_m`` is each arm's resting hand position.
-    """
-
-    objects: Mapping[str, tuple[float, float, float]]
-    home_m: Mapping[str, tuple[float, float, float]]
-
-    def position(self, name: str) -> FloatArray:
-        """Position of object ``name``, shape (3,); :class:`InputError` for unknown objects."""
-        if name not in self.objects:
-            raise InputError(
-                f"no object {name!r} in the scene (objects: {', '.join(self.objects)})"
-            )
-        return np.array(self.objects[name], dtype=float)
 
 
 #: Bottle centres of a one-arm pizza session on the left side (x, y), 2 x 2 on the table.
@@ -432,6 +413,7 @@ class SyntheticSession:
     plan: PlannedMotion
     mvnx_path: Path
     events_path: Path
+    scene_path: Path
 
 
 def _human_arm(
@@ -584,7 +566,7 @@ def teach_synthetic(
 ) -> SyntheticSession:
     """Demonstrate ``script`` (default: the whole pizza) with ``arm``; write MVNX and events.
 
-    Files: ``<out_dir>/synthetic_<arm>_<seed>.mvnx`` and ``.events.jsonl``.
+    Files: ``<out_dir>/synthetic_<arm>_<seed>.mvnx``, ``.events.jsonl`` and ``.scene.json``.
     """
     scene = scene or pizza_teaching_scene(arm, seed)
     geometry = geometry or RobotGeometry.paper_rodyman()
@@ -597,4 +579,6 @@ def teach_synthetic(
     events_path = folder / f"synthetic_{arm}_{seed}.events.jsonl"
     write_mvnx(mvnx_path, FRAME_RATE_HZ, human_tracks(plan, geometry, body, rng))
     write_events(events_path, plan.commands)
-    return SyntheticSession(arm, seed, scene, body, plan, mvnx_path, events_path)
+    scene_path = folder / f"synthetic_{arm}_{seed}.scene.json"
+    write_scene(scene_path, scene)
+    return SyntheticSession(arm, seed, scene, body, plan, mvnx_path, events_path, scene_path)

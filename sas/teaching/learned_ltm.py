@@ -1,0 +1,310 @@
+"""The learned LTM: what a teaching session leaves behind, in the schema language itself.
+
+A learned LTM is a readable, diffable ``.schema`` file plus one sidecar of primitive parameters
+(``<name>.primitives.npz``, the versioned format of :mod:`sas.primitives.storage`), both written
+atomically, the sidecar first, so a schema file never names parameters that are not there.
+The ``.schema`` file holds:
+
+* the declarations and the abstract (non-leaf) schemata of the task taught, unchanged;
+* for every subtask that acquired segments, a schema of the *ground* subtask whose body is its
+  segments and hand actions in demonstration order, each with the paper's chaining releaser
+  (Sec. III-C): the first item of a subtask is enabled by ``true`` if it is a FOA, otherwise
+  after the arm's previous item in the demonstration, ``done(previous)``; every later item after
+  its predecessor in the subtask. Postcondition and ``uses`` are the abstract leaf's;
+* one ``primitive(segment(Subtask,N), Kind, Arm, Target, "ref")`` per item, binding the leaf to
+  its learned parameters: ``<ref>.position`` (LinearDS or DMP, positions relative to the target
+  object's position) and ``<ref>.orientation`` (EulerDMP, robot base frame) in the sidecar; a
+  grasp or release has no parameters.
+
+Leaf schemata of the abstract task that a learned subtask instantiates are left out (else they
+would compete with it as alternative methods); untaught ones stay. Teaching again on top of a
+learned LTM (another arm, another topping) keeps what it had and replaces what is retaught, so two
+one-arm sessions merge into one LTM that both arms can execute.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from sas.errors import InputError
+from sas.io.atomic import write_atomic
+from sas.language.ast import (
+    ArmsDecl,
+    BodyItem,
+    Compound,
+    Condition,
+    Const,
+    Done,
+    ObjectsDecl,
+    Primitive,
+    PrimitiveKind,
+    Schema,
+    Statement,
+    Term,
+    TrueCond,
+)
+from sas.language.printer import statement_str, term_str
+from sas.ltm import LTM
+from sas.ltm.unify import unify
+from sas.primitives import load_many
+from sas.primitives.base import Primitive as MotionPrimitive
+from sas.primitives.storage import to_bytes
+from sas.teaching.arm_manager import HandAction, Segment
+from sas.teaching.learning import LearnedMotion
+
+Item = Segment | HandAction
+SIDECAR_SUFFIX = ".primitives.npz"
+
+
+@dataclass(frozen=True, eq=False)
+class TaughtSubtask:
+    """A ground subtask and the items it acquired, in demonstration order."""
+
+    term: Term
+    items: tuple[Item, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class Teaching:
+    """One session's outcome: its arm, subtasks (first-taught first) and learned motions.
+
+    ``motions`` maps a segment's index (per arm) to its primitives; ``source`` names the
+    demonstration for the file's header.
+    """
+
+    arm: str
+    subtasks: tuple[TaughtSubtask, ...]
+    motions: Mapping[int, LearnedMotion]
+    source: str
+
+
+def sidecar_path(schema_path: str | Path) -> Path:
+    """``learned.schema`` -> ``learned.primitives.npz`` (next to it)."""
+    path = Path(schema_path)
+    return path.with_name(path.stem + SIDECAR_SUFFIX)
+
+
+def _ref(subtask: Term, number: int) -> str:
+    text = re.sub(r"[^A-Za-z0-9_]+", ".", term_str(subtask)).strip(".")
+    return f"{text}.{number}"
+
+
+def _leaf(subtask: Term, number: int) -> Compound:
+    return Compound("segment", (subtask, Const(str(number))))
+
+
+def _target(item: Item) -> str | None:
+    return item.target if isinstance(item, Segment) else item.object
+
+
+@dataclass(frozen=True)
+class _Learned:
+    statements: tuple[Statement, ...]
+    comments: Mapping[int, str]
+    parameters: Mapping[str, MotionPrimitive]
+
+
+def _subtask_statements(
+    ltm: LTM, teaching: Teaching
+) -> tuple[list[Statement], dict[int, str], dict[str, MotionPrimitive]]:
+    statements: list[Statement] = []
+    comments: dict[int, str] = {}
+    parameters: dict[str, MotionPrimitive] = {}
+    leaf_of: dict[tuple[str, int], Term] = {}
+    order = sorted(
+        (
+            (item.index, subtask, k)
+            for subtask in teaching.subtasks
+            for k, item in enumerate(subtask.items)
+        ),
+        key=lambda entry: entry[0],
+    )
+    previous_leaf: dict[int, Term | None] = {}
+    last: Term | None = None
+    for index, subtask, k in order:
+        previous_leaf[index] = last
+        last = _leaf(subtask.term, k + 1)
+        leaf_of[(term_str(subtask.term), k)] = last
+    for subtask in teaching.subtasks:
+        methods = ltm.methods(subtask.term)
+        if not methods:
+            raise InputError(f"the task has no schema for {term_str(subtask.term)}")
+        method = methods[0]
+        body: list[BodyItem] = []
+        kinds: dict[str, int] = {}
+        for k, item in enumerate(subtask.items):
+            leaf = _leaf(subtask.term, k + 1)
+            releaser: Condition
+            if k > 0:
+                releaser = Done(leaf_of[(term_str(subtask.term), k - 1)])
+            elif item.kind is PrimitiveKind.FOA or previous_leaf[item.index] is None:
+                releaser = TrueCond()
+            else:
+                releaser = Done(previous_leaf[item.index])  # type: ignore[arg-type]
+            body.append(BodyItem(leaf, releaser))
+            kinds[item.kind.value] = kinds.get(item.kind.value, 0) + 1
+        summary = ", ".join(f"{count} {kind.upper()}" for kind, count in kinds.items())
+        comments[len(statements)] = (
+            f" {term_str(subtask.term)}: {len(subtask.items)} items ({summary}), "
+            f"learned from {teaching.source}"
+        )
+        head = subtask.term
+        if not isinstance(head, Compound | Const):
+            raise InputError(f"cannot learn the subtask {term_str(head)}: not a task term")
+        statements.append(Schema(head, tuple(body), method.postcondition, method.uses))
+        for k, item in enumerate(subtask.items):
+            target = _target(item)
+            if target is None:
+                raise InputError(
+                    f"item {item.index} of {term_str(subtask.term)} has no target object"
+                )
+            ref = _ref(subtask.term, k + 1)
+            statements.append(
+                Primitive(
+                    _leaf(subtask.term, k + 1), item.kind, Const(teaching.arm), Const(target), ref
+                )
+            )
+            if isinstance(item, Segment):
+                motion = teaching.motions[item.index]
+                parameters[f"{ref}.position"] = motion.position
+                parameters[f"{ref}.orientation"] = motion.orientation
+    return statements, comments, parameters
+
+
+def _is_learned(schema: Schema, ltm: LTM) -> bool:
+    return bool(schema.body) and all(ltm.primitive(item.task) is not None for item in schema.body)
+
+
+def learned_text(
+    base: LTM, teachings: Sequence[Teaching], sidecar_name: str
+) -> tuple[str, dict[str, MotionPrimitive]]:
+    """The ``.schema`` text and the sidecar's primitives of ``teachings`` on top of ``base``.
+
+    ``base`` is the task's LTM: an abstract one, or a learned one being extended (its learned
+    subtasks are kept unless retaught).
+    """
+    abstract = abstract_view(base)
+    new_statements: list[Statement] = []
+    new_comments: dict[int, str] = {}
+    parameters: dict[str, MotionPrimitive] = {}
+    taught: list[Term] = []
+    for teaching in teachings:
+        statements, comments, learned = _subtask_statements(abstract, teaching)
+        offset = len(new_statements)
+        new_statements += statements
+        new_comments.update({offset + k: text for k, text in comments.items()})
+        parameters.update(learned)
+        taught += [subtask.term for subtask in teaching.subtasks]
+    taught_text = {term_str(term) for term in taught}
+    kept: list[Statement] = []
+    for schema in base.schemas:
+        if _is_learned(schema, base) and term_str(schema.head) not in taught_text:
+            kept.append(schema)
+            for item in schema.body:
+                primitive = base.primitive(item.task)
+                assert primitive is not None
+                kept.append(primitive)
+    abstract_schemas = [
+        schema
+        for schema in abstract.schemas
+        if not (
+            schema.is_leaf
+            and any(unify(schema.head, term) is not None for term in [*taught, *_heads(kept)])
+        )
+    ]
+    lines = [
+        "% A learned LTM, written by sas teach: the abstract task with its subtasks bound to the",
+        "% segments demonstrated for them (paper Sec. III-C). Primitive parameters:",
+        f"% {sidecar_name} (sas-primitives format; positions relative to the target object).",
+        "",
+        statement_str(ArmsDecl(abstract.arms)),
+        statement_str(ObjectsDecl(abstract.objects)),
+        "",
+    ]
+    for schema in abstract_schemas:
+        lines += [statement_str(schema), ""]
+    if kept:
+        lines += ["% Kept from the learned LTM this session extended."]
+        lines += [statement_str(s) for s in kept] + [""]
+    for k, statement in enumerate(new_statements):
+        if k in new_comments:
+            if lines[-1]:
+                lines.append("")
+            lines.append("%" + new_comments[k])
+        lines.append(statement_str(statement))
+    return "\n".join(lines).rstrip("\n") + "\n", parameters
+
+
+def _heads(statements: Sequence[Statement]) -> list[Term]:
+    return [s.head for s in statements if isinstance(s, Schema)]
+
+
+def abstract_view(ltm: LTM) -> LTM:
+    """``ltm`` with every learned subtask turned back into a leaf and no primitives.
+
+    The teaching phase binds segments to leaves: teaching on top of a learned LTM sees its learned
+    subtasks as the (ground) leaves they were.
+    """
+    if not ltm.primitives:
+        return ltm
+    lines = [statement_str(ArmsDecl(ltm.arms)), statement_str(ObjectsDecl(ltm.objects))]
+    for schema in ltm.schemas:
+        if _is_learned(schema, ltm):
+            schema = Schema(schema.head, (), schema.postcondition, schema.uses)
+        lines.append(statement_str(schema))
+    return LTM.from_text("\n".join(lines) + "\n", "<abstract view>")
+
+
+def write_learned_ltm(
+    path: str | Path,
+    base: LTM,
+    teachings: Sequence[Teaching],
+    base_parameters: Mapping[str, MotionPrimitive] | None = None,
+) -> LTM:
+    """Write the learned ``.schema`` and its sidecar atomically; returns the checked LTM.
+
+    ``base`` is the task's LTM (abstract, or learned with its parameters ``base_parameters``
+    when extending it). The text is parsed and checked before anything is written: on an error
+    nothing is written. The sidecar is written first.
+    """
+    target = Path(path)
+    sidecar = sidecar_path(target)
+    text, learned = learned_text(base, teachings, sidecar.name)
+    retaught = {_ref_prefix(name) for name in learned}
+    parameters = {
+        k: v for k, v in (base_parameters or {}).items() if _ref_prefix(k) not in retaught
+    }
+    parameters.update(learned)
+    ltm = LTM.from_text(text, str(target))
+    _check_parameters(ltm, parameters, str(target))
+    write_atomic(sidecar, to_bytes(parameters))
+    write_atomic(target, text)
+    return ltm
+
+
+def _ref_prefix(name: str) -> str:
+    """``left.take.tomato.1.position`` -> ``left.take.tomato`` (the subtask's part)."""
+    return name.rsplit(".", 2)[0]
+
+
+def _check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where: str) -> None:
+    for primitive in ltm.primitives:
+        if primitive.kind in (PrimitiveKind.FOA, PrimitiveKind.NOA):
+            for part in ("position", "orientation"):
+                if f"{primitive.ref}.{part}" not in parameters:
+                    raise InputError(
+                        f"{where}: primitive {term_str(primitive.task)} has no "
+                        f"'{primitive.ref}.{part}' parameters in its sidecar"
+                    )
+
+
+def load_learned_ltm(path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]:
+    """Load a learned ``.schema`` and its sidecar; every FOA/NOA must have its parameters."""
+    ltm = LTM.load(path)
+    sidecar = sidecar_path(path)
+    parameters = load_many(sidecar) if ltm.primitives else {}
+    _check_parameters(ltm, parameters, str(path))
+    return ltm, parameters
