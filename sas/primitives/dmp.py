@@ -59,9 +59,9 @@ DEFAULT_RIDGE = 1e-12
 """Ridge term of the least-squares fit, relative to the mean diagonal of the normal matrix."""
 FIT_TAIL = 0.5
 """Length of the at-rest tail added to the fitted samples, in durations."""
-MAX_SUBSTEP = 1e-3
+MAX_SUBSTEP = 2e-3
 """Largest integration step in normalised time: coarser ``dt`` are split into substeps, which
-keeps the second-order error of the input hold below ~1e-5 of the motion's extent."""
+keeps the second-order error of the input hold below ~5e-5 of the motion's extent."""
 MAX_FIT_SAMPLES = 300
 """The fit uses at most this many samples (the demonstration resampled on a uniform grid)."""
 UNIFORM_TOLERANCE = 1e-9
