@@ -34,6 +34,7 @@ import numpy.typing as npt
 
 from sas.errors import InputError
 from sas.primitives.base import (
+    MIN_SAMPLES,
     FloatArray,
     PrimitiveState,
     Trajectory,
@@ -101,6 +102,10 @@ class DMP:
         (strictly increasing); positions may be noisy.
         """
         times, points = validate_demonstration(times_s, positions)
+        if max_fit_samples < MIN_SAMPLES:
+            raise InputError(
+                f"max_fit_samples must be at least {MIN_SAMPLES}, got {max_fit_samples}"
+            )
         dims = points.shape[1]
         gains_k, gains_d = _gains(stiffness, damping, dims)
         canonical = CanonicalSystem.reaching(final_phase)

@@ -208,3 +208,15 @@ def test_a_new_goal_of_the_wrong_shape_is_rejected() -> None:
     state = dmp.initial_state(dmp.start, dmp.goal)
     with pytest.raises(InputError, match="new goal has shape"):
         state.with_goal([0.0, 1.0])
+
+
+def test_a_moving_start_gives_the_same_motion_in_rollout_and_steps() -> None:
+    times, positions = curved_demo(12, samples=100)
+    dmp = DMP.fit(times, positions)
+    velocity = np.array([0.3, -0.2, 0.1])
+    trajectory = dmp.rollout(dmp.start, dmp.goal, 0.01, start_velocity=velocity)
+    np.testing.assert_allclose(trajectory.velocities[0], velocity, atol=1e-12)
+    state = dmp.initial_state(dmp.start, dmp.goal, velocity=velocity)
+    for _ in range(1, trajectory.times_s.shape[0]):
+        state = dmp.step(state, 0.01)
+    np.testing.assert_allclose(state.position, trajectory.positions[-1], atol=1e-10)
