@@ -141,6 +141,8 @@ class Binder:
         #: Items per subtask (task text), in demonstration order; and the subtasks' terms.
         self.bound: dict[str, list[Item]] = {}
         self.terms: dict[str, Term] = {}
+        #: The WM parent task of each subtask (``add(left,tomato)`` for its take, pour, place).
+        self.parents: dict[str, str] = {}
         self.unbound: list[Item] = []
         self._facts: frozenset[str] = frozenset()
         self._known: dict[str, _Known] = {}
@@ -189,6 +191,8 @@ class Binder:
         for record in self.wm.records():
             if record.kind is NodeKind.BEHAVIOUR and record.arm == self.arm:
                 self.terms.setdefault(record.task, record.term)
+                if record.parent is not None:
+                    self.parents.setdefault(record.task, self.wm[record.parent].task)
                 self._known[record.task] = _Known(
                     record.term, record.releaser, record.postcondition, record.magnitude
                 )

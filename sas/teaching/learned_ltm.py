@@ -61,10 +61,11 @@ SIDECAR_SUFFIX = ".primitives.npz"
 
 @dataclass(frozen=True, eq=False)
 class TaughtSubtask:
-    """A ground subtask and the items it acquired, in demonstration order."""
+    """A ground subtask, the items it acquired in demonstration order, and its parent task."""
 
     term: Term
     items: tuple[Item, ...]
+    parent: str | None = None
 
 
 @dataclass(frozen=True, eq=False)

@@ -94,11 +94,13 @@ def teach_arm(
     unbound: list[Item] = list(binder.unbound)
     subtasks = []
     for name, items in binder.bound.items():
-        kept = []
+        kept: list[Item] = []
         for item in items:
             target = item.target if isinstance(item, Segment) else item.object
             (kept if target is not None else unbound).append(item)
         if kept:
-            subtasks.append(TaughtSubtask(binder.terms[name], tuple(kept)))
+            subtasks.append(
+                TaughtSubtask(binder.terms[name], tuple(kept), binder.parents.get(name))
+            )
     teaching = Teaching(arm, tuple(subtasks), learner.motions, capture.source)
     return SessionOutcome(teaching, result, tuple(binder.decisions), tuple(unbound))

@@ -1,0 +1,248 @@
+"""``sas teach``: learn a task from a demonstration (or from the shipped synthetic teacher).
+
+    sas teach --task pizza --arm left --demo demo.mvnx --events demo.events.jsonl \\
+              [--scene demo.scene.json] [--ltm ltm/pizza.schema] --out learned.schema
+    sas teach --synthetic [--seed N] [--arms both|left|right] [--out learned.schema]
+
+A session streams the demonstration through retargeting (Eq. 1), the arm manager's online
+segmentation, the learning of each segment and the attentional binding of segments to the task's
+subtasks, with a progress bar, then writes the learned LTM (``.schema`` + ``.primitives.npz``)
+and prints a summary per subtask. ``--synthetic`` teaches each arm in its own session (both by
+default) and merges them into one learned LTM. ``--ltm`` may be a learned LTM: teaching then
+extends it (another arm, another topping) and keeps what it had.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from sas.errors import InputError
+
+
+def register(subparsers: Any) -> None:
+    parser = subparsers.add_parser(
+        "teach",
+        help="learn a task from a demonstration (MVNX + events) or the synthetic teacher",
+        description="Segment, learn and bind a one-arm demonstration to a task's subtasks and "
+        "write the learned LTM.",
+    )
+    parser.add_argument("--task", default="pizza", help="task to teach (default: pizza)")
+    parser.add_argument("--arm", help="the arm the demonstration teaches (with --demo)")
+    parser.add_argument("--demo", metavar="FILE.mvnx", help="Xsens MVNX recording")
+    parser.add_argument("--events", metavar="FILE", help="the teacher's commands (JSON Lines)")
+    parser.add_argument(
+        "--scene", metavar="FILE.json", help="object positions during the demonstration"
+    )
+    parser.add_argument(
+        "--ltm",
+        metavar="FILE.schema",
+        help="task LTM, abstract or learned (default: shipped pizza)",
+    )
+    parser.add_argument(
+        "--out", default="learned.schema", metavar="FILE.schema", help="learned LTM to write"
+    )
+    parser.add_argument(
+        "--synthetic", action="store_true", help="demonstrate with the shipped synthetic teacher"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed of the synthetic teacher")
+    parser.add_argument(
+        "--arms", default="both", help="arms the synthetic teacher demonstrates: both, left, right"
+    )
+    parser.add_argument(
+        "--keep-demos", metavar="DIR", help="keep the synthetic MVNX/events/scene files in DIR"
+    )
+    parser.add_argument(
+        "--radius", type=float, default=0.10, help="proximity sphere radius r, m (default 0.1)"
+    )
+    parser.add_argument(
+        "--hysteresis", type=float, default=0.01, help="leaving hysteresis, m (default 0.01)"
+    )
+    parser.add_argument("--verbose", "-v", action="store_true", help="print every binding")
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from sas.language.parser import parse_task
+    from sas.ltm import LTM
+    from sas.resources import shipped_ltm
+    from sas.teaching.arm_manager import SegmentationConfig
+    from sas.teaching.learned_ltm import load_learned_ltm, write_learned_ltm
+
+    console = Console()
+    base_path = Path(args.ltm) if args.ltm else shipped_ltm("pizza.schema")
+    base = LTM.load(base_path)
+    parameters = load_learned_ltm(base_path)[1] if base.primitives else {}
+    task = parse_task(args.task)
+    segmentation = SegmentationConfig(args.radius, args.hysteresis)
+    if args.synthetic:
+        if args.demo or args.events:
+            raise InputError("--synthetic makes its own demonstrations: drop --demo/--events")
+        outcomes = _synthetic(args, base, task, segmentation, console)
+    else:
+        if not (args.demo and args.events and args.arm):
+            raise InputError("give --arm, --demo and --events (or --synthetic)")
+        outcomes = [_recorded(args, base, task, segmentation, console)]
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_learned_ltm(out, base, [o.teaching for o in outcomes], parameters)
+    scene = base_path.with_name(base_path.name.removesuffix(".schema") + ".scene.toml")
+    if scene.is_file():
+        target = out.with_name(out.name.removesuffix(".schema") + ".scene.toml")
+        if target.resolve() != scene.resolve():
+            shutil.copyfile(scene, target)
+    for outcome in outcomes:
+        _summary(outcome, console, args.verbose)
+    console.print(f"wrote {out} and {out.name.removesuffix('.schema')}.primitives.npz")
+    return 0
+
+
+def _progress(console: Any, label: str) -> tuple[Any, Any]:
+    from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+
+    bar = Progress(
+        TextColumn(label),
+        BarColumn(),
+        TextColumn("{task.completed}/{task.total} samples"),
+        TimeRemainingColumn(),
+        console=console,
+        transient=False,
+    )
+    return bar, bar.add_task(label, total=None)
+
+
+def _teach(
+    args: argparse.Namespace,
+    base: Any,
+    task: Any,
+    arm: str,
+    mvnx: Path,
+    events: Path,
+    scene: Any,
+    segmentation: Any,
+    console: Any,
+    label: str,
+) -> Any:
+    from sas.teaching.events import read_events
+    from sas.teaching.mvnx import read_mvnx
+    from sas.teaching.pipeline import teach_arm
+
+    capture = read_mvnx(mvnx)
+    commands = read_events(events, base.arms)
+    bar, handle = _progress(console, label)
+    with bar:
+        return teach_arm(
+            base,
+            task,
+            arm,
+            capture,
+            commands,
+            scene,
+            segmentation=segmentation,
+            progress=lambda done, total: bar.update(handle, completed=done, total=total),
+        )
+
+
+def _recorded(
+    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
+) -> Any:
+    from sas.teaching.scene import read_scene
+    from sas.teaching.synthetic import pizza_teaching_scene
+
+    if args.arm not in base.arms:
+        raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")
+    scene = read_scene(args.scene) if args.scene else pizza_teaching_scene(args.arm)
+    label = f"teaching {args.arm} from {Path(args.demo).name}"
+    return _teach(
+        args,
+        base,
+        task,
+        args.arm,
+        Path(args.demo),
+        Path(args.events),
+        scene,
+        segmentation,
+        console,
+        label,
+    )
+
+
+def _synthetic(
+    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
+) -> list[Any]:
+    from sas.teaching.synthetic import teach_synthetic
+
+    arms = list(base.arms) if args.arms == "both" else [args.arms]
+    for arm in arms:
+        if arm not in base.arms:
+            raise InputError(f"unknown arm {arm!r} (arms: both, {', '.join(base.arms)})")
+    if args.seed < 0:
+        raise InputError(f"--seed must not be negative, not {args.seed}")
+    outcomes = []
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
+        for k, arm in enumerate(arms):
+            demo = teach_synthetic(arm, folder, seed=args.seed + k)
+            label = f"teaching {arm} (synthetic teacher, seed {args.seed + k})"
+            outcomes.append(
+                _teach(
+                    args,
+                    base,
+                    task,
+                    arm,
+                    demo.mvnx_path,
+                    demo.events_path,
+                    demo.scene,
+                    segmentation,
+                    console,
+                    label,
+                )
+            )
+    return outcomes
+
+
+def _summary(outcome: Any, console: Any, verbose: bool) -> None:
+    from rich.table import Table
+
+    from sas.language.ast import PrimitiveKind
+    from sas.language.printer import term_str
+    from sas.teaching.arm_manager import Segment
+
+    result = outcome.result
+    table = Table(
+        title=f"{outcome.teaching.arm} arm: {result.duration_s:.1f} s demonstrated, "
+        f"{len(result.segments)} segments, {len(result.actions)} hand actions"
+    )
+    for column in ("subtask", "segments", "FOA", "NOA", "grasps"):
+        table.add_column(column, justify="left" if column == "subtask" else "right")
+    for subtask in outcome.teaching.subtasks:
+        segments = [i for i in subtask.items if isinstance(i, Segment)]
+        foa = sum(1 for s in segments if s.kind is PrimitiveKind.FOA)
+        table.add_row(
+            term_str(subtask.term),
+            str(len(segments)),
+            str(foa),
+            str(len(segments) - foa),
+            str(len(subtask.items) - len(segments)),
+        )
+    console.print(table)
+    per_parent: dict[str, list[Any]] = {}
+    for subtask in outcome.teaching.subtasks:
+        per_parent.setdefault(subtask.parent or "-", []).extend(subtask.items)
+    for parent, items in per_parent.items():
+        segments = [i for i in items if isinstance(i, Segment)]
+        noa = sum(1 for s in segments if s.kind is PrimitiveKind.NOA)
+        console.print(
+            f"{parent}: {len(segments)} segments ({noa} NOA), "
+            f"{len(items) - len(segments)} grasping actions"
+        )
+    if outcome.unbound:
+        console.print(f"[yellow]{len(outcome.unbound)} item(s) not bound to any subtask[/]")
+    if verbose:
+        for decision in outcome.decisions:
+            console.print(decision.reason, markup=False)
