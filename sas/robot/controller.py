@@ -55,7 +55,7 @@ class ControllerSettings:
     control_period_s: float = 0.01
     max_speed_m_s: float = 0.4
     max_angular_speed_rad_s: float = 1.5
-    iterations_per_update: int = 2
+    iterations_per_update: int = 1
 
 
 class WholeBodyController:
@@ -93,7 +93,7 @@ class WholeBodyController:
         matrix = None
         if rotation is not None:
             matrix = np.asarray(rotation, dtype=np.float64)
-            if matrix.shape != (3, 3) or not np.allclose(matrix.T @ matrix, np.eye(3), atol=1e-6):
+            if matrix.shape != (3, 3) or float(np.abs(matrix.T @ matrix - np.eye(3)).max()) > 1e-6:
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)

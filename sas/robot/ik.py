@@ -33,6 +33,9 @@ from sas.robot.tasks.elbow_sphere import ElbowSphereTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
 from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 
+#: Damping of the null-space projector: tiny, only to keep it finite at singularities.
+_PROJECTOR_DAMPING = 1e-4
+
 
 class UnreachableTargetError(SasError):
     """The IK could not bring a hand to its target within tolerance."""
@@ -162,14 +165,15 @@ class WholeBodyIK:
         active = self.active_indices(arms)
         state = KinematicState(self.robot, q, active)
         jacobian, error = self._stacked_task(state, targets, arms)
-        damping = self.settings.damping**2 * np.eye(len(error))
-        pseudo_inverse = jacobian.T @ np.linalg.solve(
-            jacobian @ jacobian.T + damping, np.eye(len(error))
-        )
+        gram = jacobian @ jacobian.T
+        identity = np.eye(len(error))
+        # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
+        pseudo_inverse = np.linalg.solve(gram + self.settings.damping**2 * identity, jacobian).T
         secondary = sum((task.velocity(state, arms) for task in self.tasks), np.zeros(len(active)))
-        # The projector uses the undamped pseudo-inverse: with the damped one, J N != 0 and the
-        # secondary tasks would leave a steady error of a millimetre or so on the hands.
-        null_projector = np.eye(len(active)) - np.linalg.pinv(jacobian, rcond=1e-4) @ jacobian
+        # The projector uses the (nearly) undamped pseudo-inverse: with the damped one J N != 0,
+        # and the secondary tasks would leave a steady error of a millimetre or so on the hands.
+        exact_inverse = np.linalg.solve(gram + _PROJECTOR_DAMPING**2 * identity, jacobian).T
+        null_projector = np.eye(len(active)) - exact_inverse @ jacobian
         step = pseudo_inverse @ error + null_projector @ secondary
         q_next = q.copy()
         q_next[active] = np.clip(
