@@ -89,11 +89,11 @@ def test_changing_the_goal_mid_run_converges_to_the_new_goal(
 ) -> None:
     times, positions = curved_demo(seed, samples=100)
     dmp = DMP.fit(times, positions)
-    dt = dmp.duration_s / 50.0
+    dt = dmp.duration_s / 100.0
     state = dmp.initial_state(dmp.start, dmp.goal)
     new_goal = dmp.goal + np.array(shift)
     for index in range(400):
-        if index == round(switch * 50):
+        if index == round(switch * 100):
             state = state.with_goal(new_goal)
         state = dmp.step(state, dt)
     assert np.linalg.norm(state.position - new_goal) < 1e-3

@@ -62,12 +62,12 @@ def test_the_goal_is_taken_on_the_branch_nearest_the_start() -> None:
 
 
 @settings(max_examples=100)
-@given(seed=seeds, start=angles3, goal=angles3)
+@given(seed=seeds, start=angles3, goal=angles3, stiffness=st.floats(50.0, 500.0))
 def test_every_rollout_reaches_the_goal_orientation(
-    seed: int, start: list[float], goal: list[float]
+    seed: int, start: list[float], goal: list[float], stiffness: float
 ) -> None:
     times, angles = curved_demo(seed, samples=100)
-    model = EulerDMP.fit(times, 2.0 * angles)
+    model = EulerDMP.fit(times, 2.0 * angles, stiffness=stiffness)
     trajectory = model.rollout(np.array(start), np.array(goal), 0.01, horizon_s=8.0)
     final = matrix_from_euler_zyx(trajectory.positions[-1])
     assert rotation_angle_between(final, matrix_from_euler_zyx(np.array(goal))) < HALF_DEGREE

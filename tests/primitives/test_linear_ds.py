@@ -52,6 +52,28 @@ def test_every_rollout_converges_to_its_goal_and_respects_the_speed_limit(
     assert np.linalg.norm(trajectory.velocities, axis=1).max() <= model.max_speed * (1 + 1e-9)
 
 
+@settings(max_examples=60)
+@given(
+    seed=seeds,
+    gains=st.lists(st.floats(0.5, 50.0), min_size=3, max_size=3),
+    start=points3,
+    goal=points3,
+)
+def test_any_positive_definite_gain_converges(
+    seed: int, gains: list[float], start: list[float], goal: list[float]
+) -> None:
+    """A random A = Q diag(λ) Qᵀ (not fitted) still reaches every goal and never overshoots."""
+    axes, _ = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
+    gain = (axes * np.array(gains)) @ axes.T
+    model = LinearDS(0.5 * (gain + gain.T), 2.0, 1.0, np.zeros(3), np.ones(3))
+    origin, target = np.array(start), np.array(goal)
+    horizon = 1.0 + np.linalg.norm(target - origin) / 2.0 + 16.0 / min(gains)
+    trajectory = model.rollout(origin, target, 0.01, horizon_s=horizon)
+    distances = np.linalg.norm(trajectory.positions - target, axis=1)
+    assert distances[-1] < 1e-3
+    assert distances.max() <= np.linalg.norm(origin - target) + 1e-9
+
+
 @settings(max_examples=30)
 @given(seed=seeds, start=points3)
 def test_after_the_duration_the_distance_to_the_goal_never_grows(
