@@ -59,7 +59,7 @@ class HoldKind(enum.Enum):
 
 @dataclass(frozen=True)
 class Holder:
-    """Who holds a resource: a running behaviour (node, task, arm, emphasis) or a hand.
+    """Who holds a resource: a running behaviour (node, task, arm) or a hand.
 
     An object in a hand (the world reports ``<arm>.<obj>.taken``) is held by that arm for as
     long as it is in the hand: behaviours of the other arm cannot get it, the holding arm's can.
@@ -69,7 +69,6 @@ class Holder:
     arm: str
     node_id: int | None = None
     task: str = ""
-    emphasis: float | None = None
 
     def blocks(self, arm: str) -> bool:
         """Whether this hold keeps a behaviour on ``arm`` from the resource."""

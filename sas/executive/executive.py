@@ -77,6 +77,9 @@ class Executive:
         }
         self._in_hand: dict[str, str] = {}
         self._running: dict[str, int] = {}
+        self._held_running: dict[Resource, Holder] = {}
+        #: Per arm (declaration order), the node id of its running behaviour or NONE.
+        self._busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
         self._last_wait: dict[int, tuple[object, ...]] = {}
         self._cues: list[tuple[int | str, float]] = []
         self._cycle = 0
@@ -198,7 +201,7 @@ class Executive:
                 continue
             reason = world.failure_reason(arm) if status is BehaviourStatus.FAILURE else ""
             statuses.append((arm, status, reason))
-            del self._running[arm]
+            self._release(arm)
             task = self.wm[node_id].task
             ended.append(Ended(node_id, task, arm, status, reason))
             if status is BehaviourStatus.IDLE:
@@ -207,18 +210,21 @@ class Executive:
         inputs = CycleInputs(time_s, added, removed, positions, tuple(statuses), cues)
         return inputs, ended
 
-    def _read_positions(
-        self, moved: Mapping[str, np.ndarray]
-    ) -> tuple[tuple[str, tuple[float, float, float]], ...]:
-        positions = []
-        for name in sorted(moved):
-            x, y, z = (float(v) for v in np.asarray(moved[name], dtype=float).reshape(3))
-            positions.append((name, (x, y, z)))
-            if name in self._arm_order:
-                self._hands_m[self._arm_order[name]] = (x, y, z)
-            elif name in self._object_index:
-                self._objects_m[self._object_index[name]] = (x, y, z)
-        return tuple(positions)
+    def _read_positions(self, moved: Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:
+        """Copy moved hands and objects into the position arrays; return them as read (the
+        world hands over fresh arrays, shape (3,), that it does not change afterwards)."""
+        if not moved:
+            return {}
+        arm_order, object_index = self._arm_order, self._object_index
+        hands = [(arm_order[n], p) for n, p in moved.items() if n in arm_order]
+        if hands:
+            rows, values = zip(*hands, strict=True)
+            self._hands_m[list(rows)] = np.asarray(values, dtype=float)
+        objects = [(object_index[n], p) for n, p in moved.items() if n in object_index]
+        if objects:
+            rows, values = zip(*objects, strict=True)
+            self._objects_m[list(rows)] = np.asarray(values, dtype=float)
+        return dict(moved)
 
     def _stop_dropped(self) -> list[Ended]:
         """Stop, on the world, running behaviours whose subtree alive retired or failed."""
@@ -226,7 +232,7 @@ class Executive:
         for node_id, arm, task in self.alive.events.stop:
             if self._running.get(arm) == node_id:
                 self.world.stop(arm)
-                del self._running[arm]
+                self._release(arm)
                 stopped.append(Ended(node_id, task, arm, BehaviourStatus.IDLE, "retired or failed"))
         self.alive.events.stop.clear()
         return stopped
@@ -254,15 +260,13 @@ class Executive:
         if slots.size == 0:
             self._last_wait.clear()
             return [], []
-        busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
-        for arm, node_id in self._running.items():
-            busy[self._arm_order[arm]] = node_id
-        blocker = busy[table.arm[slots]]
+        blocker = self._busy[table.arm[slots]]
         arm_blocked = blocker != NONE
         decisions = self._arm_waits(slots[arm_blocked], blocker[arm_blocked])
         table.blocker[slots[~arm_blocked]] = NONE
-        candidates = [self._candidate(int(table.node[s]), int(s)) for s in slots[~arm_blocked]]
-        outcome = contend(candidates, self._held())
+        free = slots[~arm_blocked]
+        candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
+        outcome = contend(candidates, self._held()) if candidates else []
         waiting: dict[int, tuple[object, ...]] = {}
         started: list[BehaviourSpec] = []
         for decision in outcome:
@@ -271,7 +275,7 @@ class Executive:
                 spec = self.wm[decision.node_id].spec
                 assert spec is not None
                 self.world.start(spec)
-                self._running[spec.arm] = spec.node_id
+                self._hold(spec.arm, spec.node_id)
                 self.alive.started(spec.node_id)
                 started.append(spec)
                 continue
@@ -320,18 +324,27 @@ class Executive:
         )
 
     def _held(self) -> dict[Resource, Holder]:
+        """Resources taken now: objects in hands, and everything running behaviours hold."""
         held: dict[Resource, Holder] = {
             Resource.object(obj): Holder(HoldKind.HAND, arm) for obj, arm in self._in_hand.items()
         }
-        table = self.wm.table
-        for arm, node_id in self._running.items():
-            node = self.wm[node_id]
-            holder = Holder(
-                HoldKind.RUNNING, arm, node_id, node.task, float(table.emphasis[node.slot])
-            )
-            for resource in node.resources:
-                held[resource] = holder
+        held.update(self._held_running)
         return held
+
+    def _hold(self, arm: str, node_id: int) -> None:
+        self._running[arm] = node_id
+        self._busy[self._arm_order[arm]] = node_id
+        node = self.wm[node_id]
+        holder = Holder(HoldKind.RUNNING, arm, node_id, node.task)
+        for resource in node.resources:
+            self._held_running[resource] = holder
+
+    def _release(self, arm: str) -> None:
+        node_id = self._running.pop(arm)
+        self._busy[self._arm_order[arm]] = NONE
+        for resource, holder in list(self._held_running.items()):
+            if holder.node_id == node_id:
+                del self._held_running[resource]
 
 
 def _choose_arms(ltm: LTM, world: World, wanted: tuple[str, ...] | None) -> tuple[str, ...]:

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from sas.contention.decision import Decision
 from sas.language.ast import Condition
@@ -15,15 +18,15 @@ from sas.world.protocol import BehaviourSpec, BehaviourStatus
 class CycleInputs:
     """Everything the cycle read from its world and its user: enough to replay it exactly.
 
-    ``positions_m`` holds the moved hands and objects (name, (x, y, z) metres); ``ended`` the
-    arms whose behaviour stopped running (arm, status, failure reason); ``cues`` the magnitude
-    cues applied at the start of the cycle (node id or task string, factor).
+    ``positions_m`` maps each moved hand or object to its position (metres, shape (3,));
+    ``ended`` lists the arms whose behaviour stopped running (arm, status, failure reason);
+    ``cues`` the magnitude cues applied at the start of the cycle (node id or task string, factor).
     """
 
     time_s: float
     facts_added: tuple[str, ...] = ()
     facts_removed: tuple[str, ...] = ()
-    positions_m: tuple[tuple[str, tuple[float, float, float]], ...] = ()
+    positions_m: Mapping[str, np.ndarray] = field(default_factory=dict)
     ended: tuple[tuple[str, BehaviourStatus, str], ...] = ()
     cues: tuple[tuple[int | str, float], ...] = ()
 

@@ -37,7 +37,10 @@ def cycle_line(report: CycleReport) -> dict[str, Any]:
     if inputs.facts_removed:
         line["facts_removed"] = list(inputs.facts_removed)
     if inputs.positions_m:
-        line["moved"] = {name: list(p) for name, p in inputs.positions_m}
+        line["moved"] = {
+            name: [float(v) for v in inputs.positions_m[name]]
+            for name in sorted(inputs.positions_m)
+        }
     if inputs.ended:
         line["ended"] = [[arm, status.value, reason] for arm, status, reason in inputs.ended]
     if inputs.cues:

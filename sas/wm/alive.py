@@ -70,6 +70,11 @@ class AliveEvents:
 
 Candidates = list[tuple[Term, Method | None]]
 
+#: States of a node whose children may be enabled (``alive`` itself is RUNNING).
+_ACTIVE = frozenset((NodeState.ENABLED, NodeState.RUNNING))
+#: States after which a node is never evaluated again.
+_ENDED = frozenset((NodeState.DONE, NodeState.FAILED))
+
 
 class Alive:
     """Allocation, enabling, retirement and failure of WM nodes (see the module docstring)."""
@@ -184,11 +189,13 @@ class Alive:
 
     def settle(self) -> None:
         """Re-evaluate touched nodes, parents first, until nothing changes."""
-        while self._heap:
-            _, node_id = heapq.heappop(self._heap)
-            self._queued.discard(node_id)
-            if node_id in self.wm:
-                self._evaluate(self.wm[node_id])
+        heap, queued, records = self._heap, self._queued, self.wm.record_map
+        while heap:
+            _, node_id = heapq.heappop(heap)
+            queued.discard(node_id)
+            node = records.get(node_id)
+            if node is not None:
+                self._evaluate(node)
 
     def refresh_magnitudes(self) -> None:
         """μ(n) = μ(parent) · w(schema) · c(n) · gain(engaged), top-down over the whole WM."""
@@ -217,31 +224,26 @@ class Alive:
         return tuple(g for g in self.group_path.get(node_id, ()) if g not in self.committed)
 
     def _touch(self, node_ids: Iterable[int]) -> None:
+        heap, queued, records = self._heap, self._queued, self.wm.record_map
         for node_id in node_ids:
-            if node_id not in self._queued and node_id in self.wm:
-                self._queued.add(node_id)
-                heapq.heappush(self._heap, (self.wm[node_id].depth, node_id))
+            if node_id not in queued:
+                node = records.get(node_id)
+                if node is not None:
+                    queued.add(node_id)
+                    heapq.heappush(heap, (node.depth, node_id))
 
     def _evaluate(self, node: WMNode) -> None:
-        if node.state in (NodeState.DONE, NodeState.FAILED):
+        if node.state in _ENDED:
             return
         if node.failure:
             self._fail(node, node.failure)
             return
-        parent = self.wm[node.parent] if node.parent is not None else None
-        parent_active = (
-            parent is None
-            or parent.kind is NodeKind.ROOT
-            or parent.state
-            in (
-                NodeState.ENABLED,
-                NodeState.RUNNING,
-            )
-        )
-        node.releaser_holds = holds(node.releaser, self.facts, self.retired)
-        node.postcondition_holds = node.postcondition is not None and holds(
-            node.postcondition, self.facts, self.retired
-        )
+        parent = self.wm.record_map[node.parent] if node.parent is not None else None
+        parent_active = parent is None or parent.state in _ACTIVE
+        facts, retired = self.facts, self.retired
+        node.releaser_holds = node.releaser_test(facts, retired)
+        test = node.postcondition_test
+        node.postcondition_holds = test is not None and test(facts, retired)
         suppressed = node.group is not None and self.committed.get(node.group, node.id) != node.id
         active = parent_active and (node.releaser_holds or node.engaged) and not suppressed
         if active and node.postcondition_holds:

@@ -8,7 +8,7 @@ never holds.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from collections.abc import Set as AbstractSet
 
 from sas.language.ast import And, Atom, Condition, Const, Done, Not, Or, Term, TrueCond
@@ -41,6 +41,49 @@ def holds(condition: Condition, facts: AbstractSet[str], retired: Mapping[str, T
     if isinstance(condition, Or):
         return any(holds(c, facts, retired) for c in condition.operands)
     raise TypeError(f"not a condition: {condition!r}")
+
+
+#: A compiled condition: truth given the facts and the retired tasks (string -> term).
+Predicate = Callable[[AbstractSet[str], Mapping[str, Term]], bool]
+
+
+def compile_condition(condition: Condition) -> Predicate:
+    """A fast predicate equal to ``holds(condition, ...)``: atoms are ground once, here.
+
+    The executive evaluates releasers and postconditions every time a fact they read changes,
+    so each node keeps its conditions compiled.
+    """
+    if isinstance(condition, TrueCond):
+        return _always
+    if isinstance(condition, Atom):
+        key = atom_key(condition)
+        if key is None:
+            return _never
+        return lambda facts, retired: key in facts
+    if isinstance(condition, Done):
+        return lambda facts, retired: holds(condition, facts, retired)
+    if isinstance(condition, Not):
+        operand = compile_condition(condition.operand)
+        return lambda facts, retired: not operand(facts, retired)
+    if isinstance(condition, And | Or):
+        parts = tuple(compile_condition(c) for c in condition.operands)
+        if len(parts) == 2:
+            first, second = parts
+            if isinstance(condition, And):
+                return lambda facts, retired: first(facts, retired) and second(facts, retired)
+            return lambda facts, retired: first(facts, retired) or second(facts, retired)
+        if isinstance(condition, And):
+            return lambda facts, retired: all(p(facts, retired) for p in parts)
+        return lambda facts, retired: any(p(facts, retired) for p in parts)
+    raise TypeError(f"not a condition: {condition!r}")
+
+
+def _always(facts: AbstractSet[str], retired: Mapping[str, Term]) -> bool:
+    return True
+
+
+def _never(facts: AbstractSet[str], retired: Mapping[str, Term]) -> bool:
+    return False
 
 
 def atoms(condition: Condition) -> Iterator[str]:

@@ -96,6 +96,11 @@ class WorkingMemory:
             yield current
             stack.extend(reversed(self._records[current].children))
 
+    @property
+    def record_map(self) -> Mapping[int, WMNode]:
+        """Node id -> record, for the executive's hot loops (read-only by convention)."""
+        return self._records
+
     def __contains__(self, node_id: object) -> bool:
         return node_id in self._records
 

@@ -66,7 +66,8 @@ class WorldChanges:
     """What changed in the world since the previous :meth:`World.changes` call.
 
     ``positions_m`` maps each moved hand (by arm name) or object to its new position, metres,
-    shape (3,).
+    shape (3,): fresh arrays that the world does not change afterwards (the executive keeps them
+    in its cycle report).
     """
 
     facts_added: frozenset[str] = frozenset()

@@ -53,7 +53,7 @@ def test_ties_are_broken_by_arm_order_then_task() -> None:
 
 def test_all_or_none() -> None:
     blocked = candidate(1, "left", ("tomato", "pizza"), 3.0)
-    held = {Resource.object("pizza"): Holder(HoldKind.RUNNING, "right", 9, "pour(oil)", 5.0)}
+    held = {Resource.object("pizza"): Holder(HoldKind.RUNNING, "right", 9, "pour(oil)")}
     other = candidate(2, "left", ("tomato",), 1.0)
     decisions = by_node(contend([blocked, other], held))
     assert not decisions[1].won
@@ -91,7 +91,7 @@ def test_grants_are_exclusive_greedy_and_explained(
     pool = [candidate(i, arm, tuple(objs), e) for i, (arm, objs, e) in enumerate(drawn)]
     held = {
         (Resource.arm(n) if n in ARMS else Resource.object(n)): Holder(
-            HoldKind.RUNNING, "left", 99, "busy", 1.0
+            HoldKind.RUNNING, "left", 99, "busy"
         )
         for n in busy
     }
