@@ -19,7 +19,16 @@ from collections.abc import Sequence
 from sas.errors import SasError
 
 #: Sub-command modules, in the order ``sas --help`` lists them.
-COMMAND_MODULES: tuple[str, ...] = ("check", "fmt", "show", "run", "replay", "teach")
+COMMAND_MODULES: tuple[str, ...] = (
+    "check",
+    "fmt",
+    "show",
+    "run",
+    "replay",
+    "teach",
+    "wm",
+    "timeline",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

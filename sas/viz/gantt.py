@@ -1,0 +1,133 @@
+"""A Gantt chart of a run: both arms' behaviours over time, coloured by task, waits marked.
+
+One row per arm; each behaviour is a bar from its start to its end, coloured by the task it
+belongs to (:mod:`sas.viz.run_timeline`) and labelled with its action when it fits. A behaviour
+kept waiting for an object held by the other arm (contention, paper Sec. III-C) is drawn as a
+red hatched strip under its arm's row, labelled with the contended object.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from sas.viz.figure_io import new_figure
+from sas.viz.run_timeline import Bar, RunTimeline
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+#: Qualitative colours for tasks (matplotlib's tab10, light enough for black labels).
+TASK_COLOURS = (
+    "#8fbbd9",
+    "#ffbf86",
+    "#95cf95",
+    "#ea9393",
+    "#c5b0d5",
+    "#c49c94",
+    "#f7b6d2",
+    "#c7c7c7",
+    "#dbdb8d",
+    "#9edae5",
+)
+WAIT_COLOUR = "#c0392b"
+FAILED_EDGE = "#8b0000"
+ROW_IN = 0.9
+CHAR_IN = 0.6 * 8 / 72
+
+
+def short_label(bar: Bar) -> str:
+    """The behaviour's task without its arm argument: ``subtask(take,tomato)``."""
+    return (
+        bar.task.replace(f"({bar.arm},", "(")
+        .replace(f",{bar.arm},", ",")
+        .replace(f",{bar.arm})", ")")
+    )
+
+
+def draw_gantt(
+    timeline: RunTimeline, title: str = "", width_in: float = 12.0, dpi: float = 100.0
+) -> Figure:
+    """A figure of the run's timeline (save it with :func:`sas.viz.figure_io.save_figure`)."""
+    arms = timeline.arms
+    height_in = 1.6 + ROW_IN * max(len(arms), 1) + 0.3 * ((len(timeline.groups()) + 3) // 4)
+    figure = new_figure(width_in, height_in, dpi)
+    axes = figure.add_axes((0.1, 0.32, 0.87, 0.56) if len(arms) <= 2 else (0.1, 0.2, 0.87, 0.7))
+    colours = {
+        group: TASK_COLOURS[i % len(TASK_COLOURS)] for i, group in enumerate(timeline.groups())
+    }
+    end_s = max(timeline.end_s, 1e-3)
+    plot_width_in = width_in * 0.87
+    rows = {arm: len(arms) - 1 - i for i, arm in enumerate(arms)}
+    for bar in timeline.bars:
+        y = rows[bar.arm]
+        failed = bar.status in ("failure", "stopped")
+        axes.broken_barh(
+            [(bar.start_s, bar.end_s - bar.start_s)],
+            (y - 0.3, 0.6),
+            facecolors=colours[bar.group],
+            edgecolors=FAILED_EDGE if failed else "#333333",
+            linewidth=1.5 if failed else 0.6,
+        )
+        label = short_label(bar) + (f" [{bar.status}]" if failed else "")
+        fits = (bar.end_s - bar.start_s) / end_s * plot_width_in / CHAR_IN
+        if len(label) > fits:
+            label = label[: max(int(fits) - 1, 0)] + "…" if fits >= 4 else ""
+        if label:
+            axes.text(
+                (bar.start_s + bar.end_s) / 2,
+                y,
+                label,
+                ha="center",
+                va="center",
+                fontsize=8,
+                clip_on=True,
+            )
+    for wait in timeline.waits:
+        wait_y = rows[wait.arm] - 0.38
+        axes.broken_barh(
+            [(wait.start_s, max(wait.end_s - wait.start_s, end_s * 0.003))],
+            (wait_y - 0.07, 0.14),
+            facecolors="none",
+            edgecolors=WAIT_COLOUR,
+            hatch="////",
+            linewidth=0.8,
+        )
+        axes.text(
+            wait.start_s,
+            wait_y - 0.1,
+            f"waits for {wait.resource}",
+            color=WAIT_COLOUR,
+            fontsize=7,
+            va="top",
+            ha="left",
+        )
+    axes.set_yticks([rows[arm] for arm in arms], [f"{arm} arm" for arm in arms])
+    axes.set_ylim(-0.7, len(arms) - 0.4)
+    axes.set_xlim(0.0, end_s * 1.01)
+    axes.set_xlabel("world time, s")
+    axes.grid(axis="x", color="#dddddd", linewidth=0.6)
+    axes.set_axisbelow(True)
+    heading = title or "timeline"
+    axes.set_title(f"{heading}  ({timeline.status} at {timeline.end_s:.2f} s)", fontsize=10)
+    _legend(figure, axes, colours)
+    return figure
+
+
+def _legend(figure: Figure, axes: object, colours: dict[str, str]) -> None:
+    from matplotlib.patches import Patch
+
+    handles = [
+        Patch(facecolor=colour, edgecolor="#333333", label=group)
+        for group, colour in colours.items()
+    ]
+    handles.append(
+        Patch(
+            facecolor="none",
+            edgecolor=WAIT_COLOUR,
+            hatch="////",
+            label="waits for a contended object",
+        )
+    )
+    figure.legend(
+        handles=handles, loc="lower center", ncol=min(len(handles), 4), fontsize=8, frameon=False
+    )

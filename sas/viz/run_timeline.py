@@ -1,0 +1,168 @@
+"""A run's per-arm behaviour intervals and waits for contended objects, read from its trace.
+
+Read straight from the trace lines (``started``, ``behaviours_ended``, ``stopped``,
+``allocated``, ``decisions``), without replaying the executive, so a timeline of any trace,
+symbolic or MuJoCo, is quick. Each behaviour is coloured by its *task*: the child of the root
+task that it belongs to (``add(A,tomato)`` in the pizza), so both arms' parts of one topping
+share a colour.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from sas.errors import InputError
+from sas.trace.reader import read_header, read_lines
+
+_RENAMED = re.compile(r"\b([A-Z][A-Za-z0-9]*)_[0-9]+\b")
+
+
+def plain_task(task: str) -> str:
+    """``add(A_1,tomato)`` -> ``add(A,tomato)``: variables as the user wrote them."""
+    return _RENAMED.sub(r"\1", task)
+
+
+@dataclass(frozen=True)
+class Bar:
+    """One behaviour on one arm from ``start_s`` to ``end_s``, ending with ``status``
+    (``success``, ``failure``, ``stopped`` or ``running`` if the trace ends first)."""
+
+    arm: str
+    node_id: int
+    task: str
+    group: str
+    start_s: float
+    end_s: float
+    status: str
+
+
+@dataclass(frozen=True)
+class Wait:
+    """A behaviour kept from starting by an object another arm held, ``start_s``..``end_s``."""
+
+    arm: str
+    node_id: int
+    task: str
+    resource: str
+    rival: str
+    start_s: float
+    end_s: float
+
+
+@dataclass(frozen=True)
+class RunTimeline:
+    """Everything a Gantt chart of a run shows."""
+
+    arms: tuple[str, ...]
+    bars: tuple[Bar, ...]
+    waits: tuple[Wait, ...]
+    end_s: float
+    status: str
+
+    def groups(self) -> tuple[str, ...]:
+        """The tasks bars are coloured by, in order of first start."""
+        seen: dict[str, None] = {}
+        for bar in sorted(self.bars, key=lambda b: (b.start_s, b.node_id)):
+            seen.setdefault(bar.group, None)
+        return tuple(seen)
+
+    def of_arm(self, arm: str) -> tuple[Bar, ...]:
+        return tuple(bar for bar in self.bars if bar.arm == arm)
+
+
+class _Builder:
+    def __init__(self, arms: tuple[str, ...]) -> None:
+        self.arms = arms
+        self.parents: dict[int, int | None] = {}
+        self.tasks: dict[int, str] = {}
+        self.root_task: int | None = None
+        self.open_bars: dict[int, tuple[str, str, str, float]] = {}
+        self.open_waits: dict[int, tuple[str, str, str, str, float]] = {}
+        self.bars: list[Bar] = []
+        self.waits: list[Wait] = []
+        self.time_s = 0.0
+
+    def group_of(self, node_id: int) -> str:
+        current: int | None = node_id
+        while current is not None:
+            parent = self.parents.get(current)
+            if parent is not None and parent == self.root_task:
+                return plain_task(self.tasks[current])
+            current = parent
+        return self.tasks.get(node_id, "?")
+
+    def line(self, line: Mapping[str, Any]) -> None:
+        t = float(line.get("t", self.time_s))
+        self.time_s = t
+        for node_id, parent, _kind, task in line.get("allocated", ()):
+            self.parents[node_id] = parent
+            self.tasks[node_id] = task
+            if parent == 0 and self.root_task is None:
+                self.root_task = node_id
+        for node_id, _arm, _task, status, _reason in line.get("behaviours_ended", ()):
+            self._close_bar(node_id, t, status)
+        for node_id, _arm, _task, _status, _reason in line.get("stopped", ()):
+            self._close_bar(node_id, t, "stopped")
+        for node_id in line.get("deallocated", ()):
+            self._close_wait(node_id, t)
+        for node_id, arm, task in line.get("started", ()):
+            self._close_wait(node_id, t)
+            self.open_bars[node_id] = (arm, task, self.group_of(node_id), t)
+        for decision in line.get("decisions", ()):
+            self._decision(decision, t)
+
+    def _decision(self, decision: Mapping[str, Any], t: float) -> None:
+        node_id = int(decision["node"])
+        resource = decision.get("resource")
+        if decision.get("outcome") != "waits" or not resource or resource[0] != "object":
+            return
+        self._close_wait(node_id, t)
+        rival_id = decision.get("rival")
+        rival = self.tasks.get(rival_id, "") if rival_id is not None else ""
+        self.open_waits[node_id] = (decision["arm"], decision["task"], resource[1], rival, t)
+
+    def _close_bar(self, node_id: int, t: float, status: str) -> None:
+        if node_id in self.open_bars:
+            arm, task, group, start = self.open_bars.pop(node_id)
+            self.bars.append(Bar(arm, node_id, task, group, start, t, status))
+
+    def _close_wait(self, node_id: int, t: float) -> None:
+        if node_id in self.open_waits:
+            arm, task, resource, rival, start = self.open_waits.pop(node_id)
+            self.waits.append(Wait(arm, node_id, task, resource, rival, start, t))
+
+    def finish(self, status: str) -> RunTimeline:
+        for node_id in list(self.open_bars):
+            self._close_bar(node_id, self.time_s, "running")
+        for node_id in list(self.open_waits):
+            self._close_wait(node_id, self.time_s)
+        bars = tuple(sorted(self.bars, key=lambda b: (b.start_s, b.node_id)))
+        waits = tuple(sorted(self.waits, key=lambda w: (w.start_s, w.node_id)))
+        return RunTimeline(self.arms, bars, waits, self.time_s, status)
+
+
+def timeline_of_lines(arms: tuple[str, ...], lines: Iterable[Mapping[str, Any]]) -> RunTimeline:
+    """The timeline of trace lines (header first or not), for a run on ``arms``."""
+    builder = _Builder(arms)
+    status = "running"
+    for line in lines:
+        if line.get("type") == "cycle":
+            builder.line(line)
+        elif line.get("type") == "end":
+            status = str(line.get("status", status))
+            builder.time_s = float(line.get("time_s", builder.time_s))
+    return builder.finish(status)
+
+
+def read_timeline(path: str | Path) -> RunTimeline:
+    """The timeline of the trace at ``path``; :class:`InputError` if it is not a trace."""
+    header = read_header(path)
+    try:
+        arms = tuple(header["config"]["arms"])
+    except (KeyError, TypeError) as error:
+        raise InputError(f"{path}: malformed trace header: no arms ({error})") from error
+    return timeline_of_lines(arms, read_lines(path))
