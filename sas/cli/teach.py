@@ -133,6 +133,7 @@ def _teach(
     from sas.teaching.pipeline import teach_arm
 
     capture = read_mvnx(mvnx)
+    source = label.removeprefix("teaching ")
     commands = read_events(events, base.arms)
     bar, handle = _progress(console, label)
     with bar:
@@ -145,6 +146,7 @@ def _teach(
             scene,
             segmentation=segmentation,
             progress=lambda done, total: bar.update(handle, completed=done, total=total),
+            source=source,
         )
 
 

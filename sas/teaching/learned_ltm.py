@@ -24,6 +24,7 @@ one-arm sessions merge into one LTM that both arms can execute.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -48,7 +49,7 @@ from sas.language.ast import (
 )
 from sas.language.printer import statement_str, term_str
 from sas.ltm import LTM
-from sas.ltm.unify import unify
+from sas.ltm.unify import substitute, unify, variable_names
 from sas.primitives import load_many
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.primitives.storage import to_bytes
@@ -70,13 +71,15 @@ class TaughtSubtask:
 
 @dataclass(frozen=True, eq=False)
 class Teaching:
-    """One session's outcome: its arm, subtasks (first-taught first) and learned motions.
+    """One session's outcome: its arm, the task taught, its subtasks (first-taught first) and
+    learned motions.
 
     ``motions`` maps a segment's index (per arm) to its primitives; ``source`` names the
     demonstration for the file's header.
     """
 
     arm: str
+    task: Term
     subtasks: tuple[TaughtSubtask, ...]
     motions: Mapping[int, LearnedMotion]
     source: str
@@ -208,14 +211,22 @@ def learned_text(
                 primitive = base.primitive(item.task)
                 assert primitive is not None
                 kept.append(primitive)
+    known = taught_text | {term_str(head) for head in _heads(kept)}
+    reachable: list[Term] = []
+    for teaching in teachings:
+        reachable += [t for t in reachable_leaves(abstract, teaching.task) if t not in reachable]
+    untaught = [term for term in reachable if term_str(term) not in known]
+    covered = [*taught, *_heads(kept), *untaught]
     abstract_schemas = [
         schema
         for schema in abstract.schemas
-        if not (
-            schema.is_leaf
-            and any(unify(schema.head, term) is not None for term in [*taught, *_heads(kept)])
-        )
+        if not (schema.is_leaf and any(unify(schema.head, t) is not None for t in covered))
     ]
+    ground_leaves: list[Statement] = []
+    for term in untaught:
+        method = abstract.methods(term)[0]
+        if isinstance(term, Compound | Const):
+            ground_leaves.append(Schema(term, (), method.postcondition, method.uses))
     lines = [
         "% A learned LTM, written by sas teach: the abstract task with its subtasks bound to the",
         "% segments demonstrated for them (paper Sec. III-C). Primitive parameters:",
@@ -227,6 +238,9 @@ def learned_text(
     ]
     for schema in abstract_schemas:
         lines += [statement_str(schema), ""]
+    if ground_leaves:
+        lines += ["% Not demonstrated yet (leaves of the task, for each arm)."]
+        lines += [statement_str(s) for s in ground_leaves] + [""]
     if kept:
         lines += ["% Kept from the learned LTM this session extended."]
         lines += [statement_str(s) for s in kept] + [""]
@@ -237,6 +251,39 @@ def learned_text(
             lines.append("%" + new_comments[k])
         lines.append(statement_str(statement))
     return "\n".join(lines).rstrip("\n") + "\n", parameters
+
+
+def reachable_leaves(ltm: LTM, task: Term) -> list[Term]:
+    """The ground leaves below ``task``, for every arm (as the WM would allocate them).
+
+    Unbound variables of a body item (the arm of ``add(A,tomato)``) take every declared arm.
+    """
+    leaves: list[Term] = []
+    seen: set[str] = set()
+    queue = [task]
+    while queue:
+        term = queue.pop(0)
+        for ground in _instances(term, ltm.arms):
+            key = term_str(ground)
+            methods = ltm.methods(ground)
+            if key in seen or not methods:
+                continue
+            seen.add(key)
+            if all(method.is_leaf for method in methods):
+                leaves.append(ground)
+            else:
+                queue += [item.task for method in methods for item in method.body]
+    return leaves
+
+
+def _instances(term: Term, arms: Sequence[str]) -> list[Term]:
+    names = variable_names(term)
+    if not names:
+        return [term]
+    return [
+        substitute(term, {name: Const(arm) for name, arm in zip(names, combo, strict=True)})
+        for combo in itertools.product(arms, repeat=len(names))
+    ]
 
 
 def _heads(statements: Sequence[Statement]) -> list[Term]:

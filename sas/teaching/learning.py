@@ -14,8 +14,9 @@ upright; their orientation is not tracked), so a primitive executed with ``o`` =
 is *now* follows the object. A segment without a target is learned in the robot base frame.
 Orientations are in the robot base frame (the same as the object frame, axes being shared).
 
-Segments shorter than the primitives' minimum of samples are resampled (linearly in time) to
-that minimum, so that a command given right after a sphere boundary still yields a primitive.
+Segments shorter than the primitives' minimum of samples (a command given right after a sphere
+boundary) are stretched to that minimum at the suit's 100 Hz (0.09 s) and resampled linearly, so
+they still yield a primitive.
 """
 
 from __future__ import annotations
@@ -29,6 +30,9 @@ from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import MIN_SAMPLES
 from sas.teaching.arm_manager import Segment
 from sas.teaching.quaternions import FloatArray, slerp_matrices
+
+#: Sample spacing a too-short segment is stretched to (the suit's 100 Hz).
+SHORT_SEGMENT_STEP_S = 0.01
 
 
 @dataclass(frozen=True, eq=False)
@@ -55,9 +59,9 @@ def _demonstration(segment: Segment) -> tuple[FloatArray, FloatArray, FloatArray
     times = segment.times_s - segment.times_s[0]
     positions = segment.positions_m
     rotations = segment.rotations
-    if times.shape[0] >= MIN_SAMPLES and times[-1] > 0:
+    if times.shape[0] >= MIN_SAMPLES:
         return times, positions, rotations
-    duration = max(float(times[-1]), 1e-3 * (MIN_SAMPLES - 1))
+    duration = (MIN_SAMPLES - 1) * SHORT_SEGMENT_STEP_S
     grid = np.linspace(0.0, duration, MIN_SAMPLES)
     if times.shape[0] == 1:
         return grid, np.repeat(positions, MIN_SAMPLES, axis=0), np.repeat(rotations, MIN_SAMPLES, 0)

@@ -77,8 +77,12 @@ def teach_arm(
     segmentation: SegmentationConfig | None = None,
     binding: BindingConfig | None = None,
     progress: Callable[[int, int], None] | None = None,
+    source: str | None = None,
 ) -> SessionOutcome:
-    """Teach ``task`` (from ``base``, abstract or learned) to ``arm`` from one demonstration."""
+    """Teach ``task`` (from ``base``, abstract or learned) to ``arm`` from one demonstration.
+
+    ``source`` names the demonstration in the learned file (default: the MVNX file).
+    """
     abstract = abstract_view(base)
     missing = [name for name in abstract.objects if name not in scene.objects]
     if missing:
@@ -102,5 +106,5 @@ def teach_arm(
             subtasks.append(
                 TaughtSubtask(binder.terms[name], tuple(kept), binder.parents.get(name))
             )
-    teaching = Teaching(arm, tuple(subtasks), learner.motions, capture.source)
+    teaching = Teaching(arm, task, tuple(subtasks), learner.motions, source or capture.source)
     return SessionOutcome(teaching, result, tuple(binder.decisions), tuple(unbound))
