@@ -1,4 +1,4 @@
-"""Configuration of the executive: attention, arms, rate, retries."""
+"""Configuration of the executive: attention, arms, rate, retries, preemption."""
 
 from __future__ import annotations
 
@@ -18,18 +18,26 @@ class ExecutiveConfig:
     - ``rate_hz`` (100 Hz, the suit's rate): cycle rate for physical worlds; the symbolic world
       jumps from event to event instead.
     - ``max_attempts`` (3): a behaviour that ends this many times without its postcondition fails.
+    - ``preemption`` (False): when True, a waiting behaviour whose emphasis exceeds that of every
+      running behaviour holding one of its resources by ``preemption_margin`` (x2) stops them
+      and starts instead (:mod:`sas.contention.preemption`); when False a running behaviour keeps
+      its resources until it ends.
     """
 
     attention: AttentionConfig = field(default_factory=AttentionConfig)
     arms: tuple[str, ...] | None = None
     rate_hz: float = 100.0
     max_attempts: int = 3
+    preemption: bool = False
+    preemption_margin: float = 2.0
 
     def __post_init__(self) -> None:
         if self.rate_hz <= 0:
             raise ValueError(f"rate_hz must be positive, not {self.rate_hz}")
         if self.max_attempts < 1:
             raise ValueError(f"max_attempts must be at least 1, not {self.max_attempts}")
+        if self.preemption_margin < 1:
+            raise ValueError(f"preemption_margin must be at least 1, not {self.preemption_margin}")
 
     @property
     def period_s(self) -> float:
@@ -43,6 +51,8 @@ class ExecutiveConfig:
             "arms": None if self.arms is None else list(self.arms),
             "rate_hz": self.rate_hz,
             "max_attempts": self.max_attempts,
+            "preemption": self.preemption,
+            "preemption_margin": self.preemption_margin,
         }
 
     @classmethod

@@ -28,6 +28,7 @@ from sas.attention.emphasis import emphasis
 from sas.attention.period import period_s
 from sas.attention.stimulus import distances_m, stimulus
 from sas.contention.decision import Decision, Outcome
+from sas.contention.preemption import Preemption, preemptions
 from sas.contention.resources import Holder, HoldKind, Resource
 from sas.contention.winner import Candidate, contend
 from sas.errors import InputError
@@ -143,7 +144,8 @@ class Executive:
         if changed and self.outcome is RunOutcome.RUNNING:
             self.alive.refresh_magnitudes()
             self._attend()
-            decisions, started = self._contend()
+            decisions, started, preempted = self._contend()
+            stopped += preempted
             if started:
                 self.alive.settle()
                 self.alive.refresh_magnitudes()
@@ -253,13 +255,13 @@ class Executive:
 
     # ------------------------------------------------------------------- contention
 
-    def _contend(self) -> tuple[list[Decision], list[BehaviourSpec]]:
+    def _contend(self) -> tuple[list[Decision], list[BehaviourSpec], list[Ended]]:
         table = self.wm.table
         table.blocker[~table.candidate] = NONE
         slots = np.flatnonzero(table.candidate)
         if slots.size == 0:
             self._last_wait.clear()
-            return [], []
+            return [], [], []
         blocker = self._busy[table.arm[slots]]
         arm_blocked = blocker != NONE
         decisions = self._arm_waits(slots[arm_blocked], blocker[arm_blocked])
@@ -272,19 +274,64 @@ class Executive:
         for decision in outcome:
             if decision.won:
                 decisions.append(decision)
-                spec = self.wm[decision.node_id].spec
-                assert spec is not None
-                self.world.start(spec)
-                self._hold(spec.arm, spec.node_id)
-                self.alive.started(spec.node_id)
-                started.append(spec)
+                started.append(self._start(decision.node_id))
                 continue
             key = decision.key()
             waiting[decision.node_id] = key
             if self._last_wait.get(decision.node_id) != key:
                 decisions.append(decision)
         self._last_wait = waiting
-        return decisions, started
+        stopped: list[Ended] = []
+        if self.config.preemption:
+            granted = {r for spec in started for r in self.wm[spec.node_id].resources}
+            waiting_slots = [int(s) for s in slots if table.candidate[s]]
+            for preemption in preemptions(
+                [self._candidate(int(table.node[s]), s) for s in waiting_slots],
+                self._held(),
+                {n: float(table.emphasis[self.wm[n].slot]) for n in self._running.values()},
+                granted,
+                self.config.preemption_margin,
+            ):
+                decision, ended = self._preempt(preemption)
+                decisions.append(decision)
+                stopped += ended
+                started.append(self._start(preemption.candidate.node_id))
+        return decisions, started, stopped
+
+    def _start(self, node_id: int) -> BehaviourSpec:
+        spec = self.wm[node_id].spec
+        assert spec is not None
+        self.world.start(spec)
+        self._hold(spec.arm, spec.node_id)
+        self.alive.started(spec.node_id)
+        self._last_wait.pop(node_id, None)
+        return spec
+
+    def _preempt(self, preemption: Preemption) -> tuple[Decision, list[Ended]]:
+        """Stop the victims of ``preemption``; the decision that records it."""
+        candidate = preemption.candidate
+        table = self.wm.table
+        ended, labels = [], []
+        for victim in preemption.victims:
+            node = self.wm[victim]
+            arm = node.arm or ""
+            labels.append(f"{arm}: {node.task} (e={float(table.emphasis[node.slot]):.2f})")
+            self.world.stop(arm)
+            self._release(arm)
+            self.alive.preempted(victim)
+            ended.append(Ended(victim, node.task, arm, BehaviourStatus.IDLE, "preempted"))
+        decision = Decision(
+            candidate.node_id,
+            candidate.task,
+            candidate.arm,
+            Outcome.WON,
+            candidate.emphasis,
+            None,
+            preemption.victims[0],
+            f"{candidate.arm}: {candidate.task} preempted {', '.join(labels)}, "
+            f"e={candidate.emphasis:.2f}",
+        )
+        return decision, ended
 
     def _arm_waits(self, slots: np.ndarray, blockers: np.ndarray) -> list[Decision]:
         """Waiting decisions of behaviours whose arm is busy, recorded when the blocker changes."""

@@ -167,6 +167,13 @@ class Alive:
             node.state = NodeState.ENABLED
             self._touch((node.id,))
 
+    def preempted(self, node_id: int) -> None:
+        """Behaviour ``node_id`` was stopped to make way for a stronger one: it competes again."""
+        node = self.wm[node_id]
+        self._release(node)
+        node.state = NodeState.ENABLED
+        self._touch((node.id,))
+
     def cue(self, task: str, factor: float) -> None:
         """Raise the magnitude of every node of ``task``, now and when allocated later."""
         self.cues[task] = self.cues.get(task, 1.0) * factor
