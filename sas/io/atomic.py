@@ -12,13 +12,13 @@ import os
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 from sas.errors import InputError
 
 
 @contextlib.contextmanager
-def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[str] | IO[bytes]]:
+def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[Any]]:
     """Open ``path`` for writing (``"w"`` text or ``"wb"`` bytes) so that it appears atomically."""
     if mode not in ("w", "wb"):
         raise ValueError(f"atomic_open writes only, with mode 'w' or 'wb', not {mode!r}")
@@ -43,9 +43,6 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[st
 
 def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> None:
     """Write ``data`` to ``path`` atomically (text is written as UTF-8)."""
-    if isinstance(data, bytes):
-        with atomic_open(path, "wb") as handle:
-            handle.write(data)  # type: ignore[arg-type]
-    else:
-        with atomic_open(path, "w") as handle:
-            handle.write(data)  # type: ignore[arg-type]
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    with atomic_open(path, "wb") as handle:
+        handle.write(payload)

@@ -26,7 +26,7 @@ def test_exception_mid_write_keeps_previous_file(tmp_path: Path) -> None:
     target = tmp_path / "trace.jsonl"
     write_atomic(target, "previous\n")
     with pytest.raises(RuntimeError), atomic_open(target) as handle:
-        handle.write("half of the new ")  # type: ignore[arg-type]
+        handle.write("half of the new ")
         raise RuntimeError("interrupted")
     assert target.read_text() == "previous\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["trace.jsonl"]
