@@ -1,8 +1,11 @@
 """``sas replay FILE.jsonl --cycle K``: rebuild and print the working memory of cycle K.
 
+Without ``--cycle``, step through the trace interactively (next, back, jump, a node's history;
+commands read from stdin, see :mod:`sas.viz.replay_shell`).
+
 The WM is rebuilt by replaying the trace's recorded inputs into a fresh executive (no world is
 needed; a MuJoCo trace replays without MuJoCo), and each replayed cycle is checked against the
-recorded one. Without ``--cycle`` the last cycle is shown.
+recorded one.
 """
 
 from __future__ import annotations
@@ -18,10 +21,11 @@ def register(subparsers: Any) -> None:
         "replay",
         help="rebuild the working memory of a cycle from a trace",
         description="Replay a JSON Lines trace written by sas run --trace and print the "
-        "working memory right after cycle K.",
+        "working memory right after cycle K; without --cycle, step through it interactively "
+        "(commands from stdin: next, back, jump K, history NODE, quit; ? lists them).",
     )
     parser.add_argument("file", metavar="FILE.jsonl", help="trace file")
-    parser.add_argument("--cycle", type=int, help="cycle to show, 0-based (default: the last)")
+    parser.add_argument("--cycle", type=int, help="cycle to show, 0-based (default: interactive)")
     parser.set_defaults(handler=run)
 
 
@@ -53,6 +57,8 @@ def run(args: argparse.Namespace) -> int:
     from sas.trace import load_trace
 
     trace = load_trace(args.file)
+    if args.cycle is None:
+        return _interactive(trace)
     if args.cycle is not None and args.cycle < 0:
         raise InputError(f"--cycle must not be negative, not {args.cycle}")
     shown = None
@@ -79,4 +85,18 @@ def run(args: argparse.Namespace) -> int:
         console.print(root)
     for decision in report.decisions:
         console.print(f"  {escape(decision.reason)}", soft_wrap=True)
+    return 0
+
+
+def _interactive(trace: Any) -> int:
+    import sys
+
+    from rich.console import Console
+
+    from sas.viz.replay_cursor import TraceCursor
+    from sas.viz.replay_shell import ReplayShell
+
+    console = Console(highlight=False)
+    prompt = (lambda: console.print("replay> ", end="")) if sys.stdin.isatty() else None
+    ReplayShell(TraceCursor(trace), console).run(sys.stdin, prompt)
     return 0
