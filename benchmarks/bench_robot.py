@@ -8,6 +8,9 @@ Run: ``python benchmarks/bench_robot.py [--seconds 10]``
    control rate (100 Hz) over MuJoCo physics (2 ms), no rendering; the target is >= 10x real
    time. The peer measured in the same run is the bare physics (``mj_step`` with the arms
    holding still), which bounds what the controller can reach.
+
+Each figure is given per wall second and per CPU second of this process: on a quiet machine
+they agree; when other jobs share the two cores the wall figure drops and the CPU one does not.
 """
 
 from __future__ import annotations
@@ -39,15 +42,15 @@ def moving_targets(t_s: float) -> dict[str, HandTarget]:
     return {arm: HandTarget(centre + offset, FACING_FORWARD) for arm, centre in CENTRES_M.items()}
 
 
-def bench_ik(seconds: float) -> tuple[float, float]:
-    """IK iterations per second while tracking, and the largest error (m) after warm-up."""
+def bench_ik(seconds: float) -> tuple[float, float, float]:
+    """IK iterations per wall and per CPU second while tracking, and the worst error (m)."""
     kitchen = KitchenSim.build(seed=0)
     robot = RobotModel(kitchen.robot)
     ik = WholeBodyIK(robot)
     q = robot.home_q()
     q = ik.solve(q, moving_targets(0.0)).q
     steps, worst_m = 0, 0.0
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     while time.perf_counter() - start < seconds:
         targets = moving_targets(steps * 0.01)
         q = ik.step(q, targets)
@@ -55,57 +58,69 @@ def bench_ik(seconds: float) -> tuple[float, float]:
         if steps % 50 == 0:
             report = ik.report(q, targets, 1)
             worst_m = max(worst_m, *(e.position_m for e in report.errors.values()))
-    return steps / (time.perf_counter() - start), worst_m
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
+    return steps / wall, steps / cpu, worst_m
 
 
-def bench_closed_loop(seconds: float) -> tuple[float, float]:
-    """Simulated seconds per wall second through the controller, and the hands' worst lag (m)."""
+def bench_closed_loop(seconds: float) -> tuple[float, float, float]:
+    """Simulated seconds per wall and per CPU second through the controller, and worst lag (m)."""
     kitchen = KitchenSim.build(seed=0)
     controller = WholeBodyController(kitchen)
-    for arm, target in moving_targets(0.0).items():
-        controller.set_target(arm, target.position_m, target.rotation)
-    for _ in range(200):  # reach the circles first
-        controller.update()
-        kitchen.step(controller.substeps)
-    worst_m = 0.0
-    sim_start, wall_start = kitchen.time_s, time.perf_counter()
-    while time.perf_counter() - wall_start < seconds:
-        for arm, target in moving_targets(kitchen.time_s - sim_start).items():
+
+    def control_step() -> None:
+        for arm, target in moving_targets(kitchen.time_s).items():
             controller.set_target(arm, target.position_m, target.rotation)
         controller.update()
         kitchen.step(controller.substeps)
+
+    for _ in range(300):  # reach the circles and settle first
+        control_step()
+    worst_m = 0.0
+    sim_start, wall_start, cpu_start = kitchen.time_s, time.perf_counter(), time.process_time()
+    while time.perf_counter() - wall_start < seconds:
+        control_step()
         for arm, target in controller.targets().items():
             lag = float(np.linalg.norm(kitchen.hand_pose(arm).position_m - target.position_m))
             worst_m = max(worst_m, lag)
-    return (kitchen.time_s - sim_start) / (time.perf_counter() - wall_start), worst_m
+    simulated = kitchen.time_s - sim_start
+    wall, cpu = time.perf_counter() - wall_start, time.process_time() - cpu_start
+    return simulated / wall, simulated / cpu, worst_m
 
 
-def bench_physics(seconds: float) -> float:
-    """Bare physics: simulated seconds per wall second with the robot holding still."""
+def bench_physics(seconds: float) -> tuple[float, float]:
+    """Bare physics: simulated seconds per wall and per CPU second, the robot holding still."""
     kitchen = KitchenSim.build(seed=0)
-    wall_start = time.perf_counter()
+    wall_start, cpu_start = time.perf_counter(), time.process_time()
     while time.perf_counter() - wall_start < seconds:
         kitchen.step(5)
-    return kitchen.time_s / (time.perf_counter() - wall_start)
+    wall, cpu = time.perf_counter() - wall_start, time.process_time() - cpu_start
+    return kitchen.time_s / wall, kitchen.time_s / cpu
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=5.0, help="wall time per measurement")
     args = parser.parse_args()
-    ik_rate, ik_error = bench_ik(args.seconds)
-    print(f"IK tracking, both hands:     {ik_rate:8.0f} iterations/s", end=" ")
-    print(f"(worst error {ik_error * 1e3:.2f} mm)")
-    loop_rate, lag = bench_closed_loop(args.seconds)
-    print(f"controller + physics:        {loop_rate:8.1f} x real time", end=" ")
-    print(f"(worst hand lag {lag * 1e3:.1f} mm)")
-    physics_rate = bench_physics(args.seconds)
+    ik_wall, ik_cpu, ik_error = bench_ik(args.seconds)
     print(
-        f"bare physics (peer):         {physics_rate:8.1f} x real time "
-        f"({physics_rate / 0.002:.0f} steps/s)"
+        f"IK tracking, both hands: {ik_wall:8.0f} iterations/s wall, {ik_cpu:8.0f} per CPU s",
+        end="",
     )
-    print(f"controller / bare physics:   {loop_rate / physics_rate:8.2f}")
-    print(f"target >= 10x real time:     {'met' if loop_rate >= 10 else 'NOT met'}")
+    print(f" (worst error {ik_error * 1e3:.2f} mm)")
+    loop_wall, loop_cpu, lag = bench_closed_loop(args.seconds)
+    print(
+        f"controller + physics:    {loop_wall:8.1f} x real time wall, {loop_cpu:8.1f} x per CPU s",
+        end="",
+    )
+    print(f" (worst hand lag {lag * 1e3:.1f} mm at {RADIUS_M * OMEGA_RAD_S:.2f} m/s)")
+    physics_wall, physics_cpu = bench_physics(args.seconds)
+    print(f"bare physics (peer):     {physics_wall:8.1f} x real time wall,", end=" ")
+    print(f"{physics_cpu:8.1f} x per CPU s")
+    print(f"controller / physics:    {loop_cpu / physics_cpu:8.2f} (CPU)")
+    verdict = (
+        "met" if loop_wall >= 10 else ("met in CPU time only" if loop_cpu >= 10 else "NOT met")
+    )
+    print(f"target >= 10x real time: {verdict}")
 
 
 if __name__ == "__main__":

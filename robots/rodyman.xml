@@ -28,17 +28,17 @@
     <default class="robot">
       <joint armature="0.05" damping="1.0"/>
       <geom contype="0" conaffinity="0" rgba="0.75 0.77 0.8 1" density="0"/>
-      <position kp="1200" kv="60"/>
+      <position kp="4000" kv="120"/>
       <default class="link">
         <geom type="capsule" size="0.04"/>
       </default>
       <default class="wrist">
         <joint armature="0.02" damping="0.3"/>
-        <position kp="300" kv="10"/>
+        <position kp="800" kv="20"/>
       </default>
       <default class="torso">
         <joint armature="0.2" damping="5"/>
-        <position kp="6000" kv="600"/>
+        <position kp="20000" kv="1000"/>
       </default>
       <default class="head">
         <joint armature="0.01" damping="0.5"/>

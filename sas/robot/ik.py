@@ -147,6 +147,7 @@ class WholeBodyIK:
                 radius_m=sphere.radius_m,
             ),
         )
+        self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
         for joint, bound in description.torso_bounds_rad.items():
@@ -155,15 +156,23 @@ class WholeBodyIK:
 
     def active_indices(self, arms: tuple[str, ...]) -> IntArray:
         """Coordinates moved when ``arms`` have targets: the torso and those arms' chains."""
-        return np.concatenate([self._torso, *(self._arm_joints[arm] for arm in arms)])
+        return self._active(arms)[0]
+
+    def _active(self, arms: tuple[str, ...]) -> tuple[IntArray, dict[int, int]]:
+        """Active coordinates of ``arms`` and their columns, computed once per arm set."""
+        if arms not in self._active_cache:
+            active = np.concatenate([self._torso, *(self._arm_joints[arm] for arm in arms)])
+            columns = {int(index): column for column, index in enumerate(active)}
+            self._active_cache[arms] = (active, columns)
+        return self._active_cache[arms]
 
     def step(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> FloatArray:
         """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched)."""
         arms = self._known_arms(targets)
         if not arms:
             return q.copy()
-        active = self.active_indices(arms)
-        state = KinematicState(self.robot, q, active)
+        active, columns = self._active(arms)
+        state = KinematicState(self.robot, q, active, columns)
         jacobian, error = self._stacked_task(state, targets, arms)
         gram = jacobian @ jacobian.T
         identity = np.eye(len(error))
@@ -184,7 +193,7 @@ class WholeBodyIK:
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""
         arms = self._known_arms(targets)
-        state = KinematicState(self.robot, q, self.active_indices(arms))
+        state = KinematicState(self.robot, q, *self._active(arms))
         errors = {}
         for arm in arms:
             linear, angular = self._hand_error(state, arm, targets[arm])

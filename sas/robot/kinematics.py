@@ -2,10 +2,12 @@
 
 :class:`KinematicState` computes joint Jacobians and frame placements once per IK iteration
 and hands out the columns of the joints the IK currently drives (``active``), so every task
-sees the same, consistent linearisation.
+sees the same, consistent linearisation (Jacobians are computed on first use).
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 import numpy as np
 import pinocchio as pin
@@ -21,13 +23,23 @@ class KinematicState:
     in world axes), which matches position errors and ``log3(R_target R^T)``.
     """
 
-    def __init__(self, robot: RobotModel, q: FloatArray, active: IntArray) -> None:
+    def __init__(
+        self,
+        robot: RobotModel,
+        q: FloatArray,
+        active: IntArray,
+        columns: Mapping[int, int] | None = None,
+    ) -> None:
         self.robot = robot
         self.q = q
         self.active = active
-        self._column = {int(index): column for column, index in enumerate(active)}
-        pin.computeJointJacobians(robot.model, robot.data, q)
-        pin.updateFramePlacements(robot.model, robot.data)
+        self._column = (
+            columns
+            if columns is not None
+            else {int(index): column for column, index in enumerate(active)}
+        )
+        self._jacobians_ready = False
+        pin.framesForwardKinematics(robot.model, robot.data, q)
 
     def column(self, q_index: int) -> int | None:
         """Column of coordinate ``q_index`` among the active ones, ``None`` if it is fixed."""
@@ -55,6 +67,9 @@ class KinematicState:
 
     def jacobian(self, frame_id: int) -> FloatArray:
         """Jacobian (6, n_active) of a frame: linear rows first, then angular."""
+        if not self._jacobians_ready:  # only the IK step needs them, not a report
+            pin.computeJointJacobians(self.robot.model, self.robot.data, self.q)
+            self._jacobians_ready = True
         full = pin.getFrameJacobian(
             self.robot.model, self.robot.data, frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
