@@ -39,6 +39,9 @@ def register(subparsers: Any) -> None:
         "--max-cycles", type=int, default=1_000_000, help="give up after this many cycles"
     )
     parser.add_argument("--quiet", action="store_true", help="print only the summary")
+    parser.add_argument(
+        "--live", action="store_true", help="show the WM, arms and decisions live while running"
+    )
     parser.set_defaults(handler=run)
 
 
@@ -63,6 +66,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.executive.timeline import Timeline
     from sas.ltm import LTM
     from sas.trace import TraceWriter, trace_header
+    from sas.viz.live import live_observer
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
@@ -80,20 +84,21 @@ def run(args: argparse.Namespace) -> int:
     timeline = Timeline()
     start_positions = dict(world.positions())
     dt_s = None if args.world == "symbolic" else executive.config.period_s
-    if args.trace is None:
-        result = run_until_done(executive, dt_s, args.max_cycles, timeline.add)
-    else:
-        header = trace_header(
-            executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
-        )
-        with TraceWriter(args.trace, header) as writer:
+    with live_observer(executive, args.live, timeline.add) as observe:
+        if args.trace is None:
+            result = run_until_done(executive, dt_s, args.max_cycles, observe)
+        else:
+            header = trace_header(
+                executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
+            )
+            with TraceWriter(args.trace, header) as writer:
 
-            def record(report: Any) -> None:
-                timeline.add(report)
-                writer.write(report)
+                def record(report: Any) -> None:
+                    observe(report)
+                    writer.write(report)
 
-            result = run_until_done(executive, dt_s, args.max_cycles, record)
-            writer.close(result)
+                result = run_until_done(executive, dt_s, args.max_cycles, record)
+                writer.close(result)
     _print(executive, world, start_positions, timeline, result, args)
     return 0 if result.status.value == "done" else 1
 
