@@ -1,0 +1,106 @@
+"""``sas teach`` as a user runs it: synthetic and recorded demonstrations, bad input exits 2."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sas.cli.main import main
+from sas.ltm.checks import check
+from sas.ltm.loader import load_files
+from sas.teaching.learned_ltm import sidecar_path
+
+
+def test_synthetic_one_arm_then_the_other_on_top(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    left = tmp_path / "left.schema"
+    assert main(["teach", "--synthetic", "--arms", "left", "--out", str(left)]) == 0
+    out = capsys.readouterr().out
+    assert "add(left,tomato): 7 segments (3 NOA), 2 grasping actions" in out
+    assert "subtask(left,take,tomato)" in out
+    assert left.is_file() and sidecar_path(left).is_file()
+    both = tmp_path / "both.schema"
+    status = main(
+        ["teach", "--synthetic", "--arms", "right", "--seed", "3", "--ltm", str(left),
+         "--out", str(both)]
+    )  # fmt: skip
+    assert status == 0
+    _, diagnostics = check(load_files([both]))
+    assert diagnostics == []
+    text = both.read_text(encoding="utf-8")
+    assert "primitive(segment(subtask(left,take,tomato),1)" in text
+    assert "primitive(segment(subtask(right,take,tomato),1)" in text
+
+
+def test_recorded_demonstration_with_its_scene(tmp_path: Path) -> None:
+    demos = tmp_path / "demos"
+    first = tmp_path / "first.schema"
+    args = ["teach", "--synthetic", "--arms", "left", "--keep-demos", str(demos)]
+    assert main([*args, "--out", str(first)]) == 0
+    again = tmp_path / "again.schema"
+    status = main(
+        ["teach", "--task", "pizza", "--arm", "left",
+         "--demo", str(demos / "synthetic_left_0.mvnx"),
+         "--events", str(demos / "synthetic_left_0.events.jsonl"),
+         "--scene", str(demos / "synthetic_left_0.scene.json"), "--out", str(again)]
+    )  # fmt: skip
+    assert status == 0
+    # The same demonstration gives the same learned subtasks (only the header differs).
+    strip = [line for line in again.read_text().splitlines() if not line.startswith("%")]
+    assert strip == [line for line in first.read_text().splitlines() if not line.startswith("%")]
+
+
+def _bad_events(tmp_path: Path) -> Path:
+    path = tmp_path / "bad.events.jsonl"
+    path.write_text(
+        '{"format": "sas-teaching-events", "version": 1}\n'
+        '{"time_s": 0.5, "kind": "close", "arm": "middle"}\n',
+        encoding="utf-8",
+    )
+    return path
+
+
+def test_an_event_for_an_unknown_arm_exits_2_and_writes_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    demo = Path(__file__).parent / "data" / "xsens_23_segments_60hz.mvnx"
+    out = tmp_path / "learned.schema"
+    status = main(
+        ["teach", "--arm", "left", "--demo", str(demo), "--events", str(_bad_events(tmp_path)),
+         "--out", str(out)]
+    )  # fmt: skip
+    assert status == 2
+    err = capsys.readouterr().err
+    assert "bad.events.jsonl:2: unknown arm 'middle'" in err
+    assert "Traceback" not in err
+    assert not out.exists() and not sidecar_path(out).exists()
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        ([], "give --arm, --demo and --events"),
+        (["--synthetic", "--arms", "middle"], "unknown arm 'middle'"),
+        (["--synthetic", "--demo", "x.mvnx"], "drop --demo"),
+        (["--synthetic", "--radius", "0"], "radius must be > 0"),
+    ],
+)
+def test_usage_mistakes_exit_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str
+) -> None:
+    status = main(["teach", *extra, "--out", str(tmp_path / "x.schema")])
+    assert status == 2
+    assert message in capsys.readouterr().err
+
+
+def test_a_missing_demonstration_file_exits_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    status = main(
+        ["teach", "--arm", "left", "--demo", str(tmp_path / "none.mvnx"), "--events",
+         str(_bad_events(tmp_path)), "--out", str(tmp_path / "x.schema")]
+    )  # fmt: skip
+    assert status == 2
+    assert "none.mvnx: cannot read" in capsys.readouterr().err
