@@ -25,6 +25,8 @@
   </visual>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.75 0.82 0.9" rgb2="0.97 0.97 0.97"
+             width="256" height="256"/>
     <texture name="floor" type="2d" builtin="checker" rgb1="0.82 0.8 0.76" rgb2="0.7 0.68 0.64"
              width="256" height="256"/>
     <material name="floor" texture="floor" texrepeat="6 6"/>

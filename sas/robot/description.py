@@ -12,10 +12,6 @@ the model from each hand body up to the torso body, so only frame names are give
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
-
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path

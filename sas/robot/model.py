@@ -10,10 +10,6 @@ MuJoCo's forward kinematics.
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
-
 from dataclasses import dataclass
 
 import mujoco

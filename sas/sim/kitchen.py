@@ -16,10 +16,6 @@ Facts (strings, as the executive reads them): ``<arm>.hand.free`` when the arm h
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
-
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import NamedTuple

@@ -9,11 +9,8 @@ renamed into place when the writer closes, so a reader never sees half a video.
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
-
 import contextlib
+import os
 import tempfile
 from pathlib import Path
 from types import TracebackType
