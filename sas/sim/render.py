@@ -115,3 +115,17 @@ class VideoWriter(contextlib.AbstractContextManager["VideoWriter"]):
             os.replace(self._tmp_path, self.path)
         else:
             self._tmp_path.unlink(missing_ok=True)
+
+
+def open_viewer(model: mujoco.MjModel, data: mujoco.MjData) -> Any:
+    """MuJoCo's interactive viewer on ``model``/``data``, if a display exists.
+
+    Returns the passive viewer handle (call ``sync()`` after stepping, ``close()`` at the end);
+    raises :class:`InputError` when there is no display (``DISPLAY`` / ``WAYLAND_DISPLAY``
+    unset), as on this headless machine, where offscreen rendering is the way to look.
+    """
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise InputError("no display for the interactive viewer; render frames or a video instead")
+    import mujoco.viewer
+
+    return mujoco.viewer.launch_passive(model, data)

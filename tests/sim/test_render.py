@@ -11,7 +11,7 @@ import pytest
 
 from sas.errors import InputError
 from sas.sim.kitchen import KitchenSim
-from sas.sim.render import VideoWriter, write_png
+from sas.sim.render import VideoWriter, open_viewer, write_png
 
 
 @pytest.fixture(scope="module")
@@ -64,3 +64,12 @@ def test_failed_video_leaves_no_file(kitchen: KitchenSim, tmp_path: Path) -> Non
         video.append(kitchen.render("overview", 320, 240))
         raise RuntimeError("stop")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_viewer_without_a_display_says_so(
+    kitchen: KitchenSim, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    with pytest.raises(InputError, match="no display"):
+        open_viewer(kitchen.model, kitchen.data)
