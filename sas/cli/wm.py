@@ -5,6 +5,8 @@ postcondition truth, μ, σ, λ and emphasis e, the resources it holds, and the 
 of the last contention. With ``--trace`` the WM is rebuilt by replaying the trace (which must
 come from FILE); without it, FILE is run in the symbolic world (``--seed``, ``--scene``) up to
 CYCLE. DOT text needs nothing; SVG, PNG and PDF are drawn with matplotlib (no Graphviz).
+``--out run.gif`` or ``run.html`` (with ``--trace``) animates the WM across the whole run
+(:mod:`sas.viz.animation`).
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from typing import Any
 
 from sas.errors import InputError
 
-#: Formats ``--out`` may name: DOT text, or a picture drawn with matplotlib.
-WM_FORMATS = ("dot", "svg", "png", "pdf")
+#: Formats ``--out`` may name: DOT text, a picture drawn with matplotlib, an animation.
+WM_FORMATS = ("dot", "svg", "png", "pdf", "gif", "html")
 
 
 def register(subparsers: Any) -> None:
@@ -31,11 +33,18 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--at", type=int, metavar="CYCLE", help="cycle, 0-based (default: last)")
     parser.add_argument("--trace", metavar="TRACE", help="trace of a run of FILE to replay")
     parser.add_argument(
-        "--out", required=True, metavar="FILE", help="file to write: .dot, .svg, .png or .pdf"
+        "--out",
+        required=True,
+        metavar="FILE",
+        help="file to write: .dot, .svg, .png, .pdf, or .gif/.html (animated, needs --trace)",
     )
     parser.add_argument("--seed", type=int, default=0, help="seed of a symbolic run (0)")
     parser.add_argument("--scene", help="scene of a symbolic run (default: FILE's)")
-    parser.add_argument("--dpi", type=float, default=100.0, help="pixels per inch of a PNG")
+    parser.add_argument("--dpi", type=float, help="pixels per inch (PNG 100, GIF 60)")
+    parser.add_argument("--fps", type=float, default=1.0, help="frames per second of a GIF (1)")
+    parser.add_argument(
+        "--max-frames", type=int, default=60, help="most frames in an animation (60)"
+    )
     parser.set_defaults(handler=run)
 
 
@@ -48,8 +57,10 @@ def run(args: argparse.Namespace) -> int:
     file_format = picture_format(args.out, WM_FORMATS)
     if args.at is not None and args.at < 0:
         raise InputError(f"--at must not be negative, not {args.at}")
-    if args.dpi <= 0:
+    if args.dpi is not None and args.dpi <= 0:
         raise InputError(f"--dpi must be positive, not {args.dpi}")
+    if file_format in ("gif", "html"):
+        return _animate(args)
     frame = _frame_from_trace(args) if args.trace else _frame_from_run(args)
     title = f"{Path(args.file).name}  cycle {frame.cycle}  t={frame.time_s:.2f} s"
     if frame.marks.cycle is not None:
@@ -57,23 +68,40 @@ def run(args: argparse.Namespace) -> int:
     if file_format == "dot":
         write_atomic(args.out, wm_dot(frame.snapshot, frame.marks, title))
     else:
-        save_figure(draw_wm(frame.snapshot, frame.marks, title, args.dpi), args.out)
+        save_figure(draw_wm(frame.snapshot, frame.marks, title, args.dpi or 100.0), args.out)
     print(f"wrote {args.out}: {len(frame.snapshot)} nodes at cycle {frame.cycle}")
     return 0
 
 
-def _frame_from_trace(args: argparse.Namespace) -> Any:
+def _animate(args: argparse.Namespace) -> int:
+    from sas.viz.animation import animate_wm
+
+    if args.trace is None:
+        raise InputError(f"an animated WM ({args.out}) is drawn from a run's --trace")
+    count = animate_wm(_trace_of(args), args.out, args.fps, args.max_frames, args.dpi or 60.0)
+    print(f"wrote {args.out}: {count} frames")
+    return 0
+
+
+def _trace_of(args: argparse.Namespace) -> Any:
+    """The trace of ``--trace``, checked to come from FILE (and TASK, if given)."""
     from sas.executive.root import parse_task
     from sas.ltm import LTM, term_str
     from sas.trace import load_trace
     from sas.trace.writer import ltm_text
-    from sas.viz.trace_frames import trace_frames
 
     trace = load_trace(args.trace)
     if ltm_text(LTM.load(args.file)) != trace.header.get("ltm_text"):
         raise InputError(f"{args.trace} was not recorded from {args.file} (its LTM differs)")
     if args.task is not None and term_str(parse_task(args.task)) != trace.header.get("task"):
         raise InputError(f"{args.trace} ran task {trace.header.get('task')}, not {args.task}")
+    return trace
+
+
+def _frame_from_trace(args: argparse.Namespace) -> Any:
+    from sas.viz.trace_frames import trace_frames
+
+    trace = _trace_of(args)
     last = None
     for frame in trace_frames(trace):
         last = frame
