@@ -9,10 +9,18 @@ shipped one of that name. Worlds are built by name through :mod:`sas.world.facto
 from __future__ import annotations
 
 import argparse
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sas.errors import InputError
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from sas.executive import Executive, RunResult
+    from sas.executive.timeline import Timeline
+    from sas.world.scene import Scene
 
 
 def register(subparsers: Any) -> None:
@@ -62,7 +70,7 @@ def scene_path_for(schema_file: Path, scene: str | None) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sas.executive import Executive, ExecutiveConfig, run_until_done
+    from sas.executive import CycleReport, Executive, ExecutiveConfig, run_until_done
     from sas.executive.timeline import Timeline
     from sas.ltm import LTM
     from sas.trace import TraceWriter, trace_header
@@ -93,13 +101,13 @@ def run(args: argparse.Namespace) -> int:
             )
             with TraceWriter(args.trace, header) as writer:
 
-                def record(report: Any) -> None:
+                def record(report: CycleReport) -> None:
                     observe(report)
                     writer.write(report)
 
                 result = run_until_done(executive, dt_s, args.max_cycles, record)
                 writer.close(result)
-    _print(executive, world, start_positions, timeline, result, args)
+    _print(executive, scene, start_positions, timeline, result, args)
     return 0 if result.status.value == "done" else 1
 
 
@@ -112,7 +120,12 @@ def _arms(choice: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:
 
 
 def _print(
-    executive: Any, world: Any, positions: Any, timeline: Any, result: Any, args: Any
+    executive: Executive,
+    scene: Scene,
+    positions: Mapping[str, np.ndarray],
+    timeline: Timeline,
+    result: RunResult,
+    args: argparse.Namespace,
 ) -> None:
     from rich.console import Console
     from rich.markup import escape
@@ -130,12 +143,10 @@ def _print(
         placed = Table(title="objects at the start", show_edge=False)
         for column in ("object", "x m", "y m", "area"):
             placed.add_column(column)
-        scene = getattr(world, "scene", None)
         for name in executive.objects:
             if name in positions:
                 p = positions[name]
-                area = scene.area_of(p) if scene is not None else ""
-                placed.add_row(name, f"{p[0]:.3f}", f"{p[1]:.3f}", area or "")
+                placed.add_row(name, f"{p[0]:.3f}", f"{p[1]:.3f}", scene.area_of(p) or "")
         console.print(placed)
         for arm in executive.arms:
             table = Table(title=f"{arm} arm", show_edge=False)

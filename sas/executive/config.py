@@ -22,6 +22,10 @@ class ExecutiveConfig:
       running behaviour holding one of its resources by ``preemption_margin`` (x2) stops them
       and starts instead (:mod:`sas.contention.preemption`); when False a running behaviour keeps
       its resources until it ends.
+    - ``max_restarts`` (2): how often a task starts over after a fact that one of its retired
+      steps made true was lost (a bottle slipped from the hand), before it fails.
+    - ``keep_going`` (False): a failed part of the root task does not fail the run; the rest
+      goes on where releasers allow (:attr:`sas.wm.alive.Alive.abandoned` lists what failed).
     """
 
     attention: AttentionConfig = field(default_factory=AttentionConfig)
@@ -30,12 +34,16 @@ class ExecutiveConfig:
     max_attempts: int = 3
     preemption: bool = False
     preemption_margin: float = 2.0
+    max_restarts: int = 2
+    keep_going: bool = False
 
     def __post_init__(self) -> None:
         if self.rate_hz <= 0:
             raise ValueError(f"rate_hz must be positive, not {self.rate_hz}")
         if self.max_attempts < 1:
             raise ValueError(f"max_attempts must be at least 1, not {self.max_attempts}")
+        if self.max_restarts < 0:
+            raise ValueError(f"max_restarts must not be negative, not {self.max_restarts}")
         if self.preemption_margin < 1:
             raise ValueError(f"preemption_margin must be at least 1, not {self.preemption_margin}")
 
@@ -53,6 +61,8 @@ class ExecutiveConfig:
             "max_attempts": self.max_attempts,
             "preemption": self.preemption,
             "preemption_margin": self.preemption_margin,
+            "max_restarts": self.max_restarts,
+            "keep_going": self.keep_going,
         }
 
     @classmethod

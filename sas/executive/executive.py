@@ -57,17 +57,22 @@ class Executive:
         self.ltm = ltm
         self.world = world
         self.arms = _choose_arms(ltm, world, self.config.arms)
-        root = (
-            default_task(ltm)
-            if task is None
-            else parse_task(task)
-            if isinstance(task, str)
-            else task
-        )
+        if task is None:
+            root = default_task(ltm)
+        else:
+            root = parse_task(task) if isinstance(task, str) else task
         check_task(ltm, root)
         self.task = root
         self.wm = WorkingMemory()
-        self.alive = Alive(self.wm, ltm, self.arms, self.config.attention, self.config.max_attempts)
+        self.alive = Alive(
+            self.wm,
+            ltm,
+            self.arms,
+            self.config.attention,
+            self.config.max_attempts,
+            self.config.max_restarts,
+            self.config.keep_going,
+        )
         self.objects = self.alive.objects
         self._arm_order = {arm: i for i, arm in enumerate(self.arms)}
         self._object_index = {name: i for i, name in enumerate(self.objects)}

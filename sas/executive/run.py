@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 from sas.wm.alive import RunOutcome
+from sas.wm.node import NodeState
 
 
 class RunStatus(enum.Enum):
@@ -68,7 +69,7 @@ def run_until_done(
 
 
 def _why(executive: Executive) -> str:
-    enabled = [r.task for r in executive.wm.records() if r.state.value == "enabled"]
+    enabled = [r.task for r in executive.wm.records() if r.state is NodeState.ENABLED]
     if enabled:
         return "no behaviour can start; enabled: " + ", ".join(enabled)
     return "no behaviour is enabled and the task is not done"
