@@ -1,0 +1,193 @@
+"""One test per static check: a small bad file and the exact location of the finding."""
+
+from __future__ import annotations
+
+import pytest
+
+from sas.ltm import LTM, SchemaCheckError
+from sas.ltm.checks import check
+from sas.ltm.diagnostics import Diagnostic, Severity
+from sas.ltm.loader import load_text
+from sas.resources import shipped_ltm
+
+HEADER = "arms left, right.\nobjects pizza, tomato.\n"
+
+
+def findings(body: str) -> list[Diagnostic]:
+    _, diagnostics = check(load_text(HEADER + body, "t.schema"))
+    return diagnostics
+
+
+def only(body: str) -> Diagnostic:
+    (diagnostic,) = findings(body)
+    return diagnostic
+
+
+def located(diagnostic: Diagnostic) -> tuple[str, int, int]:
+    return (diagnostic.severity.value, diagnostic.line, diagnostic.column)
+
+
+def test_syntax_error_lists_expected_tokens() -> None:
+    diagnostic = only("schema(a, <>, true)\nschema(b, <>, true).\n")
+    assert located(diagnostic) == ("error", 4, 1)
+    assert "unexpected 'schema'; expected '.'" in diagnostic.message
+
+
+def test_unknown_subtask() -> None:
+    diagnostic = only(
+        "schema(add(A,O), <(subtask(A,take,O), true), (subtask(A,cut,O), true)>, true).\n"
+        "schema(subtask(A,take,O), <>, A.O.taken).\n"
+    )
+    assert located(diagnostic) == ("error", 3, 47)
+    assert diagnostic.message.startswith("unknown subtask subtask(A,cut,O)")
+
+
+def test_unknown_subtask_in_done() -> None:
+    diagnostic = only("schema(a, <(b, done(c))>, true).\nschema(b, <>, true).\n")
+    assert located(diagnostic) == ("error", 3, 21)
+    assert "unknown subtask c" in diagnostic.message
+
+
+def test_arity_mismatch() -> None:
+    diagnostic = only("schema(a, <(b(X,Y,Z), true)>, true).\nschema(b(X,Y), <>, true).\n")
+    assert located(diagnostic) == ("error", 3, 13)
+    assert diagnostic.message == ("arity mismatch: b is used with 3 argument(s) but defined with 2")
+
+
+@pytest.mark.parametrize(
+    ("body", "line", "column", "name"),
+    [
+        ("schema(a(X), <(b(X), Y.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "Y"),
+        ("schema(a(X), <(b(X), true)>, Z.ok).\nschema(b(X), <>, X.ok).\n", 3, 30, "Z"),
+        ("schema(a(X), <>, true, uses(W)).\n", 3, 29, "W"),
+        ('primitive(p(A), foa, A, B, "r").\n', 3, 25, "B"),
+        ("schema(a(X), <(b(X), _.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "_"),
+    ],
+)
+def test_unbound_variable(body: str, line: int, column: int, name: str) -> None:
+    diagnostic = only(body)
+    assert located(diagnostic) == ("error", line, column)
+    assert diagnostic.message.startswith(f"variable {name} is not bound")
+
+
+def test_a_releaser_may_use_its_own_subtasks_local_variables() -> None:
+    assert findings("schema(a, <(b(A), A.hand.free)>, true).\nschema(b(A), <>, true).\n") == []
+
+
+def test_cyclic_decomposition() -> None:
+    diagnostic = only(
+        "schema(a(X), <(b(X), true)>, true).\n"
+        "schema(b(X), <(c, true), (a(X), true)>, true).\n"
+        "schema(c, <>, true).\n"
+    )
+    assert located(diagnostic) == ("error", 4, 27)
+    assert diagnostic.message == "cyclic decomposition: a(X) -> b(X) -> a(X)"
+
+
+def test_duplicate_heads_up_to_renaming() -> None:
+    diagnostic = only(
+        "schema(subtask(A,take,O), <>, true).\n"
+        "schema(subtask(A,pour,O), <>, true).\n"
+        "schema(subtask(B, take, P), <>, true).\n"
+    )
+    assert located(diagnostic) == ("error", 5, 8)
+    assert diagnostic.message.startswith("duplicate schema head subtask(B,take,P)")
+    assert "t.schema:3:8" in diagnostic.message
+
+
+def test_repeated_variables_make_different_heads() -> None:
+    assert findings("schema(f(X,X), <>, true).\nschema(f(X,Y), <>, true).\n") == []
+
+
+def test_duplicate_primitives() -> None:
+    diagnostic = only(
+        'primitive(s(A), foa, A, pizza, "a").\nprimitive(s(B), noa, B, pizza, "b").\n'
+    )
+    assert located(diagnostic) == ("error", 4, 11)
+    assert diagnostic.message.startswith("duplicate primitive head s(B)")
+
+
+@pytest.mark.parametrize(
+    ("body", "line", "column", "fragment"),
+    [
+        ("schema(a, <>, tomatoo.used).\n", 3, 15, "unknown arm or object 'tomatoo'"),
+        ("schema(a, <>, true, uses(pizzza)).\n", 3, 26, "unknown object 'pizzza'"),
+        ('primitive(p, foa, middle, pizza, "r").\n', 3, 19, "unknown arm 'middle'"),
+        ('primitive(p, foa, left, plate, "r").\n', 3, 25, "unknown object 'plate'"),
+    ],
+)
+def test_unknown_arm_or_object(body: str, line: int, column: int, fragment: str) -> None:
+    diagnostic = only(body)
+    assert located(diagnostic) == ("error", line, column)
+    assert fragment in diagnostic.message
+    assert "(arms: left, right; objects: pizza, tomato)" in diagnostic.message
+
+
+def test_without_declarations_names_are_not_checked() -> None:
+    _, diagnostics = check(load_text("schema(a, <>, anything.goes, uses(x)).\n", "t.schema"))
+    assert diagnostics == []
+
+
+def test_postcondition_no_descendant_makes_true_is_a_warning() -> None:
+    diagnostic = only(
+        "schema(add(A,O), <(take(A,O), true)>, A.O.taken & O.used).\n"
+        "schema(take(A,O), <>, A.O.taken).\n"
+    )
+    assert located(diagnostic) == ("warning", 3, 51)
+    assert diagnostic.message == (
+        "postcondition O.used of add(A,O): no descendant can make it true"
+    )
+
+
+def test_postcondition_made_true_deeper_down_or_by_one_disjunct_is_fine() -> None:
+    assert (
+        findings(
+            "schema(a(X), <(b(X), true)>, X.used | X.gone).\n"
+            "schema(b(X), <(c(X), true)>, X.used).\n"
+            "schema(c(X), <>, X.used).\n"
+        )
+        == []
+    )
+
+
+def test_a_subtree_with_a_primitive_may_make_anything_true() -> None:
+    assert (
+        findings('schema(a, <(s, true)>, pizza.ready).\nprimitive(s, foa, left, pizza, "r").\n')
+        == []
+    )
+
+
+def test_load_raises_with_all_diagnostics_and_keeps_warnings_on_success() -> None:
+    with pytest.raises(SchemaCheckError) as caught:
+        LTM.from_text(HEADER + "schema(a, <(b, true), (c, true)>, true).\n", "t.schema")
+    assert [d.line for d in caught.value.diagnostics] == [3, 3]
+    assert str(caught.value).startswith("t.schema:3:13: error: unknown subtask b")
+    ltm = LTM.from_text(HEADER + "schema(a, <(b, true)>, tomato.used).\nschema(b, <>, true).\n")
+    assert [d.severity for d in ltm.diagnostics] == [Severity.WARNING]
+
+
+def test_diagnostic_shows_the_line_and_a_caret() -> None:
+    diagnostic = only("schema(a, <>, true, uses(pizzza)).\n")
+    assert str(diagnostic).splitlines() == [
+        f"t.schema:3:26: error: {diagnostic.message}",
+        "  schema(a, <>, true, uses(pizzza)).",
+        "                           ^",
+    ]
+
+
+def test_shipped_pizza_is_clean() -> None:
+    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    assert ltm.diagnostics == ()
+
+
+def test_checks_scale_linearly_on_a_wide_and_deep_file() -> None:
+    """Thousands of heads of one functor and a long chain check quickly (no blow-up)."""
+    lines = [HEADER]
+    for i in range(1500):
+        lines.append(
+            f"schema(chain_{i}(X), <(chain_{i + 1}(X), true), (leaf(X,k{i}), true)>, true)."
+        )
+        lines.append(f"schema(leaf(X,k{i}), <>, X.ok).")
+    lines.append("schema(chain_1500(X), <>, true).")
+    _, diagnostics = check(load_text("\n".join(lines), "big.schema"))
+    assert diagnostics == []
