@@ -19,7 +19,9 @@ def asset_folder(folder: str) -> Path:
     for candidate in (_PACKAGE / "assets" / folder, _PACKAGE.parent / folder):
         if candidate.is_dir():
             return candidate
-    raise SasError(f"sas is installed without its '{folder}' data folder (looked next to {_PACKAGE})")
+    raise SasError(
+        f"sas is installed without its '{folder}' data folder (looked next to {_PACKAGE})"
+    )
 
 
 def grammar_text(name: str = "schema.lark") -> str:
