@@ -1,0 +1,50 @@
+"""``sas check``: diagnostics of every file, exit 0 clean / 1 errors / 2 usage."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sas.cli.main import main
+from sas.resources import shipped_ltm
+
+
+def write(folder: Path, name: str, text: str) -> str:
+    path = folder / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+def test_clean_shipped_file_exits_0(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(shipped_ltm("pizza.schema"))]) == 0
+    assert "0 error(s), 0 warning(s)" in capsys.readouterr().out
+
+
+def test_errors_of_all_files_exit_1(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = write(tmp_path, "bad.schema", "schema(a, <(b, true)>, true).\n")
+    broken = write(tmp_path, "broken.schema", "schema(a, <>, true)\n")
+    assert main(["check", bad, broken]) == 1
+    out = capsys.readouterr().out
+    assert f"{bad}:1:13: error: unknown subtask b" in out
+    assert f"{broken}:1:20: error: unexpected end of file; expected '.'" in out
+    assert "2 file(s) checked: 2 error(s), 0 warning(s)" in out
+    assert "Traceback" not in out
+
+
+def test_warnings_alone_exit_0(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = write(tmp_path, "w.schema", "schema(a, <(b, true)>, x.y).\nschema(b, <>, true).\n")
+    assert main(["check", path]) == 0
+    assert f"{path}:1:24: warning: postcondition x.y" in capsys.readouterr().out
+
+
+def test_missing_file_is_a_usage_error(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", str(tmp_path / "none.schema")]) == 2
+    err = capsys.readouterr().err
+    assert "cannot read" in err and "Traceback" not in err
+
+
+def test_no_file_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as caught:
+        main(["check"])
+    assert caught.value.code == 2
