@@ -1,0 +1,246 @@
+"""Learned primitives and hand commands as behaviours on one arm of a :class:`Plant`.
+
+* :class:`PrimitiveMotion` runs a FOA (:class:`~sas.primitives.LinearDS`) or NOA
+  (:class:`~sas.primitives.DMP`) position primitive with its orientation primitive
+  (:class:`~sas.primitives.EulerDMP`) online: every control period it steps both primitives
+  in the segment's frame (:mod:`sas.execution.frames`, re-targeted to where the target is now,
+  following it if it moves), adds a FOA's clearance arch (:mod:`sas.execution.clearance`) and
+  sends the hand pose to the whole-body IK. It succeeds when the primitive has converged (the
+  demonstrated duration has passed, the DS state is within ``goal_tolerance_m`` of its goal and
+  the real hand within ``hand_tolerance_m`` of its target); it fails when the hand cannot follow
+  (further than ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
+* :class:`HandCommand` closes or opens the gripper (a learned grasp or release), then waits
+  ``settle_s`` for the fingers; it succeeds when the physics says the hand holds the object
+  (grasp) or holds nothing (release), never because it was commanded.
+* :class:`Refusal` fails at once with a reason (a leaf the world cannot execute).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sas.execution.clearance import Arch, arch_height
+from sas.execution.frames import SegmentFrame, segment_frame
+from sas.execution.plant import Plant
+from sas.language.ast import PrimitiveKind
+from sas.primitives import DMP, EulerDMP, LinearDS
+from sas.primitives.base import FloatArray, PrimitiveState
+from sas.world.behaviour import Behaviour
+from sas.world.protocol import BehaviourSpec, BehaviourStatus
+
+
+@dataclass(frozen=True)
+class MotionSettings:
+    """Convergence, tracking and timing limits of :class:`PrimitiveMotion` and
+    :class:`HandCommand` (metres, seconds, radians)."""
+
+    goal_tolerance_m: float = 0.003
+    hand_tolerance_m: float = 0.01
+    angle_tolerance_rad: float = float(np.deg2rad(5.0))
+    tracking_limit_m: float = 0.04
+    lag_limit_s: float = 1.0
+    timeout_factor: float = 2.0
+    timeout_margin_s: float = 3.0
+    settle_s: float = 0.25
+
+
+class PrimitiveMotion(Behaviour):
+    """A learned FOA or NOA segment executed on its arm (see the module docstring)."""
+
+    def __init__(
+        self,
+        spec: BehaviourSpec,
+        plant: Plant,
+        position: LinearDS | DMP,
+        orientation: EulerDMP,
+        settings: MotionSettings | None = None,
+    ) -> None:
+        super().__init__(spec)
+        self.plant = plant
+        self.position = position
+        self.orientation = orientation
+        self.settings = settings or MotionSettings()
+        self.frame = SegmentFrame(np.zeros(3), 0.0)
+        self.arch = Arch(np.zeros(3), np.zeros(3), 0.0)
+        self._position_state: PrimitiveState | None = None
+        self._orientation_state: PrimitiveState | None = None
+        self._target_m = np.zeros(3)
+        self._target_rotation = np.eye(3)
+        self._lagging_s = 0.0
+
+    @property
+    def duration_s(self) -> float:
+        """The demonstrated duration of the segment (s)."""
+        return float(self.position.duration_s)
+
+    def target_pose(self) -> tuple[FloatArray, FloatArray]:
+        """The hand pose last sent: position (3,) and rotation (3, 3)."""
+        return self._target_m.copy(), self._target_rotation.copy()
+
+    def initialise(self, time_s: float) -> None:
+        arm = self.spec.arm
+        hand_m, hand_rotation = self.plant.commanded_hand_pose(arm)
+        self.frame = segment_frame(
+            self._origin(),
+            self.plant.shoulder_m(arm),
+            self.position.start,
+            self.position.goal,
+            self.orientation,
+        )
+        start = self.frame.to_local(hand_m)
+        self._position_state = self.position.initial_state(start, self.position.goal)
+        angles = self.orientation.to_angles(self.frame.rotation_to_taught(hand_rotation))
+        self._orientation_state = self.orientation.initial_state(
+            angles, self.orientation.goal, duration_s=self.position.duration_s
+        )
+        height = 0.0
+        if self.spec.kind is PrimitiveKind.FOA:
+            involved = tuple(o for o in (self.spec.target, *self.spec.objects) if o is not None)
+            height = arch_height(
+                self.frame.to_world(start),
+                self.frame.to_world(self.position.goal),
+                self.plant.surroundings(arm, involved),
+                self.plant.carried(arm),
+            )
+        self.arch = Arch(start, self.position.goal.copy(), height)
+        self._send()
+
+    def update(self, time_s: float) -> BehaviourStatus:
+        assert self._position_state is not None and self._orientation_state is not None
+        period = self.plant.control_period_s
+        measured_m, measured_rotation = self.plant.measured_hand_pose(self.spec.arm)
+        error_m = float(np.linalg.norm(measured_m - self._target_m))
+        self._lagging_s = (
+            self._lagging_s + period if error_m > self.settings.tracking_limit_m else 0.0
+        )
+        state = self._position_state
+        elapsed = state.time_s
+        if self._lagging_s >= self.settings.lag_limit_s:
+            self.failure_reason = (
+                f"the {self.spec.arm} hand cannot follow {self.spec.task}: "
+                f"{error_m * 100:.1f} cm from its target for {self._lagging_s:.1f} s "
+                f"(the IK does not reach {np.round(self._target_m, 3).tolist()})"
+            )
+            return BehaviourStatus.FAILURE
+        angle = _angle_between(measured_rotation, self._target_rotation)
+        converged = (
+            elapsed >= self.duration_s - 1e-9
+            and float(np.linalg.norm(state.position - state.goal)) <= self.settings.goal_tolerance_m
+            and error_m <= self.settings.hand_tolerance_m
+            and angle <= self.settings.angle_tolerance_rad
+        )
+        if converged:
+            return BehaviourStatus.SUCCESS
+        limit = self.settings.timeout_factor * self.duration_s + self.settings.timeout_margin_s
+        if elapsed >= limit:
+            self.failure_reason = (
+                f"{self.spec.task} timed out after {elapsed:.1f} s (demonstrated "
+                f"{self.duration_s:.1f} s): hand {error_m * 100:.1f} cm, "
+                f"{np.rad2deg(angle):.0f} deg from its target"
+            )
+            return BehaviourStatus.FAILURE
+        self._position_state = self.position.step(state, period)
+        self._orientation_state = self.orientation.step(self._orientation_state, period)
+        self.frame = self.frame.moved_to(self._origin())
+        self._send()
+        return BehaviourStatus.RUNNING
+
+    def terminate(self, status: BehaviourStatus) -> None:
+        self.plant.hold_arm(self.spec.arm)
+
+    def _origin(self) -> FloatArray:
+        """The target's position now; where it was taken from if this hand holds it."""
+        target = self.spec.target
+        if target is None:
+            return np.zeros(3)
+        if self.plant.holder(target) == self.spec.arm:
+            return self.plant.taken_from(target)
+        return self.plant.object_position(target)
+
+    def _send(self) -> None:
+        assert self._position_state is not None and self._orientation_state is not None
+        local = self._position_state.position
+        self._target_m = self.frame.to_world(local + self.arch.offset(local))
+        taught = self.orientation.to_rotations(self._orientation_state.position)
+        self._target_rotation = _orthonormal(self.frame.rotation_to_world(taught))
+        self.plant.set_hand_target(self.spec.arm, self._target_m, self._target_rotation)
+
+
+class HandCommand(Behaviour):
+    """A learned grasp (close) or release (open) of the gripper (see the module docstring)."""
+
+    def __init__(
+        self, spec: BehaviourSpec, plant: Plant, settings: MotionSettings | None = None
+    ) -> None:
+        super().__init__(spec)
+        self.plant = plant
+        self.settings = settings or MotionSettings()
+        self.closing = spec.kind is PrimitiveKind.GRASP
+        self._started_s = 0.0
+
+    def initialise(self, time_s: float) -> None:
+        self._started_s = time_s
+        self.plant.hold_arm(self.spec.arm)
+        self.plant.set_gripper(self.spec.arm, closed=self.closing)
+
+    def update(self, time_s: float) -> BehaviourStatus:
+        if time_s - self._started_s < self.settings.settle_s - 1e-9:
+            return BehaviourStatus.RUNNING
+        held = self.plant.held(self.spec.arm)
+        if not self.closing:
+            if held is None:
+                return BehaviourStatus.SUCCESS
+            self.failure_reason = f"the {self.spec.arm} hand still holds {held} after opening"
+            return BehaviourStatus.FAILURE
+        wanted = self.spec.subject
+        if held is not None and (wanted is None or held == wanted):
+            return BehaviourStatus.SUCCESS
+        if held is not None:
+            self.failure_reason = f"the {self.spec.arm} hand closed on {held}, not {wanted}"
+            return BehaviourStatus.FAILURE
+        hand_m, _ = self.plant.measured_hand_pose(self.spec.arm)
+        where = ""
+        if wanted is not None:
+            distance = float(np.linalg.norm(self.plant.object_position(wanted) - hand_m))
+            where = f": the hand is {distance * 100:.1f} cm from the {wanted}'s centre"
+        self.failure_reason = f"the {self.spec.arm} hand closed on nothing{where}"
+        return BehaviourStatus.FAILURE
+
+    def terminate(self, status: BehaviourStatus) -> None:
+        """Nothing to undo: the gripper stays as commanded (holding what it grasped)."""
+
+
+class Refusal(Behaviour):
+    """A behaviour the world cannot execute: it fails on its first tick with ``reason``."""
+
+    def __init__(self, spec: BehaviourSpec, reason: str) -> None:
+        super().__init__(spec)
+        self.reason = reason
+
+    def initialise(self, time_s: float) -> None:
+        """Nothing to prepare."""
+
+    def update(self, time_s: float) -> BehaviourStatus:
+        self.failure_reason = self.reason
+        return BehaviourStatus.FAILURE
+
+    def terminate(self, status: BehaviourStatus) -> None:
+        """Nothing to release."""
+
+
+def _angle_between(first: FloatArray, second: FloatArray) -> float:
+    """Angle (rad) of the rotation taking ``first`` (3, 3) to ``second`` (3, 3)."""
+    cosine = (float(np.trace(first.T @ second)) - 1.0) / 2.0
+    return float(np.arccos(np.clip(cosine, -1.0, 1.0)))
+
+
+def _orthonormal(rotation: FloatArray) -> FloatArray:
+    """The rotation nearest ``rotation`` (3, 3) (removes round-off drift; SVD projection)."""
+    u, _, vt = np.linalg.svd(rotation)
+    nearest: FloatArray = u @ vt
+    if np.linalg.det(nearest) < 0:
+        u[:, -1] = -u[:, -1]
+        nearest = u @ vt
+    return nearest

@@ -1,0 +1,70 @@
+"""What an executing behaviour needs of the robot and its surroundings: the :class:`Plant`.
+
+The MuJoCo world (:class:`sas.sim.mujoco_world.MujocoWorld`) implements it; the behaviours of
+:mod:`sas.execution.behaviours` are written against it only, so they do not know about MuJoCo.
+Positions are metres in the robot base frame, rotations (3, 3) hand-to-base.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from sas.execution.clearance import Carried, Surroundings
+from sas.primitives.base import FloatArray
+
+
+class Plant(Protocol):
+    """The robot's arms, hands and the objects around them, as behaviours see them."""
+
+    @property
+    def control_period_s(self) -> float:
+        """Period (s) at which behaviours are updated (the control rate's inverse)."""
+        ...
+
+    def commanded_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        """Hand position (3,) and rotation (3, 3) at the arm's current joint command."""
+        ...
+
+    def measured_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        """Hand position (3,) and rotation (3, 3) as the physics has it now."""
+        ...
+
+    def object_position(self, name: str) -> FloatArray:
+        """Where object ``name`` is now, shape (3,)."""
+        ...
+
+    def holder(self, name: str) -> str | None:
+        """The arm whose hand holds ``name``, ``None`` if no hand does."""
+        ...
+
+    def taken_from(self, name: str) -> FloatArray:
+        """Where ``name`` stood when it was last taken (its place at the start if never), (3,)."""
+        ...
+
+    def shoulder_m(self, arm: str) -> FloatArray:
+        """Position (3,) of the arm's shoulder (its first joint) at the home posture."""
+        ...
+
+    def surroundings(self, arm: str, involved: tuple[str, ...]) -> Surroundings:
+        """What a motion of ``arm`` must clear: every object except ``involved`` and the held."""
+        ...
+
+    def carried(self, arm: str) -> Carried | None:
+        """The object ``arm`` holds as offsets from its hand, ``None`` if the hand is free."""
+        ...
+
+    def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
+        """Drive ``arm``'s hand toward a pose (whole-body IK at the control rate)."""
+        ...
+
+    def hold_arm(self, arm: str) -> None:
+        """Stop driving ``arm``: its hand keeps its current commanded pose."""
+        ...
+
+    def set_gripper(self, arm: str, closed: bool) -> str | None:
+        """Close or open ``arm``'s gripper; returns what the hand now holds (``None``: nothing)."""
+        ...
+
+    def held(self, arm: str) -> str | None:
+        """What ``arm``'s hand holds, read from the physics (``None`` if free)."""
+        ...

@@ -1,0 +1,72 @@
+"""Counting contacts between the two arms (the paper uses no collision avoidance: Sec. IV).
+
+The robot model's geoms never collide with each other (contype 2, conaffinity 0), so MuJoCo
+would let the arms pass through one another unnoticed. :class:`ArmContactMonitor` gives the geoms
+of one arm an extra contype bit and those of the other the matching conaffinity bit, so MuJoCo's
+own collision detection reports arm-against-arm contacts (and the arms push each other as solid
+bodies would) while every other pair behaves as before. Each control step it counts the contacts
+between the two arms; a *contact episode* is a run of consecutive steps with at least one.
+The contention over the shared central area is what must keep the episodes at zero.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import mujoco
+import numpy as np
+
+#: The collision bit used for arm-against-arm contacts (robot geoms use 2, scenery 1).
+ARM_CONTACT_BIT = 4
+
+
+def subtree_bodies(model: mujoco.MjModel, root_body: int) -> tuple[int, ...]:
+    """Ids of ``root_body`` and every body below it."""
+    found = [root_body]
+    for body in range(root_body + 1, model.nbody):
+        parent = int(model.body_parentid[body])
+        if parent in found:
+            found.append(body)
+    return tuple(found)
+
+
+class ArmContactMonitor:
+    """Arm-against-arm contacts of a model with exactly two arms (see the module docstring).
+
+    ``arm_roots`` maps each arm to the body id of its first link (everything below it, hand and
+    fingers included, belongs to the arm).
+    """
+
+    def __init__(self, model: mujoco.MjModel, arm_roots: Mapping[str, int]) -> None:
+        if len(arm_roots) != 2:
+            raise ValueError(f"contacts are counted between two arms, not {len(arm_roots)}")
+        first, second = (subtree_bodies(model, root) for root in arm_roots.values())
+        self.arms = tuple(arm_roots)
+        self._geoms_a = np.flatnonzero(np.isin(model.geom_bodyid, first))
+        self._geoms_b = np.flatnonzero(np.isin(model.geom_bodyid, second))
+        model.geom_contype[self._geoms_a] |= ARM_CONTACT_BIT
+        model.geom_conaffinity[self._geoms_b] |= ARM_CONTACT_BIT
+        self._side = np.zeros(model.ngeom, dtype=np.int8)
+        self._side[self._geoms_a] = 1
+        self._side[self._geoms_b] = 2
+        self.contact_steps = 0
+        self.episodes = 0
+        self.max_penetration_m = 0.0
+        self._touching = False
+
+    def update(self, data: mujoco.MjData) -> int:
+        """Count the arm-against-arm contacts now; returns how many there are."""
+        count = 0
+        if data.ncon:
+            sides = self._side[data.contact.geom1] * self._side[data.contact.geom2]
+            between = sides == 2
+            count = int(np.count_nonzero(between))
+            if count:
+                depth = float(-np.min(data.contact.dist[between]))
+                self.max_penetration_m = max(self.max_penetration_m, depth)
+        if count:
+            self.contact_steps += 1
+            if not self._touching:
+                self.episodes += 1
+        self._touching = count > 0
+        return count

@@ -1,0 +1,335 @@
+"""The MuJoCo world: learned tasks executed on the simulated robot, facts read from the physics.
+
+:class:`MujocoWorld` implements the :class:`~sas.world.protocol.World` protocol (for the
+executive) and the :class:`~sas.execution.plant.Plant` protocol (for the behaviours). A
+contention winner starts on its arm as a behaviour (:mod:`sas.execution.behaviours`): a learned
+FOA/NOA steps its primitives every control period (100 Hz) in its target's frame, and the
+resulting hand pose goes through the whole-body IK (:class:`~sas.robot.controller.
+WholeBodyController`, both arms and the torso together) to the joint position actuators, over
+2 ms physics steps; a learned grasp or release closes or opens the gripper.
+
+What the executive reads comes from the physics (:class:`~sas.sim.kitchen.KitchenSim`), never
+from what it asked for: ``A.O.taken`` while the weld between hand and bottle is active,
+``A.hand.free`` when it holds nothing, ``O.used`` once the bottle was poured over the pizza.
+Positions are the hand frames and the objects' bodies; a position is reported as moved when it
+moved by more than ``position_tolerance_m`` since it was last reported.
+
+Objects are placed per seed by :func:`sas.sim.layout.draw_object_positions` inside the scene's
+areas (two bottles per side, pizza in the central area, all reachable by either arm). Contacts
+between the two arms are counted every control step (:mod:`sas.sim.contacts`).
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.execution.behaviours import HandCommand, MotionSettings, PrimitiveMotion, Refusal
+from sas.execution.clearance import Carried, Surroundings
+from sas.language.ast import PrimitiveKind
+from sas.ltm import LTM
+from sas.primitives import DMP, EulerDMP, LinearDS
+from sas.primitives.base import FloatArray
+from sas.primitives.base import Primitive as MotionPrimitive
+from sas.robot.controller import ControllerSettings, WholeBodyController
+from sas.sim.contacts import ArmContactMonitor
+from sas.sim.kitchen import KitchenSim
+from sas.sim.layout import (
+    BOTTLE_HEIGHT_M,
+    BOTTLE_RADIUS_M,
+    BOTTLES,
+    PIZZA,
+    PIZZA_RADIUS_M,
+    TABLE_TOP_Z_M,
+    draw_object_positions,
+)
+from sas.world.behaviour import Behaviour
+from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
+
+if TYPE_CHECKING:
+    from sas.world.factory import WorldRequest
+
+#: Observers are called after every control step with the world.
+Observer = Callable[["MujocoWorld"], None]
+
+
+@dataclass(frozen=True)
+class MujocoWorldSettings:
+    """Rates and limits of the MuJoCo world.
+
+    ``control_period_s`` (0.01 s: the suit's 100 Hz) is the behaviours' and the IK's period;
+    the physics steps at the model's 2 ms under it. The controller's ramp limits are raised above
+    the teacher's hand speeds (the primitives are smooth, so the ramp only guards against jumps).
+    """
+
+    control_period_s: float = 0.01
+    position_tolerance_m: float = 1e-3
+    motion: MotionSettings = field(default_factory=MotionSettings)
+    controller: ControllerSettings = field(
+        default_factory=lambda: ControllerSettings(
+            control_period_s=0.01, max_speed_m_s=1.5, max_angular_speed_rad_s=4.0
+        )
+    )
+
+
+class MujocoWorld:
+    """The kitchen with the robot executing learned primitives (see the module docstring)."""
+
+    def __init__(
+        self,
+        kitchen: KitchenSim,
+        parameters: Mapping[str, MotionPrimitive],
+        arms: tuple[str, ...] | None = None,
+        settings: MujocoWorldSettings | None = None,
+    ) -> None:
+        self.settings = settings or MujocoWorldSettings()
+        if abs(self.settings.controller.control_period_s - self.settings.control_period_s) > 1e-12:
+            raise InputError("the controller's period must be the world's control period")
+        self.kitchen = kitchen
+        self.parameters = dict(parameters)
+        robot_arms = kitchen.robot.arm_names
+        chosen = robot_arms if arms is None else arms
+        unknown = [a for a in chosen if a not in robot_arms]
+        if unknown:
+            raise InputError(
+                f"the robot has no arm {', '.join(unknown)} (arms: {', '.join(robot_arms)})"
+            )
+        self._arms = tuple(chosen)
+        self.controller = WholeBodyController(kitchen, self.settings.controller)
+        self.contacts = ArmContactMonitor(
+            kitchen.model,
+            {
+                arm.name: int(kitchen.model.joint(arm.joints[0]).bodyid[0])
+                for arm in kitchen.robot.arms
+            },
+        )
+        home = self.controller.robot.home_q()
+        self._shoulders = {
+            arm.name: self.controller.robot.joint_origin(home, arm.joints[0])
+            for arm in kitchen.robot.arms
+        }
+        start = kitchen.positions()
+        self._taken_from = {name: start[name].copy() for name in BOTTLES}
+        self._behaviours: dict[str, Behaviour] = {}
+        self._observers: list[Observer] = []
+        self._reported_facts: frozenset[str] = frozenset()
+        self._reported_m: dict[str, FloatArray] = {}
+
+    # ------------------------------------------------------------------ World protocol
+
+    @property
+    def arms(self) -> tuple[str, ...]:
+        return self._arms
+
+    def time_s(self) -> float:
+        return self.kitchen.time_s
+
+    def facts(self) -> frozenset[str]:
+        others = [arm for arm in self.kitchen.robot.arm_names if arm not in self._arms]
+        return frozenset(
+            f for f in self.kitchen.facts() if not any(f.startswith(f"{a}.") for a in others)
+        )
+
+    def positions(self) -> Mapping[str, np.ndarray]:
+        found = self.kitchen.positions()
+        return {name: p for name, p in found.items() if name in self._arms or name in self._objects}
+
+    def changes(self) -> WorldChanges:
+        facts = self.facts()
+        added, removed = facts - self._reported_facts, self._reported_facts - facts
+        self._reported_facts = facts
+        moved: dict[str, np.ndarray] = {}
+        for name, position in self.positions().items():
+            last = self._reported_m.get(name)
+            if last is None or np.linalg.norm(position - last) > self.settings.position_tolerance_m:
+                moved[name] = position
+                self._reported_m[name] = position.copy()
+        return WorldChanges(added, removed, moved)
+
+    def start(self, behaviour: BehaviourSpec) -> None:
+        arm = self._arm(behaviour.arm)
+        current = self._behaviours.get(arm)
+        if current is not None and current.status is BehaviourStatus.RUNNING:
+            raise RuntimeError(f"arm {arm} is busy with {current.spec.task}")
+        running = self._behaviour_for(behaviour)
+        self._behaviours[arm] = running
+        running.tick(self.time_s())
+
+    def stop(self, arm: str) -> None:
+        behaviour = self._behaviours.pop(self._arm(arm), None)
+        if behaviour is not None:
+            behaviour.stop()
+
+    def status(self, arm: str) -> BehaviourStatus:
+        behaviour = self._behaviours.get(self._arm(arm))
+        return BehaviourStatus.IDLE if behaviour is None else behaviour.status
+
+    def failure_reason(self, arm: str) -> str:
+        behaviour = self._behaviours.get(self._arm(arm))
+        return "" if behaviour is None else behaviour.failure_reason
+
+    def advance(self, dt_s: float | None) -> None:
+        if dt_s is None:
+            raise InputError("the MuJoCo world runs at a fixed rate: advance it by a period")
+        if dt_s < 0:
+            raise ValueError(f"dt_s must not be negative, not {dt_s}")
+        for _ in range(max(1, round(dt_s / self.control_period_s))):
+            self._control_step()
+
+    # ------------------------------------------------------------------- Plant protocol
+
+    @property
+    def control_period_s(self) -> float:
+        return self.settings.control_period_s
+
+    def commanded_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        body = self.kitchen.robot.arm(arm).hand_body
+        return self.controller.robot.frame_pose(self.controller.q_command, body)
+
+    def measured_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        pose = self.kitchen.hand_pose(arm)
+        return pose.position_m, pose.rotation()
+
+    def object_position(self, name: str) -> FloatArray:
+        return self.kitchen.object_pose(name).position_m
+
+    def holder(self, name: str) -> str | None:
+        return next(
+            (arm for arm in self.kitchen.robot.arm_names if self.kitchen.held(arm) == name), None
+        )
+
+    def taken_from(self, name: str) -> FloatArray:
+        if name not in self._taken_from:
+            raise InputError(
+                f"{name} is not something a hand takes (bottles: {', '.join(BOTTLES)})"
+            )
+        return self._taken_from[name].copy()
+
+    def shoulder_m(self, arm: str) -> FloatArray:
+        return self._shoulders[arm].copy()
+
+    def surroundings(self, arm: str, involved: tuple[str, ...]) -> Surroundings:
+        positions = self.kitchen.positions()
+        obstacles = [positions[b] for b in BOTTLES if b not in involved and self.holder(b) is None]
+        return Surroundings(
+            obstacles_m=np.array(obstacles).reshape(-1, 3),
+            pizza_m=positions[PIZZA],
+            pizza_radius_m=PIZZA_RADIUS_M,
+            table_z_m=TABLE_TOP_Z_M,
+        )
+
+    def carried(self, arm: str) -> Carried | None:
+        bottle = self.kitchen.held(arm)
+        if bottle is None:
+            return None
+        hand_m, _ = self.measured_hand_pose(arm)
+        pose = self.kitchen.object_pose(bottle)
+        centre = pose.position_m - hand_m
+        bottom = centre - np.array([0.0, 0.0, BOTTLE_HEIGHT_M / 2])  # as if upright: the lowest
+        return Carried(centre, bottom, BOTTLE_RADIUS_M)
+
+    def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
+        self.controller.set_target(arm, position_m, rotation)
+
+    def hold_arm(self, arm: str) -> None:
+        self.controller.clear_target(arm)
+
+    def set_gripper(self, arm: str, closed: bool) -> str | None:
+        before = {name: self.object_position(name) for name in BOTTLES if self.holder(name) is None}
+        held = self.kitchen.set_gripper(arm, closed)
+        if held is not None and held in before:
+            self._taken_from[held] = before[held]
+        return held
+
+    def held(self, arm: str) -> str | None:
+        return self.kitchen.held(arm)
+
+    # ------------------------------------------------------------------------- more
+
+    def add_observer(self, observer: Observer) -> None:
+        """Call ``observer(world)`` after every control step (video, live views)."""
+        self._observers.append(observer)
+
+    def running_task(self, arm: str) -> str | None:
+        """The task of the behaviour running on ``arm``, ``None`` if it is idle."""
+        behaviour = self._behaviours.get(arm)
+        if behaviour is None or behaviour.status is not BehaviourStatus.RUNNING:
+            return None
+        return behaviour.spec.task
+
+    @property
+    def _objects(self) -> tuple[str, ...]:
+        return (PIZZA, *BOTTLES)
+
+    def _arm(self, arm: str) -> str:
+        if arm not in self._arms:
+            raise InputError(f"world has no arm {arm!r} (arms: {', '.join(self._arms)})")
+        return arm
+
+    def _control_step(self) -> None:
+        self.controller.update()
+        self.kitchen.step(self.controller.substeps)
+        self.contacts.update(self.kitchen.data)
+        now = self.time_s()
+        for behaviour in self._behaviours.values():
+            if behaviour.status is BehaviourStatus.RUNNING:
+                behaviour.tick(now)
+        for observer in self._observers:
+            observer(self)
+
+    def _behaviour_for(self, spec: BehaviourSpec) -> Behaviour:
+        motion = self.settings.motion
+        if spec.kind in (PrimitiveKind.GRASP, PrimitiveKind.RELEASE):
+            return HandCommand(spec, self, motion)
+        if spec.kind is None or spec.params_ref is None:
+            return Refusal(
+                spec,
+                f"{spec.task} is not learned: the MuJoCo world executes learned primitives "
+                f"(teach the task first, e.g. with sas teach)",
+            )
+        position = self.parameters.get(f"{spec.params_ref}.position")
+        orientation = self.parameters.get(f"{spec.params_ref}.orientation")
+        if not isinstance(position, LinearDS | DMP) or not isinstance(orientation, EulerDMP):
+            return Refusal(
+                spec, f"no learned parameters {spec.params_ref!r} (position and orientation)"
+            )
+        return PrimitiveMotion(spec, self, position, orientation, motion)
+
+
+def learned_parameters(ltm: LTM) -> dict[str, MotionPrimitive]:
+    """The primitive parameters of every learned file of ``ltm`` (their sidecars), merged."""
+    from sas.primitives import load_many
+    from sas.teaching.learned_ltm import sidecar_path
+
+    files = sorted({p.span.file for p in ltm.primitives if p.span is not None})
+    parameters: dict[str, MotionPrimitive] = {}
+    for file in files:
+        sidecar = sidecar_path(file)
+        if not Path(sidecar).is_file():
+            raise InputError(f"{file} names learned primitives but {sidecar} is missing")
+        parameters.update(load_many(sidecar))
+    return parameters
+
+
+def from_request(request: WorldRequest) -> MujocoWorld:
+    """The MuJoCo world of a request: objects drawn from its seed, parameters from the LTM's
+    sidecars, the requested arms."""
+    kitchen_objects = {PIZZA, *BOTTLES}
+    missing = [name for name in request.ltm.objects if name not in kitchen_objects]
+    if missing:
+        raise InputError(
+            f"the MuJoCo kitchen has no {', '.join(missing)} "
+            f"(objects: {', '.join(sorted(kitchen_objects))})"
+        )
+    kitchen = KitchenSim.build(draw_object_positions(request.seed), seed=request.seed)
+    arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
+    return MujocoWorld(kitchen, learned_parameters(request.ltm), arms)
