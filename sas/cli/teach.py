@@ -61,6 +61,12 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--hysteresis", type=float, default=0.01, help="leaving hysteresis, m (default 0.01)"
     )
+    parser.add_argument(
+        "--follow", action="store_true", help="make the MuJoCo robot follow the demonstration"
+    )
+    parser.add_argument(
+        "--video", metavar="FILE.mp4", help="with --follow: film it (one file per arm)"
+    )
     parser.add_argument("--verbose", "-v", action="store_true", help="print every binding")
     parser.set_defaults(handler=run)
 
@@ -98,6 +104,11 @@ def run(args: argparse.Namespace) -> int:
             shutil.copyfile(scene, target)
     for outcome in outcomes:
         _summary(outcome, console, args.verbose)
+    if args.video and not args.follow:
+        raise InputError("--video films the robot following: add --follow")
+    if args.follow:
+        for outcome in outcomes:
+            _follow(outcome, args.video, len(outcomes) > 1, console)
     console.print(f"wrote {out} and {out.name.removesuffix('.schema')}.primitives.npz")
     return 0
 
@@ -206,6 +217,28 @@ def _synthetic(
                 )
             )
     return outcomes
+
+
+def _follow(outcome: Any, video: str | None, per_arm: bool, console: Any) -> None:
+    from sas.teaching.follow import follow_in_mujoco
+    from sas.teaching.session import command_samples
+
+    hand = outcome.result.hand
+    arm = outcome.teaching.arm
+    film = None
+    if video is not None:
+        path = Path(video)
+        film = path.with_name(f"{path.stem}_{arm}{path.suffix}") if per_arm else path
+    rate = 1.0 / max(float(hand.times_s[1] - hand.times_s[0]), 1e-6)
+    commands = command_samples(outcome.commands, hand.times_s, arm, rate)
+    with console.status(f"the MuJoCo robot follows the {arm} demonstration"):
+        report = follow_in_mujoco(hand, commands, outcome.scene, video=film)
+    grasped = ", ".join(g or "nothing" for g in report.grasped) or "nothing"
+    console.print(
+        f"{arm} robot hand followed within {report.median_error_m * 1000:.1f} mm (median), "
+        f"{report.p95_error_m * 1000:.1f} mm (95 %); grasped {grasped}; physics facts: "
+        f"{', '.join(sorted(report.facts))}" + (f"; video {film}" if film else "")
+    )
 
 
 def _summary(outcome: Any, console: Any, verbose: bool) -> None:

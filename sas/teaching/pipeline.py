@@ -53,7 +53,7 @@ class _Learner:
 
 @dataclass(frozen=True, eq=False)
 class SessionOutcome:
-    """A taught arm: what goes into the learned LTM, the session, the binding log.
+    """A taught arm: what goes into the learned LTM, the session, the binding log, the inputs.
 
     ``unbound`` lists items no subtask acquired, or that have no target object (a segment of a
     hand that never came near an object: nothing to relate it to).
@@ -63,6 +63,8 @@ class SessionOutcome:
     result: SessionResult
     decisions: tuple[BindingDecision, ...]
     unbound: tuple[Item, ...]
+    scene: TeachingScene
+    commands: tuple[Command, ...]
 
 
 def teach_arm(
@@ -107,4 +109,6 @@ def teach_arm(
                 TaughtSubtask(binder.terms[name], tuple(kept), binder.parents.get(name))
             )
     teaching = Teaching(arm, task, tuple(subtasks), learner.motions, source or capture.source)
-    return SessionOutcome(teaching, result, tuple(binder.decisions), tuple(unbound))
+    return SessionOutcome(
+        teaching, result, tuple(binder.decisions), tuple(unbound), scene, tuple(commands)
+    )

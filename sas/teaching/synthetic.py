@@ -50,6 +50,8 @@ from sas.teaching.retarget import RobotGeometry
 from sas.teaching.scene import TeachingScene, write_scene
 
 FRAME_RATE_HZ = 100.0
+#: How far a carried bottle reaches below the hand holding it at its centre (m).
+CARRIED_HALF_HEIGHT_M = 0.09
 _Z = np.array([0.0, 0.0, 1.0])
 
 
@@ -266,11 +268,19 @@ class _Planner:
             for name in self.scene.objects
             if name not in keep_out and name != self.held
         ]
+        # A carried bottle hangs below the hand: keep its bottom, too, off the other objects.
+        carried = (
+            [self.held_offset - np.array([0.0, 0.0, CARRIED_HALF_HEIGHT_M])]
+            if self.held is not None
+            else []
+        )
         for arch_m in np.arange(0.0, 0.42, 0.02):
             path = start + np.outer(phase, goal - start) + np.outer(arch_shape * arch_m, _Z)
+            points = [path, *(path + offset for offset in carried)]
             if all(
-                np.min(np.linalg.norm(path - centre, axis=1)) > self.clearance_m
+                np.min(np.linalg.norm(p - centre, axis=1)) > self.clearance_m
                 for centre in obstacles
+                for p in points
             ):
                 break
         else:
@@ -320,9 +330,9 @@ class _Planner:
         upright = self.heading(centre)
         above = centre + np.array([-0.02, self.sign * 0.07, 0.22]) + self.jitter(0.01)
         self.move(above, upright, self.duration(1.2), keep_out={target})
-        tilt = np.radians(105.0 + float(self.rng.uniform(-6, 6)))
+        tilt = np.radians(112.0 + float(self.rng.uniform(-4, 4)))
         tilted = axis_angle_matrix(np.array([1.0, 0.0, 0.0]), self.sign * tilt)
-        pour_at = centre + np.array([0.0, self.sign * 0.05, 0.07]) + self.jitter(0.008)
+        pour_at = centre + np.array([0.0, self.sign * 0.04, 0.075]) + self.jitter(0.006)
         self.move(pour_at, tilted, self.duration(1.0), keep_out={target})
         self.hold(self.duration(1.5), drift_m=0.006)
         self.move(above, upright, self.duration(0.9), keep_out={target})
