@@ -47,8 +47,8 @@ class PictureGeometry:
     height_in: float
 
     def size_px(self, dpi: float) -> tuple[int, int]:
-        """(width, height) in pixels of the picture at ``dpi``."""
-        return round(self.width_in * dpi), round(self.height_in * dpi)
+        """(width, height) in pixels at ``dpi``, truncated as matplotlib's Agg canvas does."""
+        return int(self.width_in * dpi), int(self.height_in * dpi)
 
 
 def picture_geometry(layout: TreeLayout, labels: dict[int, list[str]]) -> PictureGeometry:

@@ -1,0 +1,104 @@
+"""Timelines read from a trace, and their Gantt chart."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import imageio.v3 as iio
+import pytest
+
+from sas.errors import InputError
+from sas.viz.figure_io import save_figure
+from sas.viz.gantt import draw_gantt, short_label
+from sas.viz.run_timeline import plain_task, read_timeline, timeline_of_lines
+from sas.viz.trace_frames import TraceFrame
+
+
+def test_bars_match_the_replayed_run(pizza_trace: Path, pizza_frames: list[TraceFrame]) -> None:
+    timeline = read_timeline(pizza_trace)
+    started = [(s.node_id, s.arm, s.task) for f in pizza_frames for s in f.report.started]
+    assert sorted((b.node_id, b.arm, b.task) for b in timeline.bars) == sorted(started)
+    for arm in timeline.arms:
+        bars = timeline.of_arm(arm)
+        for before, after in itertools.pairwise(bars):
+            assert before.end_s <= after.start_s + 1e-9, "one behaviour at a time per arm"
+    assert timeline.status == "done"
+    assert timeline.end_s == pytest.approx(pizza_frames[-1].time_s)
+    assert all(bar.group.startswith("add(A,") for bar in timeline.bars)
+
+
+def test_waits_for_objects_come_from_waiting_decisions(
+    pizza_trace: Path, pizza_frames: list[TraceFrame]
+) -> None:
+    timeline = read_timeline(pizza_trace)
+    waiting = {
+        (d.node_id, d.resource.name)
+        for f in pizza_frames
+        for d in f.decisions
+        if not d.won and d.resource is not None and d.resource.kind.value == "object"
+    }
+    assert {(w.node_id, w.resource) for w in timeline.waits} == waiting
+    for wait in timeline.waits:
+        assert wait.start_s <= wait.end_s
+
+
+def test_a_failed_and_an_unfinished_behaviour() -> None:
+    lines = [
+        {
+            "type": "cycle",
+            "t": 0.0,
+            "allocated": [[1, 0, "task", "t"], [2, 1, "behaviour", "b"]],
+            "started": [[2, "left", "b"]],
+        },
+        {
+            "type": "cycle",
+            "t": 1.0,
+            "behaviours_ended": [[2, "left", "b", "failure", "slip"]],
+            "started": [[3, "right", "c"]],
+        },
+        {"type": "cycle", "t": 2.5},
+    ]
+    timeline = timeline_of_lines(("left", "right"), lines)
+    assert [(b.task, b.status, b.end_s) for b in timeline.bars] == [
+        ("b", "failure", 1.0),
+        ("c", "running", 2.5),
+    ]
+    assert timeline.status == "running"
+
+
+def test_gantt_png_is_a_real_picture(tmp_path: Path, pizza_trace: Path) -> None:
+    out = tmp_path / "gantt.png"
+    save_figure(draw_gantt(read_timeline(pizza_trace), "pizza", width_in=10, dpi=90), out)
+    image = iio.imread(out)
+    assert image.shape[1] == 900
+    assert image.shape[0] > 200
+    assert (image[:, :, :3].astype(int).sum(axis=2) < 600).mean() > 0.05
+
+
+def test_gantt_svg_labels(tmp_path: Path, pizza_trace: Path) -> None:
+    out = tmp_path / "gantt.svg"
+    timeline = read_timeline(pizza_trace)
+    save_figure(draw_gantt(timeline, "pizza"), out)
+    svg = out.read_text(encoding="utf-8")
+    assert "left arm" in svg and "right arm" in svg and "world time, s" in svg
+    for group in timeline.groups():
+        assert group in svg
+    for wait in timeline.waits:
+        assert f"waits for {wait.resource}" in svg
+
+
+def test_labels_drop_the_arm_and_renamed_variables() -> None:
+    from sas.viz.run_timeline import Bar
+
+    bar = Bar("left", 3, "subtask(left,pour,tomato)", "add(A,tomato)", 0.0, 1.0, "success")
+    assert short_label(bar) == "subtask(pour,tomato)"
+    assert plain_task("add(A_12,tomato)") == "add(A,tomato)"
+
+
+def test_not_a_trace(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(json.dumps({"type": "cycle"}) + "\n")
+    with pytest.raises(InputError, match="header"):
+        read_timeline(bad)
