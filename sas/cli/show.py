@@ -10,13 +10,14 @@ open by a schema (an arm to be chosen) appear renamed apart, e.g. ``A_1``.
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 from typing import Any
 
 from sas.errors import InputError
 from sas.language.ast import Condition, Term, TrueCond
 from sas.language.parser import parse_task
 from sas.language.printer import condition_str, string_literal, term_str
-from sas.ltm.repository import LTM
+from sas.ltm.repository import LTM, Method
 
 
 def register(subparsers: Any) -> None:
@@ -30,50 +31,69 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(handler=run)
 
 
+@dataclass(frozen=True)
+class _Pending:
+    """A task still to print: its releaser, its own line's prefix and its children's prefix."""
+
+    task: Term
+    releaser: Condition
+    lead: str
+    indent: str
+
+
 def tree_lines(ltm: LTM, task: Term) -> list[str]:
-    """The lines of the decomposition tree of ``task`` (root first)."""
+    """The lines of the decomposition tree of ``task`` (root first, depth first)."""
     if not ltm.methods(task) and ltm.primitive(task) is None:
         raise InputError(f"no schema or primitive matches the task {term_str(task)}")
     lines: list[str] = []
-    _node(ltm, task, TrueCond(), "", "", lines)
+    # A stack, not recursion, so that a decomposition thousands of levels deep still prints.
+    stack: list[_Pending | tuple[Method, _Pending, str]] = [_Pending(task, TrueCond(), "", "")]
+    while stack:
+        entry = stack.pop()
+        if isinstance(entry, tuple):
+            method, pending, label = entry
+            lines.append(_method_line(method, pending, label))
+            stack.extend(reversed(_children(method, pending.indent)))
+            continue
+        primitive = ltm.primitive(entry.task)
+        if primitive is not None:
+            lines.append(
+                f"{entry.lead}{term_str(entry.task)}{_when(entry.releaser)}  primitive "
+                f"{primitive.kind.value} arm {term_str(primitive.arm)} target "
+                f"{term_str(primitive.target)} {string_literal(primitive.ref)}"
+            )
+            continue
+        methods = ltm.methods(entry.task)
+        if not methods:
+            lines.append(f"{entry.lead}{term_str(entry.task)}{_when(entry.releaser)}  (no match)")
+        for number in reversed(range(len(methods))):
+            label = f"  [method {number + 1} of {len(methods)}]" if len(methods) > 1 else ""
+            stack.append((methods[number], entry, label))
     return lines
 
 
-def _node(
-    ltm: LTM, task: Term, releaser: Condition, lead: str, indent: str, lines: list[str]
-) -> None:
-    when = "" if isinstance(releaser, TrueCond) else f"  when {condition_str(releaser)}"
-    primitive = ltm.primitive(task)
-    if primitive is not None:
-        lines.append(
-            f"{lead}{term_str(task)}{when}  primitive {primitive.kind.value} "
-            f"arm {term_str(primitive.arm)} target {term_str(primitive.target)} "
-            f"{string_literal(primitive.ref)}"
+def _when(releaser: Condition) -> str:
+    return "" if isinstance(releaser, TrueCond) else f"  when {condition_str(releaser)}"
+
+
+def _method_line(method: Method, pending: _Pending, label: str) -> str:
+    until = f"  until {condition_str(method.postcondition)}"
+    uses = ", ".join(term_str(t) for t in method.uses)
+    leaf = f"  leaf{' uses ' + uses if uses else ''}" if method.is_leaf else ""
+    return f"{pending.lead}{term_str(method.head)}{_when(pending.releaser)}{until}{leaf}{label}"
+
+
+def _children(method: Method, indent: str) -> list[_Pending]:
+    last = len(method.body) - 1
+    return [
+        _Pending(
+            item.task,
+            item.releaser,
+            indent + ("└── " if position == last else "├── "),
+            indent + ("    " if position == last else "│   "),
         )
-        return
-    methods = ltm.methods(task)
-    if not methods:
-        lines.append(f"{lead}{term_str(task)}{when}  (no schema matches)")
-        return
-    for number, method in enumerate(methods, start=1):
-        label = f"  [method {number} of {len(methods)}]" if len(methods) > 1 else ""
-        until = f"  until {condition_str(method.postcondition)}"
-        if method.is_leaf:
-            uses = ", ".join(term_str(t) for t in method.uses)
-            extra = f"  leaf{' uses ' + uses if uses else ''}"
-            lines.append(f"{lead}{term_str(method.head)}{when}{until}{extra}{label}")
-            continue
-        lines.append(f"{lead}{term_str(method.head)}{when}{until}{label}")
-        for position, item in enumerate(method.body):
-            last = position == len(method.body) - 1
-            _node(
-                ltm,
-                item.task,
-                item.releaser,
-                indent + ("└── " if last else "├── "),
-                indent + ("    " if last else "│   "),
-                lines,
-            )
+        for position, item in enumerate(method.body)
+    ]
 
 
 def run(args: argparse.Namespace) -> int:

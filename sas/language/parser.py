@@ -327,9 +327,15 @@ class SchemaParser:
 
     def _syntax_error(self, error: UnexpectedInput, text: str, file: str) -> SchemaSyntaxError:
         expected: set[str] = set()
+        hint = ""
         if isinstance(error, UnexpectedToken):
-            expected = set(error.expected)
+            # accepts() replays the parser for each terminal: exact, unlike the LALR state's
+            # lookahead set, which merges states (default reductions).
+            parser = error.interactive_parser
+            expected = set(parser.accepts()) if parser is not None else set(error.expected)
             token = error.token
+            if token.type == "VAR" and "NAME" in expected and "VAR" not in expected:
+                hint = " (tasks, functors and constants start with a lowercase letter)"
             if token.type == "$END":
                 line, column = _end_position(text.rstrip())
                 what = "end of file"
@@ -352,6 +358,7 @@ class SchemaParser:
             message += "; expected " + (
                 words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
             )
+        message += hint
         return SchemaSyntaxError(message, file, line, column, _source_line(text, line), words)
 
 

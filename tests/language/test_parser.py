@@ -149,11 +149,18 @@ def error_of(text: str) -> SchemaSyntaxError:
     [
         ("schema(add(A), <>, true)", 1, 25, "expected '.'"),
         ("schema(Add(A), <>, true).", 1, 8, "expected a name"),
-        ("foo.", 1, 1, "expected 'arms', 'include', 'objects', 'primitive' or 'schema'"),
+        (
+            "foo.",
+            1,
+            1,
+            "expected 'arms', 'include', 'objects', 'primitive', 'schema' or end of file",
+        ),
         ("schema(a, <>, x.y).\n  @", 2, 3, "unexpected character '@'"),
         ("schema(a, <(b)>, true).", 1, 14, "unexpected ')'; expected ','"),
         ("schema(a, <>, x.y &).", 1, 20, "unexpected ')'"),
         ('primitive(p, walk, left, x, "r").', 1, 14, "primitive kind"),
+        ("schema(a, <>, x.y &).", 1, 20, "expected '!', '(', 'done', 'true', a Variable or a name"),
+        ("schema(Add(A), <>, true).", 1, 8, "start with a lowercase letter"),
     ],
 )
 def test_syntax_errors_are_located_with_expected_tokens(
