@@ -1,13 +1,15 @@
 """A Gantt chart of a run: both arms' behaviours over time, coloured by task, waits marked.
 
 One row per arm; each behaviour is a bar from its start to its end, coloured by the task it
-belongs to (:mod:`sas.viz.run_timeline`) and labelled with its action when it fits. A behaviour
+belongs to (:mod:`sas.viz.run_timeline`); back-to-back parts of one subtask (learned segments)
+are labelled once, when the label fits. A failed behaviour has a thick dark red edge. A behaviour
 kept waiting for an object held by the other arm (contention, paper Sec. III-C) is drawn as a
 red hatched strip under its arm's row, labelled with the contended object.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from sas.viz.figure_io import new_figure
@@ -32,16 +34,30 @@ TASK_COLOURS = (
 WAIT_COLOUR = "#c0392b"
 FAILED_EDGE = "#8b0000"
 ROW_IN = 0.9
-CHAR_IN = 0.6 * 8 / 72
+CHAR_IN = 0.55 * 8 / 72  # mean character width of 8 pt DejaVu Sans, inches
 
 
 def short_label(bar: Bar) -> str:
-    """The behaviour's task without its arm argument: ``subtask(take,tomato)``."""
+    """The task labelling a bar, without its arm argument: ``subtask(take,tomato)``."""
+    task = bar.label_task
     return (
-        bar.task.replace(f"({bar.arm},", "(")
-        .replace(f",{bar.arm},", ",")
-        .replace(f",{bar.arm})", ")")
+        task.replace(f"({bar.arm},", "(").replace(f",{bar.arm},", ",").replace(f",{bar.arm})", ")")
     )
+
+
+def label_spans(bars: Sequence[Bar]) -> list[tuple[float, float, str]]:
+    """(start s, end s, label) of each run of back-to-back bars with the same label on one
+    arm (``bars`` in start order): the parts of one subtask are labelled once."""
+    spans: list[tuple[float, float, str]] = []
+    for bar in bars:
+        label = short_label(bar)
+        if bar.status == "failure":
+            label += " [failed]"
+        if spans and spans[-1][2] == label and abs(spans[-1][1] - bar.start_s) < 1e-9:
+            spans[-1] = (spans[-1][0], bar.end_s, label)
+        else:
+            spans.append((bar.start_s, bar.end_s, label))
+    return spans
 
 
 def draw_gantt(
@@ -59,29 +75,28 @@ def draw_gantt(
     plot_width_in = width_in * 0.87
     rows = {arm: len(arms) - 1 - i for i, arm in enumerate(arms)}
     for bar in timeline.bars:
-        y = rows[bar.arm]
-        failed = bar.status in ("failure", "stopped")
+        failed = bar.status == "failure"
         axes.broken_barh(
             [(bar.start_s, bar.end_s - bar.start_s)],
-            (y - 0.3, 0.6),
+            (rows[bar.arm] - 0.3, 0.6),
             facecolors=colours[bar.group],
             edgecolors=FAILED_EDGE if failed else "#333333",
             linewidth=1.5 if failed else 0.6,
         )
-        label = short_label(bar) + (f" [{bar.status}]" if failed else "")
-        fits = (bar.end_s - bar.start_s) / end_s * plot_width_in / CHAR_IN
-        if len(label) > fits:
-            label = label[: max(int(fits) - 1, 0)] + "…" if fits >= 4 else ""
-        if label:
-            axes.text(
-                (bar.start_s + bar.end_s) / 2,
-                y,
-                label,
-                ha="center",
-                va="center",
-                fontsize=8,
-                clip_on=True,
-            )
+    for arm in arms:
+        for start_s, stop_s, text in label_spans(timeline.of_arm(arm)):
+            fits = (stop_s - start_s) / end_s * plot_width_in / CHAR_IN
+            label = text if len(text) <= fits else text[: max(int(fits) - 1, 0)] + "…"
+            if fits >= 4:
+                axes.text(
+                    (start_s + stop_s) / 2,
+                    rows[arm],
+                    label,
+                    ha="center",
+                    va="center",
+                    fontsize=8,
+                    clip_on=True,
+                )
     for wait in timeline.waits:
         wait_y = rows[wait.arm] - 0.38
         axes.broken_barh(

@@ -29,7 +29,12 @@ def plain_task(task: str) -> str:
 @dataclass(frozen=True)
 class Bar:
     """One behaviour on one arm from ``start_s`` to ``end_s``, ending with ``status``
-    (``success``, ``failure``, ``stopped`` or ``running`` if the trace ends first)."""
+    (``success``, ``failure``, ``stopped`` or ``running`` if the trace ends first).
+
+    ``part_of`` is the task the behaviour is a part of when its own task names it (a learned
+    ``segment(subtask(left,pour,tomato),2)`` is part of ``subtask(left,pour,tomato)``), else
+    its own task: consecutive parts of one subtask are labelled once.
+    """
 
     arm: str
     node_id: int
@@ -38,6 +43,11 @@ class Bar:
     start_s: float
     end_s: float
     status: str
+    part_of: str = ""
+
+    @property
+    def label_task(self) -> str:
+        return self.part_of or self.task
 
 
 @dataclass(frozen=True)
@@ -80,7 +90,7 @@ class _Builder:
         self.parents: dict[int, int | None] = {}
         self.tasks: dict[int, str] = {}
         self.root_task: int | None = None
-        self.open_bars: dict[int, tuple[str, str, str, float]] = {}
+        self.open_bars: dict[int, tuple[str, str, str, str, float]] = {}
         self.open_waits: dict[int, tuple[str, str, str, str, float]] = {}
         self.bars: list[Bar] = []
         self.waits: list[Wait] = []
@@ -94,6 +104,12 @@ class _Builder:
                 return plain_task(self.tasks[current])
             current = parent
         return self.tasks.get(node_id, "?")
+
+    def part_of(self, node_id: int) -> str:
+        parent = self.parents.get(node_id)
+        parent_task = self.tasks.get(parent, "") if parent is not None else ""
+        task = self.tasks.get(node_id, "")
+        return parent_task if parent_task and parent_task in task else ""
 
     def line(self, line: Mapping[str, Any]) -> None:
         t = float(line.get("t", self.time_s))
@@ -111,7 +127,7 @@ class _Builder:
             self._close_wait(node_id, t)
         for node_id, arm, task in line.get("started", ()):
             self._close_wait(node_id, t)
-            self.open_bars[node_id] = (arm, task, self.group_of(node_id), t)
+            self.open_bars[node_id] = (arm, task, self.group_of(node_id), self.part_of(node_id), t)
         for decision in line.get("decisions", ()):
             self._decision(decision, t)
 
@@ -127,8 +143,8 @@ class _Builder:
 
     def _close_bar(self, node_id: int, t: float, status: str) -> None:
         if node_id in self.open_bars:
-            arm, task, group, start = self.open_bars.pop(node_id)
-            self.bars.append(Bar(arm, node_id, task, group, start, t, status))
+            arm, task, group, part_of, start = self.open_bars.pop(node_id)
+            self.bars.append(Bar(arm, node_id, task, group, start, t, status, part_of))
 
     def _close_wait(self, node_id: int, t: float) -> None:
         if node_id in self.open_waits:

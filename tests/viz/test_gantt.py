@@ -102,3 +102,41 @@ def test_not_a_trace(tmp_path: Path) -> None:
     bad.write_text(json.dumps({"type": "cycle"}) + "\n")
     with pytest.raises(InputError, match="header"):
         read_timeline(bad)
+
+
+def test_parts_of_one_subtask_are_labelled_once() -> None:
+    from sas.viz.gantt import label_spans
+
+    lines = [
+        {
+            "type": "cycle",
+            "t": 0.0,
+            "allocated": [
+                [1, 0, "task", "pizza"],
+                [2, 1, "task", "subtask(left,pour,oil)"],
+                [3, 2, "behaviour", "segment(subtask(left,pour,oil),1)"],
+                [4, 2, "behaviour", "segment(subtask(left,pour,oil),2)"],
+                [5, 1, "behaviour", "subtask(left,wipe,pizza)"],
+            ],
+            "started": [[3, "left", "segment(subtask(left,pour,oil),1)"]],
+        },
+        {
+            "type": "cycle",
+            "t": 1.0,
+            "behaviours_ended": [[3, "left", "s", "success", ""]],
+            "started": [[4, "left", "segment(subtask(left,pour,oil),2)"]],
+        },
+        {
+            "type": "cycle",
+            "t": 2.0,
+            "behaviours_ended": [[4, "left", "s", "success", ""]],
+            "started": [[5, "left", "subtask(left,wipe,pizza)"]],
+        },
+        {"type": "cycle", "t": 3.0, "behaviours_ended": [[5, "left", "s", "failure", "no"]]},
+    ]
+    timeline = timeline_of_lines(("left",), lines)
+    assert [b.part_of for b in timeline.bars] == ["subtask(left,pour,oil)"] * 2 + [""]
+    assert label_spans(timeline.of_arm("left")) == [
+        (0.0, 2.0, "subtask(pour,oil)"),
+        (2.0, 3.0, "subtask(wipe,pizza) [failed]"),
+    ]
