@@ -31,9 +31,9 @@ class Bar:
     """One behaviour on one arm from ``start_s`` to ``end_s``, ending with ``status``
     (``success``, ``failure``, ``stopped`` or ``running`` if the trace ends first).
 
-    ``part_of`` is the task the behaviour is a part of when its own task names it (a learned
+    ``part_of`` is the parent task when the behaviour's task has it as an argument (a learned
     ``segment(subtask(left,pour,tomato),2)`` is part of ``subtask(left,pour,tomato)``), else
-    its own task: consecutive parts of one subtask are labelled once.
+    empty: consecutive parts of one subtask are labelled once.
     """
 
     arm: str
@@ -109,7 +109,10 @@ class _Builder:
         parent = self.parents.get(node_id)
         parent_task = self.tasks.get(parent, "") if parent is not None else ""
         task = self.tasks.get(node_id, "")
-        return parent_task if parent_task and parent_task in task else ""
+        if not parent_task or parent_task == task:
+            return ""
+        argument = re.compile(rf"[(,]{re.escape(parent_task)}[,)]")
+        return parent_task if argument.search(task) else ""
 
     def line(self, line: Mapping[str, Any]) -> None:
         t = float(line.get("t", self.time_s))
