@@ -31,9 +31,9 @@ class Bar:
     """One behaviour on one arm from ``start_s`` to ``end_s``, ending with ``status``
     (``success``, ``failure``, ``stopped`` or ``running`` if the trace ends first).
 
-    ``part_of`` is the parent task when the behaviour's task has it as an argument (a learned
-    ``segment(subtask(left,pour,tomato),2)`` is part of ``subtask(left,pour,tomato)``), else
-    empty: consecutive parts of one subtask are labelled once.
+    ``part_of`` is the parent task when the behaviour's task has it (a compound term) as an
+    argument, else empty: a learned ``segment(subtask(left,pour,tomato),2)`` is part of
+    ``subtask(left,pour,tomato)``, and consecutive parts of one subtask are labelled once.
     """
 
     arm: str
@@ -109,8 +109,8 @@ class _Builder:
         parent = self.parents.get(node_id)
         parent_task = self.tasks.get(parent, "") if parent is not None else ""
         task = self.tasks.get(node_id, "")
-        if not parent_task or parent_task == task:
-            return ""
+        if "(" not in parent_task or parent_task == task:
+            return ""  # a bare name such as pizza may equally be an object argument
         argument = re.compile(rf"[(,]{re.escape(parent_task)}[,)]")
         return parent_task if argument.search(task) else ""
 
