@@ -33,47 +33,59 @@ class Expected:
 
 
 def expected_segments(plan: PlannedMotion, arm: str, config: SegmentationConfig) -> list[Expected]:
-    """An independent batch oracle of the rule, on the teacher's clean (noise-free) plan."""
-    hand = plan.hand_m[arm]
-    count = hand.shape[0]
+    """The oracle on the teacher's clean (noise-free) plan."""
     names = list(plan.object_positions_m)
-    distances = np.stack(
-        [np.linalg.norm(hand - plan.object_positions_m[n], axis=1) for n in names], axis=1
-    )
-    command_at = {round(c.time_s * 100): c for c in plan.commands}
+    objects = np.stack([plan.object_positions_m[n] for n in names], axis=1)
+    commands = {round(c.time_s * 100): c.kind for c in plan.commands}
+    return oracle(plan.hand_m[arm], objects, names, commands, config)
+
+
+def oracle(
+    hand: np.ndarray,
+    objects: np.ndarray,
+    names: Sequence[str],
+    commands: dict[int, CommandKind],
+    config: SegmentationConfig,
+) -> list[Expected]:
+    """An independent batch implementation of the rule: hand (n, 3), objects (n, K, 3)."""
+    count = hand.shape[0]
+    distances = np.linalg.norm(objects - hand[:, None, :], axis=2)
+    leave = config.radius_m + config.hysteresis_m
     held: int | None = None
     inside = np.zeros(len(names), dtype=bool)
     boundaries = [0]
-    near = np.zeros(count, dtype=bool)
     near_object: list[int | None] = [None] * count
     for k in range(count):
         cut = False
-        command = command_at.get(k)
+        command = commands.get(k)
         if command is not None:
             cut = True
-            if command.kind is CommandKind.CLOSE:
-                held = int(np.argmin(distances[k]))
-                inside[held] = False
-            elif command.kind is CommandKind.OPEN:
+            if command is CommandKind.CLOSE:
+                free = [j for j in range(len(names)) if j != held and distances[k, j] < leave]
+                if free:
+                    held = min(free, key=lambda j: distances[k, j])
+                    inside[held] = False
+            elif command is CommandKind.OPEN:
                 held = None
         for j in range(len(names)):
             if j == held:
                 continue
-            if inside[j] and distances[k, j] > config.radius_m + config.hysteresis_m:
+            if inside[j] and distances[k, j] > leave:
                 inside[j], cut = False, True
             elif not inside[j] and distances[k, j] < config.radius_m:
                 inside[j], cut = True, True
         if cut and k:
             boundaries.append(k)
-        near[k] = bool(inside.any())
         near_object[k] = int(np.flatnonzero(inside)[0]) if inside.any() else None
     boundaries.append(count)
     out = []
     for start, stop in itertools.pairwise(boundaries):
         if stop <= start:
             continue
-        if near[start:stop].any():
-            first = next(near_object[k] for k in range(start, stop) if near_object[k] is not None)
+        first = next(
+            (near_object[k] for k in range(start, stop) if near_object[k] is not None), None
+        )
+        if first is not None:
             out.append(Expected(PrimitiveKind.NOA, names[first], start, stop))
         else:
             out.append(Expected(PrimitiveKind.FOA, None, start, stop))
@@ -217,6 +229,39 @@ def test_streaming_has_no_look_ahead(tmp_path: Path) -> None:
     assert [(s.kind, s.start, s.stop) for s in part.segments[: len(closed_before_cut)]] == [
         (s.kind, s.start, s.stop) for s in closed_before_cut
     ]
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    waypoints=st.lists(st.tuples(*(st.floats(0.0, 0.6),) * 3), min_size=2, max_size=7).map(
+        np.array
+    ),
+    centres=st.lists(st.tuples(*(st.floats(0.0, 0.6),) * 3), min_size=1, max_size=4).map(np.array),
+    command_samples=st.lists(st.integers(0, 299), max_size=6, unique=True).map(sorted),
+    hysteresis=st.sampled_from([0.0, 0.01, 0.03]),
+)
+def test_streaming_equals_the_batch_oracle_on_random_paths(
+    waypoints: np.ndarray, centres: np.ndarray, command_samples: list[int], hysteresis: float
+) -> None:
+    count = 300
+    phase = np.linspace(0.0, len(waypoints) - 1, count)
+    hand = np.stack(
+        [np.interp(phase, np.arange(len(waypoints)), waypoints[:, j]) for j in range(3)], 1
+    )
+    objects = np.repeat(centres[None], count, axis=0)
+    names = [f"o{k}" for k in range(len(centres))]
+    kinds = {k: (CommandKind.CLOSE, CommandKind.OPEN)[i % 2] for i, k in enumerate(command_samples)}
+    config = SegmentationConfig(0.1, hysteresis)
+    manager = ArmManager("left", names, config)
+    commands = {k: [Command(k * 0.01, kind, "left")] for k, kind in kinds.items()}
+    segments = _feed(manager, hand, objects, commands)
+    expected = oracle(hand, objects, names, kinds, config)
+    assert [(s.kind, s.start, s.stop) for s in segments] == [
+        (e.kind, e.start, e.stop) for e in expected
+    ]
+    for segment, wanted in zip(segments, expected, strict=True):
+        if wanted.kind is PrimitiveKind.NOA:
+            assert segment.target == wanted.target
 
 
 def test_invalid_configuration_is_refused() -> None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sas.errors import InputError
 from sas.teaching.events import Command, CommandKind, read_events, write_events
@@ -88,3 +90,26 @@ def test_header_is_required(tmp_path: Path) -> None:
     path.write_text('{"time_s": 1, "kind": "open", "arm": "left"}\n', encoding="utf-8")
     with pytest.raises(InputError, match="not a sas events file"):
         read_events(path)
+
+
+names = st.text(alphabet="abcdefghij_", min_size=1, max_size=8)
+command = st.builds(
+    Command,
+    time_s=st.floats(0, 1e4, allow_nan=False),
+    kind=st.sampled_from(list(CommandKind)),
+    arm=st.sampled_from(["left", "right"]),
+    object=names,
+    task=st.none() | names,
+)
+
+
+@settings(max_examples=100, deadline=None)
+@given(commands=st.lists(command, max_size=12))
+def test_any_command_list_round_trips(
+    tmp_path_factory: pytest.TempPathFactory, commands: list[Command]
+) -> None:
+    ordered = tuple(sorted(commands, key=lambda c: c.time_s))
+    ordered = tuple(Command(round(c.time_s, 6), c.kind, c.arm, c.object, c.task) for c in ordered)
+    path = tmp_path_factory.mktemp("events") / "e.jsonl"
+    write_events(path, ordered)
+    assert read_events(path) == ordered

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sas.errors import InputError
 from sas.teaching.mvnx import BodyPart, SegmentTrack, read_mvnx, write_mvnx
@@ -128,3 +130,38 @@ def test_writer_round_trip_through_the_reader(tmp_path: Path) -> None:
     np.testing.assert_allclose(
         capture.orientations_wxyz[:, 0, :], quaternions[1], atol=2e-6
     )  # sternum = T8
+
+
+_LABELS = [
+    "Pelvis", "T8", "Head", "LeftUpperArm", "LeftForeArm", "LeftHand",
+    "RightUpperArm", "RightForeArm", "RightHand",
+]  # fmt: skip
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    order=st.permutations(list(range(len(_LABELS) + 3))),
+    rate=st.sampled_from([60.0, 100.0, 120.0, 240.0]),
+    seed=st.integers(0, 2**31),
+)
+def test_segments_are_found_by_label_in_any_order(
+    tmp_path_factory: pytest.TempPathFactory, order: list[int], rate: float, seed: int
+) -> None:
+    """Shuffled segments, and extra ones (L5, Neck, LeftToe), read as the same 11 parts."""
+    rng = np.random.default_rng(seed)
+    count = 6
+    labels = [*_LABELS, "L5", "Neck", "LeftToe"]
+    tracks = []
+    for label in labels:
+        q = rng.normal(size=(count, 4))
+        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        points = {f"p{label[:-4]}TopOfHand": np.array([0.0, 0.18, 0.0])} if "Hand" in label else {}
+        tracks.append(SegmentTrack(label, rng.uniform(-1, 1, (count, 3)), q, points))
+    folder = tmp_path_factory.mktemp("order")
+    write_mvnx(folder / "a.mvnx", rate, tracks)
+    write_mvnx(folder / "b.mvnx", rate, [tracks[k] for k in order])
+    a, b = read_mvnx(folder / "a.mvnx"), read_mvnx(folder / "b.mvnx")
+    assert a.frame_rate_hz == b.frame_rate_hz == rate
+    np.testing.assert_array_equal(a.positions_m, b.positions_m)
+    np.testing.assert_array_equal(a.orientations_wxyz, b.orientations_wxyz)
+    np.testing.assert_allclose(a.position(BodyPart.RIGHT_ELBOW), tracks[7].positions_m, atol=1e-6)
