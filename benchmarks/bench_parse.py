@@ -131,11 +131,15 @@ def main() -> None:
         path.write_text(text, encoding="utf-8")
         seconds, status = check_seconds(path)
         print(f"sas check end to end : {seconds:10.2f} s, exit {status} (target < 5 s)")
-        big = Path(folder) / "large.schema"
-        big.write_text(large_file(1_000_000), encoding="utf-8")
-        size_mb = big.stat().st_size / 1e6
-        seconds, status = check_seconds(big)
-        print(f"sas check {size_mb:.1f} MB file: {seconds:10.2f} s, exit {status}")
+        for megabytes in (0.25, 0.5, 1.0):
+            big = Path(folder) / "large.schema"
+            big.write_text(large_file(int(megabytes * 1_000_000)), encoding="utf-8")
+            size_mb = big.stat().st_size / 1e6
+            seconds, status = check_seconds(big)
+            print(
+                f"sas check {size_mb:4.2f} MB deep/wide file: {seconds:6.2f} s, exit {status}, "
+                f"{seconds / size_mb:5.2f} s/MB (constant s/MB = linear)"
+            )
 
 
 if __name__ == "__main__":

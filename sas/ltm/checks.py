@@ -22,7 +22,6 @@ its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATO
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass, field
 
 from sas.language.ast import (
     And,
@@ -114,15 +113,26 @@ def _canonical(term: Term) -> str:
     return rename(term)
 
 
-@dataclass
 class _Checker:
-    ltm: LTM
-    lines: SourceLines
-    found: list[Diagnostic] = field(default_factory=list)
-    #: For each schema (by index), the indices of the schemata its body items match.
-    children: list[list[tuple[BodyItem, int]]] = field(default_factory=list)
-    #: Schemata with a child that is a primitive or unknown: their descendants are not tracked.
-    untracked: set[int] = field(default_factory=set)
+    """One run of every check over one LTM; findings accumulate in ``found``."""
+
+    def __init__(self, ltm: LTM, lines: SourceLines) -> None:
+        self.ltm = ltm
+        self.lines = lines
+        self.found: list[Diagnostic] = []
+        #: For each schema (by position), its body items with the schemata each one matches.
+        self.children: list[list[tuple[BodyItem, int]]] = []
+        #: Schemata below which a primitive, an unknown subtask or a cycle sits: their
+        #: descendants' atoms are not tracked (they may make anything true).
+        self.untracked: set[int] = set()
+        self.position = {id(schema): i for i, schema in enumerate(ltm.schemas)}
+        self.arities: dict[str, set[int]] = {}
+        for head in [s.head for s in ltm.schemas] + [p.task for p in ltm.primitives]:
+            key = task_key(head)
+            if key is not None:
+                self.arities.setdefault(key[0], set()).add(key[1])
+        self.declared = bool(ltm.arms or ltm.objects)
+        self.known_names = frozenset(ltm.arms) | frozenset(ltm.objects)
 
     def error(self, node: object, message: str) -> None:
         self.found.append(self.lines.at(getattr(node, "span", None), Severity.ERROR, message))
@@ -132,24 +142,22 @@ class _Checker:
 
     def run(self) -> list[Diagnostic]:
         self._check_duplicates()
-        self._arities = self._functor_arities()
-        self._index = {id(schema): i for i, schema in enumerate(self.ltm.schemas)}
         for schema in self.ltm.schemas:
             self._check_schema(schema)
         for primitive in self.ltm.primitives:
             self._check_primitive(primitive)
-        acyclic_order = self._check_cycles()
-        self._check_postconditions(acyclic_order)
+        post_order = self._check_cycles()
+        self._check_postconditions(post_order)
         return self.found
 
     # ---------------------------------------------------------------------- duplicates
     def _check_duplicates(self) -> None:
         for kind, heads in (
-            ("schema", [(s.head, s) for s in self.ltm.schemas]),
-            ("primitive", [(p.task, p) for p in self.ltm.primitives]),
+            ("schema", [s.head for s in self.ltm.schemas]),
+            ("primitive", [p.task for p in self.ltm.primitives]),
         ):
             first: dict[str, Term] = {}
-            for head, _ in heads:
+            for head in heads:
                 key = _canonical(head)
                 if key in first:
                     where = first[key].span
@@ -162,19 +170,11 @@ class _Checker:
                     first[key] = head
 
     # ----------------------------------------------------------------- per statement
-    def _functor_arities(self) -> dict[str, set[int]]:
-        arities: dict[str, set[int]] = {}
-        for head in [s.head for s in self.ltm.schemas] + [p.task for p in self.ltm.primitives]:
-            key = task_key(head)
-            if key is not None:
-                arities.setdefault(key[0], set()).add(key[1])
-        return arities
-
     def _check_schema(self, schema: Schema) -> None:
         head_names = set(variable_names(schema.head))
         head_text = term_str(schema.head)
         edges: list[tuple[BodyItem, int]] = []
-        index = self._index[id(schema)]
+        index = self.position[id(schema)]
         for item in schema.body:
             allowed = head_names | set(variable_names(item.task))
             self._check_bound(item.releaser, allowed, f"by the head {head_text} or its subtask")
@@ -183,13 +183,13 @@ class _Checker:
             if matched is None:
                 self.untracked.add(index)
             else:
-                edges.extend((item, self._index[id(child)]) for child in matched)
+                edges.extend((item, self.position[id(child)]) for child in matched)
         self.children.append(edges)
         self._check_bound(schema.postcondition, head_names, f"by the head {head_text}")
         self._check_condition(schema.postcondition)
         for term in schema.uses:
             self._check_bound(term, head_names, f"by the head {head_text}")
-            if isinstance(term, Const) and self._declared() and term.name not in self.ltm.objects:
+            if isinstance(term, Const) and self.declared and term.name not in self.ltm.objects:
                 self.error(term, f"unknown object '{term.name}' in uses{self._declared_list()}")
 
     def _check_primitive(self, primitive: Primitive) -> None:
@@ -200,7 +200,7 @@ class _Checker:
             (primitive.target, "object", self.ltm.objects),
         ):
             self._check_bound(term, names, f"by the primitive's task {task_text}")
-            if isinstance(term, Const) and self._declared() and term.name not in declared:
+            if isinstance(term, Const) and self.declared and term.name not in declared:
                 self.error(
                     term, f"unknown {what} '{term.name}' in primitive{self._declared_list()}"
                 )
@@ -216,22 +216,14 @@ class _Checker:
         for node in _conditions(condition):
             if isinstance(node, Done):
                 self._resolve(node.task)
-            elif isinstance(node, Atom) and self._declared():
+            elif isinstance(node, Atom) and self.declared:
                 first = node.parts[0]
-                if isinstance(first, Const) and first.name not in self._known_names():
+                if isinstance(first, Const) and first.name not in self.known_names:
                     self.error(
                         first,
                         f"unknown arm or object '{first.name}' in state atom "
                         f"{condition_str(node)}{self._declared_list()}",
                     )
-
-    def _declared(self) -> bool:
-        return bool(self.ltm.arms or self.ltm.objects)
-
-    def _known_names(self) -> frozenset[str]:
-        if not hasattr(self, "_known"):
-            self._known = frozenset(self.ltm.arms) | frozenset(self.ltm.objects)
-        return self._known
 
     def _declared_list(self) -> str:
         return f" (arms: {', '.join(self.ltm.arms) or 'none'}; objects: " + (
@@ -249,8 +241,8 @@ class _Checker:
         text = term_str(task)
         if key is None:
             self.error(task, f"subtask {text} must be a name or a compound term")
-        elif key[0] in self._arities and key[1] not in self._arities[key[0]]:
-            defined = " or ".join(str(a) for a in sorted(self._arities[key[0]]))
+        elif key[0] in self.arities and key[1] not in self.arities[key[0]]:
+            defined = " or ".join(str(a) for a in sorted(self.arities[key[0]]))
             self.error(
                 task,
                 f"arity mismatch: {key[0]} is used with {key[1]} argument(s) but defined with "
