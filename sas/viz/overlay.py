@@ -8,7 +8,7 @@ looks the same on every machine.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import Any
 
@@ -16,6 +16,13 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.executive.report import CycleReport
+
+
+def caption_lines(time_s: float, running: Mapping[str, str | None]) -> list[str]:
+    """``t = 12.30 s`` then one ``arm: subtask`` line per arm of ``running`` (arm -> task of
+    its running behaviour, ``None`` or missing: ``idle``), e.g. from a MuJoCo world's
+    ``running_task(arm)``."""
+    return [f"t = {time_s:.2f} s"] + [f"{arm}: {task or 'idle'}" for arm, task in running.items()]
 
 
 class ArmCaption:
@@ -45,9 +52,7 @@ class ArmCaption:
     def lines(self, time_s: float | None = None) -> list[str]:
         """``t = 12.30 s`` then one ``arm: subtask`` line per arm (``idle`` when none)."""
         shown = self.time_s if time_s is None else time_s
-        return [f"t = {shown:.2f} s"] + [
-            f"{arm}: {self._running.get(arm, 'idle')}" for arm in self.arms
-        ]
+        return caption_lines(shown, {arm: self._running.get(arm) for arm in self.arms})
 
 
 @lru_cache(maxsize=8)
