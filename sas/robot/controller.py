@@ -11,6 +11,9 @@ Each control step (100 Hz by default, over a 2 ms physics step) the controller
    does not swing with the torso when the other arm needs the torso);
 3. sends the result to the position actuators.
 
+When the local step gets stuck on a goal (see :class:`ControllerSettings`), the controller
+re-plans with a full IK solve and moves there in joint space, then resumes tracking.
+
 The caller then steps the physics by :attr:`WholeBodyController.substeps`.
 """
 
@@ -50,12 +53,20 @@ class SimulatedRobot(Protocol):
 
 @dataclass(frozen=True)
 class ControllerSettings:
-    """Control period and ramp limits of :class:`WholeBodyController`."""
+    """Control period, ramp limits and stall handling of :class:`WholeBodyController`.
+
+    A goal whose ramp is done but whose error has not shrunk for ``stall_updates`` updates
+    (the local IK step is stuck, e.g. at a joint limit) is re-planned: a full IK solve (with
+    restarts) from the current command, then a joint-space move to that solution at
+    ``max_joint_speed_rad_s``; a goal the solve cannot reach is not re-planned again.
+    """
 
     control_period_s: float = 0.01
     max_speed_m_s: float = 0.4
     max_angular_speed_rad_s: float = 1.5
     iterations_per_update: int = 1
+    stall_updates: int = 20
+    max_joint_speed_rad_s: float = 1.0
 
 
 class WholeBodyController:
@@ -77,6 +88,10 @@ class WholeBodyController:
         self._goals: dict[str, HandTarget] = {}
         self._commanded: dict[str, HandTarget] = {}
         self._holds = {arm: self._current_pose(arm) for arm in sim.robot.arm_names}
+        self._plan: FloatArray | None = None
+        self._stalled = 0
+        self._last_error = np.inf
+        self._unplannable: tuple[float, ...] | None = None
         timestep = float(sim.model.opt.timestep)
         self.substeps = max(1, round(self.settings.control_period_s / timestep))
 
@@ -105,6 +120,7 @@ class WholeBodyController:
         self._goals.pop(arm, None)
         self._commanded.pop(arm, None)
         self._holds[arm] = self._current_pose(arm)
+        self._plan = None
 
     def targets(self) -> dict[str, HandTarget]:
         """The goals of the arms that have one."""
@@ -115,13 +131,67 @@ class WholeBodyController:
 
         Without any goal nothing moves and the IK is skipped.
         """
-        if self._goals:
+        if not self._goals:
+            return self.ik.report(self.q_command, self._goals, 0)
+        if self._plan is not None:
+            self._follow_plan()
+        else:
             self._commanded.update({arm: self._ramp(arm) for arm in self._goals})
-            tasks = {arm: self._commanded.get(arm, hold) for arm, hold in self._holds.items()}
             for _ in range(self.settings.iterations_per_update):
-                self.q_command = self.ik.step(self.q_command, tasks)
-            self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
-        return self.ik.report(self.q_command, self._goals, self.settings.iterations_per_update)
+                self.q_command = self.ik.step(self.q_command, self._tasks())
+        self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
+        report = self.ik.report(self.q_command, self._goals, self.settings.iterations_per_update)
+        if self._plan is None:
+            self._watch_for_stall(report)
+        return report
+
+    def _tasks(self) -> dict[str, HandTarget]:
+        """Every arm's task: its ramped goal if it has one, else its hold pose."""
+        return {arm: self._commanded.get(arm, hold) for arm, hold in self._holds.items()}
+
+    def _goal_key(self) -> tuple[float, ...]:
+        """The goals as numbers, to recognise a goal already found unreachable."""
+        values: list[float] = []
+        for arm, goal in sorted(self._goals.items()):
+            values.extend(goal.position_m.tolist())
+            if goal.rotation is not None:
+                values.extend(goal.rotation.ravel().tolist())
+            values.append(float(len(arm)))
+        return tuple(values)
+
+    def _watch_for_stall(self, report: IKReport) -> None:
+        """Count updates without progress once the ramps are done; re-plan when stuck."""
+        ramps_done = all(
+            np.array_equal(self._commanded[arm].position_m, goal.position_m)
+            for arm, goal in self._goals.items()
+        )
+        error = sum(e.position_m + 0.1 * e.orientation_rad for e in report.errors.values())
+        progressing = error < self._last_error - 1e-5
+        self._last_error = error
+        if report.converged or not ramps_done or progressing:
+            self._stalled = 0
+            return
+        self._stalled += 1
+        if self._stalled < self.settings.stall_updates or self._unplannable == self._goal_key():
+            return
+        self._stalled = 0
+        goals = {arm: self._goals.get(arm, hold) for arm, hold in self._holds.items()}
+        result = self.ik.solve(self.q_command, goals)
+        if result.report.converged:
+            self._plan = result.q
+        else:
+            self._unplannable = self._goal_key()
+
+    def _follow_plan(self) -> None:
+        """Move the joint command toward the planned configuration at bounded joint speed."""
+        assert self._plan is not None
+        limit = self.settings.max_joint_speed_rad_s * self.settings.control_period_s
+        gap = self._plan - self.q_command
+        self.q_command = self.q_command + np.clip(gap, -limit, limit)
+        if float(np.max(np.abs(gap))) <= limit:
+            self._plan = None
+            self._last_error = np.inf
+            self._commanded.update({arm: self._current_pose(arm) for arm in self._goals})
 
     def _current_pose(self, arm: str) -> HandTarget:
         """The hand pose at the current joint command."""

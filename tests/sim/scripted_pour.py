@@ -59,7 +59,11 @@ def hold(kitchen: KitchenSim, controller: WholeBodyController, duration_s: float
 
 
 def pick_and_pour(
-    kitchen: KitchenSim, controller: WholeBodyController, arm: str, bottle: str
+    kitchen: KitchenSim,
+    controller: WholeBodyController,
+    arm: str,
+    bottle: str,
+    lift_m: float = LIFT_M,
 ) -> ScriptLog:
     """Pick ``bottle`` with ``arm``, pour it over the pizza, put it back and release it."""
     log = ScriptLog()
@@ -69,7 +73,7 @@ def pick_and_pour(
     grasp = side_grasp_rotation(clear_approach(shoulder, positions[bottle], others))
     centre = positions[bottle]
     pizza = positions[PIZZA]
-    lift = np.array([0.0, 0.0, LIFT_M])
+    lift = np.array([0.0, 0.0, lift_m])
 
     def waypoint(name: str, position: FloatArray, rotation: FloatArray) -> None:
         if not move_to(kitchen, controller, arm, position, rotation):
@@ -85,7 +89,7 @@ def pick_and_pour(
     pour_position, pour_rotation = reachable_pour_pose(
         controller.ik, controller.q_command, arm, grasp, pizza, shoulder, tuple(others)
     )
-    above_pizza = np.array([pour_position[0], pour_position[1], centre[2] + LIFT_M])
+    above_pizza = np.array([pour_position[0], pour_position[1], centre[2] + lift_m])
     facing_pizza = side_grasp_rotation(pour_rotation[:, 0])  # upright, heading as in the pour
     waypoint("above pizza", above_pizza, facing_pizza)
     waypoint("pour", pour_position, pour_rotation)
