@@ -34,8 +34,8 @@ from sas.sim.layout import (
     PIZZA_RADIUS_M,
     FloatArray,
     draw_object_positions,
+    on_table,
     overlaps,
-    resting_height_m,
 )
 from sas.sim.render import SceneRenderer
 
@@ -113,18 +113,15 @@ class KitchenSim:
         """The kitchen with objects at ``object_positions`` (drawn from ``seed`` if ``None``).
 
         Positions are (x, y) on the table, or (x, y, z) whose z is replaced by the height at
-        which the object rests on the table. Missing objects are drawn from ``seed``; objects
-        that would overlap are an :class:`InputError`. The robot
+        which the object rests on the table. Missing objects are drawn from ``seed`` around the
+        given ones; objects off the table or overlapping are an :class:`InputError`. The robot
         (default: sas's RoDyMan-like one) starts in its home posture, holding targets there.
         """
         description = robot or rodyman()
-        positions = draw_object_positions(seed)
-        for name, position in (object_positions or {}).items():
-            if name not in positions:
-                raise InputError(f"no kitchen object {name!r}; objects: {', '.join(positions)}")
-            xy = np.asarray(position, dtype=np.float64)[:2]
-            positions[name] = np.array([xy[0], xy[1], resting_height_m(name)])
+        positions = draw_object_positions(seed, fixed_m=object_positions)
         for name, position in positions.items():
+            if not on_table(position):
+                raise InputError(f"{name} at {np.round(position[:2], 3)} is not on the table")
             if overlaps(name, position, positions):
                 raise InputError(f"{name} at {np.round(position[:2], 3)} overlaps another object")
         spec = _kitchen_spec(description)

@@ -32,6 +32,9 @@ BOTTLE_MOUTH_OFFSET_M = 0.11
 PIZZA = "pizza"
 PIZZA_RADIUS_M = 0.12
 PIZZA_HALF_THICKNESS_M = 0.005
+#: The table top's extent (m) in x and y.
+TABLE_X_M = (0.28, 0.88)
+TABLE_Y_M = (-0.6, 0.6)
 #: Smallest distance (m) between two bottle centres in a drawn layout (room for the fingers).
 MIN_BOTTLE_SEPARATION_M = 0.10
 #: Smallest horizontal gap (m) between a bottle and the pizza's rim in a drawn layout.
@@ -69,26 +72,35 @@ def resting_height_m(name: str) -> float:
 
 
 def draw_object_positions(
-    seed: int, bottle_areas: Mapping[str, str] | None = None, max_tries: int = 1000
+    seed: int,
+    bottle_areas: Mapping[str, str] | None = None,
+    fixed_m: Mapping[str, FloatArray] | None = None,
+    max_tries: int = 1000,
 ) -> dict[str, FloatArray]:
     """Positions (3,) m of the pizza and the four bottles, drawn from ``seed``.
 
-    The pizza's centre goes in the central area; each bottle in the area ``bottle_areas``
-    gives it (``"left"`` or ``"right"``), or, by default, two bottles drawn at random on each
-    side; every bottle at least :data:`MIN_BOTTLE_SEPARATION_M` from the others and
-    :data:`MIN_PIZZA_GAP_M` clear of the pizza's rim.
+    Objects in ``fixed_m`` keep their (x, y) (z becomes their resting height) and the others
+    are drawn around them. The pizza's centre goes in the central area; each bottle in the
+    area ``bottle_areas`` gives it (``"left"`` or ``"right"``), or, by default, two bottles
+    drawn at random on each side; every drawn bottle at least :data:`MIN_BOTTLE_SEPARATION_M`
+    from the others and :data:`MIN_PIZZA_GAP_M` clear of the pizza's rim.
     """
     rng = np.random.default_rng(seed)
     shuffled = [str(b) for b in rng.permutation(BOTTLES)]
     sides = {b: ("left" if i < len(BOTTLES) // 2 else "right") for i, b in enumerate(shuffled)}
     sides.update(bottle_areas or {})
     central = AREAS["central"]
-    positions: dict[str, FloatArray] = {
-        PIZZA: np.array(
+    positions: dict[str, FloatArray] = {}
+    for name, position in (fixed_m or {}).items():
+        xy = np.asarray(position, dtype=np.float64)[:2]
+        positions[name] = np.array([xy[0], xy[1], resting_height_m(name)])
+    if PIZZA not in positions:
+        positions[PIZZA] = np.array(
             [rng.uniform(*central.x_m), rng.uniform(*central.y_m), resting_height_m(PIZZA)]
         )
-    }
     for bottle in BOTTLES:
+        if bottle in positions:
+            continue
         side = sides[bottle]
         if side not in ("left", "right"):
             raise InputError(f"bottle {bottle} must go to the left or right area, not {side!r}")
@@ -129,3 +141,9 @@ def overlaps(
         elif distance < bottle_separation_m:
             return True
     return False
+
+
+def on_table(position_m: FloatArray) -> bool:
+    """Whether the (x, y) of ``position_m`` is on the table top."""
+    x, y = float(position_m[0]), float(position_m[1])
+    return TABLE_X_M[0] <= x <= TABLE_X_M[1] and TABLE_Y_M[0] <= y <= TABLE_Y_M[1]

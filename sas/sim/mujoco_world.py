@@ -117,6 +117,9 @@ class MujocoWorld:
             arm.name: self.controller.robot.joint_origin(home, arm.joints[0])
             for arm in kitchen.robot.arms
         }
+        model = kitchen.model
+        self._hand_body = {arm.name: model.body(arm.hand_body).id for arm in kitchen.robot.arms}
+        self._object_body = {name: model.body(name).id for name in (PIZZA, *BOTTLES)}
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in BOTTLES}
         self._behaviours: dict[str, Behaviour] = {}
@@ -140,8 +143,10 @@ class MujocoWorld:
         )
 
     def positions(self) -> Mapping[str, np.ndarray]:
-        found = self.kitchen.positions()
-        return {name: p for name, p in found.items() if name in self._arms or name in self._objects}
+        xpos = self.kitchen.data.xpos
+        found = {arm: xpos[self._hand_body[arm]].copy() for arm in self._arms}
+        found.update({name: xpos[body].copy() for name, body in self._object_body.items()})
+        return found
 
     def changes(self) -> WorldChanges:
         facts = self.facts()
@@ -199,8 +204,11 @@ class MujocoWorld:
         pose = self.kitchen.hand_pose(arm)
         return pose.position_m, pose.rotation()
 
+    def measured_hand_position(self, arm: str) -> FloatArray:
+        return self.kitchen.data.xpos[self._hand_body[arm]].copy()
+
     def object_position(self, name: str) -> FloatArray:
-        return self.kitchen.object_pose(name).position_m
+        return self.kitchen.data.xpos[self._object_body[name]].copy()
 
     def holder(self, name: str) -> str | None:
         return next(
@@ -217,9 +225,9 @@ class MujocoWorld:
     def shoulder_m(self, arm: str) -> FloatArray:
         return self._shoulders[arm].copy()
 
-    def surroundings(self, arm: str, involved: tuple[str, ...]) -> Surroundings:
+    def surroundings(self, arm: str) -> Surroundings:
         positions = self.kitchen.positions()
-        obstacles = [positions[b] for b in BOTTLES if b not in involved and self.holder(b) is None]
+        obstacles = [positions[b] for b in BOTTLES if self.holder(b) is None]
         return Surroundings(
             obstacles_m=np.array(obstacles).reshape(-1, 3),
             pizza_m=positions[PIZZA],
@@ -265,10 +273,6 @@ class MujocoWorld:
         if behaviour is None or behaviour.status is not BehaviourStatus.RUNNING:
             return None
         return behaviour.spec.task
-
-    @property
-    def _objects(self) -> tuple[str, ...]:
-        return (PIZZA, *BOTTLES)
 
     def _arm(self, arm: str) -> str:
         if arm not in self._arms:

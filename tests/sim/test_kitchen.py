@@ -47,6 +47,21 @@ def test_overlapping_or_unknown_objects_are_refused() -> None:
         KitchenSim.build({"salt": np.array([0.4, 0.3])})
 
 
+def test_missing_objects_are_drawn_around_the_given_ones() -> None:
+    given = {"tomato": np.array([0.45, 0.30]), "oil": np.array([0.45, -0.30])}
+    for seed in range(20):
+        positions = draw_object_positions(seed, fixed_m=given)
+        np.testing.assert_allclose(positions["tomato"][:2], given["tomato"])
+        for name in ("cheese", "basil"):
+            assert np.linalg.norm(positions[name][:2] - given["tomato"]) >= 0.1
+            assert np.linalg.norm(positions[name][:2] - given["oil"]) >= 0.1
+
+
+def test_objects_off_the_table_are_refused() -> None:
+    with pytest.raises(InputError, match="not on the table"):
+        KitchenSim.build({"basil": np.array([1.2, 0.3])})
+
+
 def test_pose_accessors_agree_with_positions() -> None:
     kitchen = KitchenSim.build(seed=2)
     pose = kitchen.object_pose("basil")
