@@ -9,14 +9,19 @@
 * releasers only read postconditions of earlier steps (``O.sK``) or ``done(...)`` of an earlier
   step of the same part, so the ordering is acyclic;
 * parts ``partP(A)`` leave the arm open, so one arm alone can do every part, and two arms
-  compete for them.
+  compete for them;
+* a *carrying* part first takes its own object ``cP`` in the hand (``take(A,cP)``, released by
+  ``A.hand.free``), does its steps only while holding it, and puts it back (``place(A,cP)``,
+  postcondition ``cP.placed``), as a topping of the pizza does: the object in the hand is then a
+  resource of that arm. No other part uses ``cP``, so no two hands ever wait for each other.
+  (An arm that breaks down holding ``cP`` strands it: use carrying only without arm faults.)
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sas.world.scene import ActionEffect, Area, ArmSpec, ObjectSpec, Scene
+from sas.world.scene import ActionEffect, Area, ArmSpec, MoveTarget, ObjectSpec, Scene
 
 
 @dataclass(frozen=True)
@@ -33,12 +38,23 @@ class StepPlan:
 
 @dataclass(frozen=True)
 class TaskPlan:
-    """A task: its objects (count), its parts (tuples of step indices) and its steps."""
+    """A task: its objects (count), its parts (tuples of step indices), its steps, the steps
+    each part waits for, and which parts carry their own object (empty: none)."""
 
     objects: int
     parts: tuple[tuple[int, ...], ...]
     steps: tuple[StepPlan, ...]
     part_after: tuple[tuple[int, ...], ...]
+    carried: tuple[bool, ...] = ()
+
+    def carries(self, part: int) -> bool:
+        """Whether part ``part`` carries its object ``c<part>``."""
+        return part < len(self.carried) and self.carried[part]
+
+    @property
+    def leaves(self) -> int:
+        """Number of leaves: the steps, plus a take and a place per carrying part."""
+        return len(self.steps) + 2 * sum(self.carries(p) for p in range(len(self.parts)))
 
 
 @dataclass(frozen=True)
@@ -66,42 +82,64 @@ def _conjunction(atoms: list[str]) -> str:
     return " & ".join(atoms) if atoms else "true"
 
 
+def _carried(part: int) -> str:
+    return f"c{part}"
+
+
+def _part_posts(plan: TaskPlan, part: int) -> list[str]:
+    posts = [_post(plan, s) for s in plan.parts[part]]
+    return [*posts, f"{_carried(part)}.placed"] if plan.carries(part) else posts
+
+
 def build_task(plan: TaskPlan) -> GeneratedTask:
     """The ``.schema`` text and the scene of ``plan`` (see the module docstring)."""
-    objects = [_object(i) for i in range(plan.objects)]
+    carrying = [p for p in range(len(plan.parts)) if plan.carries(p)]
+    objects = [_object(i) for i in range(plan.objects)] + [_carried(p) for p in carrying]
     lines = [f"arms {', '.join(ARMS)}.", f"objects {', '.join(objects)}."]
     part_items = []
     for p in range(len(plan.parts)):
         releaser = _conjunction([_post(plan, s) for s in plan.part_after[p]])
         part_items.append(f"(part{p}(A), {releaser})")
-    every = _conjunction([_post(plan, s) for s in range(len(plan.steps))])
+    every = _conjunction([a for p in range(len(plan.parts)) for a in _part_posts(plan, p)])
     lines.append(f"schema(job, <{', '.join(part_items)}>, {every}).")
     for p, members in enumerate(plan.parts):
-        items = []
+        held = [f"A.{_carried(p)}.taken"] if plan.carries(p) else []
+        items = [f"(take(A,{_carried(p)}), A.hand.free)"] if plan.carries(p) else []
         for position, s in enumerate(members):
             step = plan.steps[s]
-            atoms = [_post(plan, a) for a in step.after]
+            atoms = [_post(plan, a) for a in step.after] + held
             if step.chained and position > 0:
                 previous = members[position - 1]
                 atoms.append(f"done(step(A,s{previous},{_object(plan.steps[previous].obj)}))")
             items.append(f"(step(A,s{s},{_object(step.obj)}), {_conjunction(atoms)})")
-        post = _conjunction([_post(plan, s) for s in members])
+        if plan.carries(p):
+            ready = _conjunction([_post(plan, s) for s in members] + held)
+            items.append(f"(place(A,{_carried(p)}), {ready})")
+        post = _conjunction(_part_posts(plan, p))
         lines.append(f"schema(part{p}(A), <{', '.join(items)}>, {post}).")
     for s, step in enumerate(plan.steps):
         uses = f", uses({_object(step.uses)})" if step.uses is not None else ""
         lines.append(f"schema(step(A,s{s},O), <>, O.s{s}{uses}).")
-    return GeneratedTask("\n".join(lines) + "\n", "job", _scene(plan), plan)
+    if carrying:
+        lines.append("schema(take(A,O), <>, A.O.taken).")
+        lines.append("schema(place(A,O), <>, O.placed).")
+    return GeneratedTask("\n".join(lines) + "\n", "job", _scene(plan, objects), plan)
 
 
-def _scene(plan: TaskPlan) -> Scene:
+def _scene(plan: TaskPlan, names: list[str]) -> Scene:
     table = Area("table", (0.35, -0.45), (0.55, 0.45))
+    free = ("{A}.hand.free",)
     arms = {
-        "left": ArmSpec("left", (0.25, 0.30, 0.95), ("table",)),
-        "right": ArmSpec("right", (0.25, -0.30, 0.95), ("table",)),
+        "left": ArmSpec("left", (0.25, 0.30, 0.95), ("table",), free),
+        "right": ArmSpec("right", (0.25, -0.30, 0.95), ("table",), free),
     }
-    objects = {_object(i): ObjectSpec(_object(i), ("table",)) for i in range(plan.objects)}
+    objects = {name: ObjectSpec(name, ("table",)) for name in names}
     actions = {
         f"s{s}": ActionEffect(f"s{s}", step.duration_s, adds=(f"{{O}}.s{s}",))
         for s, step in enumerate(plan.steps)
     }
+    actions["take"] = ActionEffect("take", 0.5, adds=("{A}.{O}.taken",), removes=free)
+    actions["place"] = ActionEffect(
+        "place", 0.5, MoveTarget.ORIGIN, ("{O}.placed", *free), ("{A}.{O}.taken",)
+    )
     return Scene({"table": table}, arms, objects, actions, separation_m=0.0, source="<generated>")

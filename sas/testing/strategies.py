@@ -24,9 +24,14 @@ from sas.testing.generated import ARMS, GeneratedTask, StepPlan, TaskPlan, build
 
 @st.composite
 def task_plans(
-    draw: st.DrawFn, max_objects: int = 4, max_steps: int = 8, max_parts: int = 3
+    draw: st.DrawFn,
+    max_objects: int = 4,
+    max_steps: int = 8,
+    max_parts: int = 3,
+    allow_carry: bool = True,
 ) -> TaskPlan:
-    """A random :class:`TaskPlan` (solvable by construction)."""
+    """A random :class:`TaskPlan` (solvable by construction; with ``allow_carry`` some parts
+    carry an object in the hand)."""
     objects = draw(st.integers(1, max_objects))
     count = draw(st.integers(1, max_steps))
     parts_count = draw(st.integers(1, min(max_parts, count)))
@@ -63,14 +68,15 @@ def task_plans(
             draw(st.lists(st.sampled_from(earlier), unique=True, max_size=2)) if (earlier) else []
         )
         part_after.append(tuple(sorted(chosen)))
-    return TaskPlan(objects, parts, tuple(steps), tuple(part_after))
+    carried = tuple(draw(st.booleans()) if allow_carry else False for _ in parts)
+    return TaskPlan(objects, parts, tuple(steps), tuple(part_after), carried)
 
 
 def generated_tasks(
-    max_objects: int = 4, max_steps: int = 8, max_parts: int = 3
+    max_objects: int = 4, max_steps: int = 8, max_parts: int = 3, allow_carry: bool = True
 ) -> st.SearchStrategy[GeneratedTask]:
     """Random :class:`GeneratedTask`: LTM text, root task ``job`` and a scene that runs it."""
-    return task_plans(max_objects, max_steps, max_parts).map(build_task)
+    return task_plans(max_objects, max_steps, max_parts, allow_carry).map(build_task)
 
 
 def arm_choices() -> st.SearchStrategy[tuple[str, ...]]:

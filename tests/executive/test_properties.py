@@ -29,10 +29,10 @@ def test_solvable_tasks_complete_with_one_arm_and_with_two(
     )
     assert result.status is RunStatus.DONE, result
     assert started <= set(arms)
-    assert result.cycles <= 4 * len(task.plan.steps) * len(arms) + 4
+    assert result.cycles <= 4 * task.plan.leaves * len(arms) + 4
 
 
-@given(st.data(), generated_tasks(), seeds)
+@given(st.data(), generated_tasks(allow_carry=False), seeds)
 def test_two_arms_survive_moved_objects_and_one_broken_arm(
     data: st.DataObject, task: GeneratedTask, seed: int
 ) -> None:

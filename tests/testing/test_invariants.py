@@ -35,9 +35,13 @@ from sas.world.symbolic import SymbolicWorld
 def test_generated_ltm_text_passes_the_static_checks(task: GeneratedTask) -> None:
     ltm = LTM.from_text(task.ltm_text, "<generated>")
     assert ltm.arms == ("left", "right")
-    assert len(ltm.schemas) == 1 + len(task.plan.parts) + len(task.plan.steps)
+    carrying = sum(task.plan.carries(p) for p in range(len(task.plan.parts)))
+    leaf_kinds = len(task.plan.steps) + (2 if carrying else 0)
+    assert len(ltm.schemas) == 1 + len(task.plan.parts) + leaf_kinds
+    assert len(ltm.objects) == task.plan.objects + carrying
     assert not [d for d in ltm.diagnostics if d.is_error]
-    assert set(task.scene.actions) == {f"s{i}" for i in range(len(task.plan.steps))}
+    steps = {f"s{i}" for i in range(len(task.plan.steps))}
+    assert set(task.scene.actions) == steps | {"take", "place"}
 
 
 @given(st.data(), generated_tasks())
