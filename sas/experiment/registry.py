@@ -22,11 +22,13 @@ from typing import cast
 #: Experiment name -> "module:function" that configures the experiment's argument parser.
 EXPERIMENTS: dict[str, str] = {
     "pizza": "sas.experiment.pizza:register",
+    "faults": "sas.experiment.faults:register",
 }
 
 #: One-line help of each experiment, shown by ``sas experiment --help``.
 DESCRIPTIONS: dict[str, str] = {
     "pizza": "the paper's Table I: single- and dual-arm pizza trials on the same scenes",
+    "faults": "each fault kind over N seeds: recovered, reported with reason, hung, crashed",
 }
 
 

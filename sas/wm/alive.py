@@ -21,7 +21,13 @@ tasks/behaviours according to their denotations in the LTM". Here, every cycle:
 * **Failure.** A behaviour fails when its world reports FAILURE, when its arm is not available,
   or when it ended ``max_attempts`` times without its postcondition. Failure climbs to the
   nearest alternatives group (whose other instances then compete again), or to the root task,
-  which fails the run.
+  which fails the run. With ``keep_going`` the root task does not fail: its failed children are
+  listed in :attr:`Alive.abandoned` and the rest goes on where releasers allow.
+* **Restart on lost context.** When a fact that a retired step of a task made true is lost (a
+  bottle slips from the hand after its take) while a step of that task still waiting or failing
+  reads it in its releaser, the task restarts from its first step: its subtree is deallocated
+  and re-expanded, and its instance commitment released, so either arm may take the object again
+  from where it now lies. At most ``max_restarts`` times per task; then the task fails.
 
 Conditions are re-evaluated incrementally: only nodes that read a changed fact, nodes that read
 ``done(...)`` after a retirement, and nodes whose parent changed state.
@@ -86,12 +92,26 @@ class Alive:
         arms: tuple[str, ...],
         attention: AttentionConfig,
         max_attempts: int = 3,
+        max_restarts: int = 2,
+        keep_going: bool = False,
     ) -> None:
         self.wm = wm
         self.ltm = ltm
         self.arms = arms
         self.attention = attention
         self.max_attempts = max_attempts
+        self.max_restarts = max_restarts
+        self.keep_going = keep_going
+        #: Failed children of the root task, with ``keep_going``: (node id, task, reason).
+        self.abandoned: list[tuple[int, str, str]] = []
+        #: Tasks restarted after a lost context: (node id, task, what was lost).
+        self.restarted: list[tuple[int, str, str]] = []
+        #: Task id -> (step, postcondition, facts it made true) of its retired steps, to notice
+        #: a lost context.
+        self._achieved: dict[int, list[tuple[str, Condition, frozenset[str]]]] = {}
+        self._achieved_readers: defaultdict[str, set[int]] = defaultdict(set)
+        self._lost_check: set[int] = set()
+        self._restarts: dict[int, int] = {}
         self.objects: tuple[str, ...] = ltm.objects
         self._object_index = {name: i for i, name in enumerate(self.objects)}
         self._arm_index = {name: i for i, name in enumerate(arms)}
@@ -127,6 +147,7 @@ class Alive:
         for fact in removed:
             self.facts.discard(fact)
             self._touch(self._readers.get(fact, ()))
+            self._lost_check.update(self._achieved_readers.get(fact, ()))
 
     def started(self, node_id: int) -> None:
         """Behaviour ``node_id`` started on its arm: it and its ancestors are engaged."""
@@ -196,6 +217,7 @@ class Alive:
 
     def settle(self) -> None:
         """Re-evaluate touched nodes, parents first, until nothing changes."""
+        self._restart_lost()
         heap, queued, records = self._heap, self._queued, self.wm.record_map
         while heap:
             _, node_id = heapq.heappop(heap)
@@ -433,11 +455,26 @@ class Alive:
         self._touch(self._done_readers)
         if top.id == self.root_task:
             self.outcome = RunOutcome.DONE
+        parent = self.wm[top.parent] if top.parent is not None else None
+        if (
+            node.postcondition is not None
+            and parent is not None
+            and parent.kind is NodeKind.TASK
+            and parent.id != self.root_task
+        ):
+            made = frozenset(a for a in atoms(node.postcondition) if a in self.facts)
+            self._achieved.setdefault(parent.id, []).append((node.task, node.postcondition, made))
+            for atom in made:
+                self._achieved_readers[atom].add(parent.id)
         self._deallocate(top)
 
     def _fail(self, node: WMNode, reason: str) -> None:
         if node.state is NodeState.FAILED:
             return
+        if node.kind is NodeKind.TASK:
+            lost = self._lost_context(node)
+            if lost is not None and self._restart(node, lost):
+                return
         node.state = NodeState.FAILED
         node.failure = reason
         node.engaged = False
@@ -459,7 +496,73 @@ class Alive:
             else:
                 self._touch(group.children)
         elif node.parent is not None and node.parent != ROOT:
-            self._fail(self.wm[node.parent], f"{node.task} failed: {reason}")
+            if self.keep_going and node.parent == self.root_task:
+                self.abandoned.append((node.id, node.task, reason))
+            else:
+                self._fail(self.wm[node.parent], f"{node.task} failed: {reason}")
+
+    # ------------------------------------------------------------------------ restarts
+
+    def _lost_context(self, node: WMNode) -> tuple[str, Condition] | None:
+        """A retired step of ``node`` a fact of whose postcondition, true when it retired, is
+        false now while a remaining step reads that fact in its releaser, as (step,
+        postcondition); None if there is none. The root task never restarts."""
+        for step, postcondition, made in self._achieved.get(node.id, ()):
+            lost = made - self.facts
+            if not lost:
+                continue
+            for child_id in node.children:
+                child = self.wm[child_id]
+                if child.state is not NodeState.DONE and lost & set(atoms(child.releaser)):
+                    return step, postcondition
+        return None
+
+    def _restart_lost(self) -> None:
+        """Restart (or, past the budget, fail) active tasks whose context was just lost."""
+        while self._lost_check:
+            node_id = self._lost_check.pop()
+            if node_id not in self.wm:
+                continue
+            node = self.wm[node_id]
+            if node.state not in _ACTIVE or (
+                node.postcondition is not None
+                and holds(node.postcondition, self.facts, self.retired)
+            ):
+                continue
+            lost = self._lost_context(node)
+            if lost is not None and not self._restart(node, lost):
+                step, postcondition = lost
+                self._fail(
+                    node,
+                    f"{condition_str(postcondition)} (made by {step}) was lost "
+                    f"{self._restarts.get(node.id, 0) + 1} times",
+                )
+
+    def _restart(self, node: WMNode, lost: tuple[str, Condition]) -> bool:
+        """Start ``node`` over from its first step; False once its restarts are used up."""
+        count = self._restarts.get(node.id, 0)
+        if count >= self.max_restarts:
+            return False
+        self._restarts[node.id] = count + 1
+        step, postcondition = lost
+        what = f"{condition_str(postcondition)} (made by {step}) was lost"
+        self.restarted.append((node.id, node.task, what))
+        self._deallocate(node, keep_root=True)
+        self._forget_achieved(node.id)
+        node.expanded = False
+        node.engaged = False
+        node.state = NodeState.ALLOCATED
+        if node.group is not None and self.committed.get(node.group) == node.id:
+            del self.committed[node.group]
+            self._touch(self.wm[node.group].children)
+        self.magnitudes_stale = True
+        self._touch((node.id,))
+        return True
+
+    def _forget_achieved(self, node_id: int) -> None:
+        for _, _, made in self._achieved.pop(node_id, ()):
+            for atom in made:
+                self._achieved_readers[atom].discard(node_id)
 
     def _release(self, node: WMNode) -> None:
         if node.holding:
@@ -478,6 +581,8 @@ class Alive:
                     for atom in atoms(condition):
                         self._readers[atom].discard(node_id)
             self._done_readers.discard(node_id)
+            self._forget_achieved(node_id)
+            self._restarts.pop(node_id, None)
             self._methods.pop(node_id, None)
             self._alternatives.pop(node_id, None)
             self.committed.pop(node_id, None)

@@ -46,6 +46,7 @@ class TimedAction(Behaviour):
         super().__init__(spec)
         self.start_m = start_m.copy()
         self.goal_m = goal_m.copy()
+        self.speed_m_s = speed_m_s
         self.travel_s = float(np.linalg.norm(goal_m - start_m)) / speed_m_s
         self.dwell_s = dwell_s
         self.started_s = 0.0
@@ -63,6 +64,13 @@ class TimedAction(Behaviour):
 
     def terminate(self, status: BehaviourStatus) -> None:
         """Nothing to release: a symbolic action holds no simulator resources."""
+
+    def reaim(self, time_s: float, start_m: np.ndarray, goal_m: np.ndarray) -> None:
+        """Travel on from ``start_m`` (the hand now) to a new ``goal_m``, then dwell in full."""
+        self.start_m = start_m.copy()
+        self.goal_m = goal_m.copy()
+        self.travel_s = float(np.linalg.norm(goal_m - start_m)) / self.speed_m_s
+        self.started_s = time_s
 
     def hand_at(self, time_s: float) -> np.ndarray:
         """Hand position (metres, shape (3,)) at ``time_s``: linear travel, then at the goal."""
@@ -182,6 +190,19 @@ class SymbolicWorld:
             self._move_hand(arm, action.hand_at(self._time_s))
             if action.tick(self._time_s) is BehaviourStatus.SUCCESS:
                 self._apply(action.spec)
+
+    def next_event_s(self) -> float | None:
+        """World time of the next completion, where ``advance(None)`` jumps (None: nothing runs)."""
+        ends = [a.end_s for a in self._actions.values() if a.status is BehaviourStatus.RUNNING]
+        return min(ends) if ends else None
+
+    def retarget(self, arm: str) -> None:
+        """Re-aim the behaviour running on ``arm`` at where its target is now (online
+        re-targeting, as a DS whose attractor follows the object): the hand travels on from
+        where it is."""
+        action = self._actions.get(self._arm(arm))
+        if action is not None and action.status is BehaviourStatus.RUNNING:
+            action.reaim(self._time_s, self._positions_m[arm], self._goal_of(action.spec))
 
     # ------------------------------------------------------------------- world events
 

@@ -1,0 +1,75 @@
+"""Executive-side recovery that the executive cycle itself does not do: online re-targeting.
+
+The other recoveries live in the executive: a behaviour that fails (arm disabled, target
+unreachable, object removed) climbs to its alternatives group, whose other arm's instance then
+competes (the group's instance commitment is released); a task whose context is lost (a bottle
+slipped from the hand after its take) restarts, at most ``max_restarts`` times
+(:mod:`sas.wm.alive`); with ``keep_going`` the rest of the root task goes on.
+
+:class:`Retargeter` watches each cycle's moved positions: when the target of a running reach
+moved (and no hand carries it), it asks the world to re-aim the reach at where the target is now,
+as a dynamical system whose attractor follows the object (paper Sec. II-A: stable DSs "can
+quickly react" to changes in the scene). Worlds that can re-aim offer ``retarget(arm)``
+(:class:`Retargetable`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from sas.executive.executive import Executive
+from sas.executive.report import CycleReport
+
+#: A target must move by more than this (metres) before a reach is re-aimed.
+RETARGET_TOLERANCE_M = 1e-3
+
+
+@runtime_checkable
+class Retargetable(Protocol):
+    """A world that can re-aim the behaviour running on an arm at its target's new position."""
+
+    def retarget(self, arm: str) -> None: ...
+
+
+class Retargeter:
+    """Re-aims running reaches whose target moved; :meth:`after` runs after every cycle."""
+
+    def __init__(self, executive: Executive) -> None:
+        self.executive = executive
+        self.retargets: list[tuple[float, str, str]] = []
+        self._aimed_at: dict[int, np.ndarray] = {}
+
+    def after(self, report: CycleReport) -> None:
+        """Look at the cycle's moved positions and re-aim what must be re-aimed."""
+        world = self.executive.world
+        running = self.executive.running()
+        for node_id in [n for n in self._aimed_at if n not in running.values()]:
+            del self._aimed_at[node_id]
+        if not isinstance(world, Retargetable):
+            return
+        moved = _moved(report)
+        facts = self.executive.facts()
+        for arm, node_id in running.items():
+            spec = self.executive.wm[node_id].spec
+            target = spec.target if spec is not None else None
+            if target is None or f"{arm}.{target}.taken" in facts:
+                continue
+            if node_id not in self._aimed_at:
+                self._aimed_at[node_id] = self.executive.world.positions().get(target, np.zeros(3))
+            if target not in moved:
+                continue
+            position = moved[target]
+            if np.linalg.norm(position - self._aimed_at[node_id]) > RETARGET_TOLERANCE_M:
+                world.retarget(arm)
+                self._aimed_at[node_id] = position
+                self.retargets.append((report.time_s, arm, target))
+
+
+def _moved(report: CycleReport) -> Mapping[str, np.ndarray]:
+    """The cycle's moved positions by name, whichever shape the report keeps them in."""
+    positions = report.inputs.positions_m
+    pairs = positions.items() if isinstance(positions, Mapping) else positions
+    return {name: np.asarray(p, dtype=float) for name, p in pairs}
