@@ -29,7 +29,7 @@ import pinocchio as pin
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, IKReport, IKSettings, WholeBodyIK
-from sas.robot.model import FloatArray, JointMap, RobotModel
+from sas.robot.model import FloatArray, JointMap, RobotModel, norm
 
 
 class SimulatedRobot(Protocol):
@@ -204,7 +204,7 @@ class WholeBodyController:
         goal, current = self._goals[arm], self._commanded[arm]
         period = self.settings.control_period_s
         offset = goal.position_m - current.position_m
-        distance = float(np.linalg.norm(offset))
+        distance = norm(offset)
         reach = self.settings.max_speed_m_s * period
         position = (
             goal.position_m
@@ -215,7 +215,7 @@ class WholeBodyController:
             return HandTarget(position, None)
         start = current.rotation if current.rotation is not None else goal.rotation
         rotation_vector = pin.log3(start.T @ goal.rotation)
-        angle = float(np.linalg.norm(rotation_vector))
+        angle = norm(rotation_vector)
         turn = self.settings.max_angular_speed_rad_s * period
         if angle > turn:
             rotation_vector = rotation_vector * (turn / angle)

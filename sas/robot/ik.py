@@ -19,6 +19,7 @@ report lists their violations at the result. An unreachable target ends after
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -27,7 +28,7 @@ import pinocchio as pin
 
 from sas.errors import SasError
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray, IntArray, RobotModel
+from sas.robot.model import FloatArray, IntArray, RobotModel, norm
 from sas.robot.tasks.base import NullSpaceTask, TaskViolation
 from sas.robot.tasks.elbow_sphere import ElbowSphereTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
@@ -175,14 +176,19 @@ class WholeBodyIK:
         state = KinematicState(self.robot, q, active, columns)
         jacobian, error = self._stacked_task(state, targets, arms)
         gram = jacobian @ jacobian.T
-        identity = np.eye(len(error))
+        identity = _identity(len(error))
         # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
-        pseudo_inverse = np.linalg.solve(gram + self.settings.damping**2 * identity, jacobian).T
+        # One batched solve gives the damped inverse and the (nearly) undamped one of the
+        # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
+        # error of a millimetre or so on the hands.
+        systems = np.stack(
+            [gram + self.settings.damping**2 * identity, gram + _PROJECTOR_DAMPING**2 * identity]
+        )
+        pseudo_inverse, exact_inverse = (
+            m.T for m in np.linalg.solve(systems, np.stack([jacobian, jacobian]))
+        )
         secondary = sum((task.velocity(state, arms) for task in self.tasks), np.zeros(len(active)))
-        # The projector uses the (nearly) undamped pseudo-inverse: with the damped one J N != 0,
-        # and the secondary tasks would leave a steady error of a millimetre or so on the hands.
-        exact_inverse = np.linalg.solve(gram + _PROJECTOR_DAMPING**2 * identity, jacobian).T
-        null_projector = np.eye(len(active)) - exact_inverse @ jacobian
+        null_projector = _identity(len(active)) - exact_inverse @ jacobian
         step = pseudo_inverse @ error + null_projector @ secondary
         q_next = q.copy()
         q_next[active] = np.clip(
@@ -197,7 +203,7 @@ class WholeBodyIK:
         errors = {}
         for arm in arms:
             linear, angular = self._hand_error(state, arm, targets[arm])
-            errors[arm] = ArmError(float(np.linalg.norm(linear)), float(np.linalg.norm(angular)))
+            errors[arm] = ArmError(norm(linear), norm(angular))
         violations = tuple(v for task in self.tasks for v in task.violations(state, arms))
         converged = all(
             e.position_m <= self.settings.position_tolerance_m
@@ -311,5 +317,13 @@ def _worst_error(report: IKReport) -> float:
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
-    norm = float(np.linalg.norm(vector))
-    return vector if norm <= limit else vector * (limit / norm)
+    length = norm(vector)
+    return vector if length <= limit else vector * (limit / length)
+
+
+@functools.cache
+def _identity(size: int) -> FloatArray:
+    """Identity matrix of ``size`` (cached: the IK asks for the same few sizes every step)."""
+    matrix = np.eye(size)
+    matrix.flags.writeable = False
+    return matrix

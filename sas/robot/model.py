@@ -10,6 +10,7 @@ MuJoCo's forward kinematics.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -22,6 +23,11 @@ from sas.robot.description import RobotDescription
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+
+
+def norm(vector: FloatArray) -> float:
+    """Euclidean norm of a small vector (cheaper than ``np.linalg.norm`` in the IK loop)."""
+    return math.sqrt(float(vector @ vector))
 
 
 class RobotModel:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray
+from sas.robot.model import FloatArray, norm
 from sas.robot.tasks.base import TaskViolation
 
 
@@ -32,7 +32,7 @@ class ElbowSphereTask:
     def _radial(self, state: KinematicState, frame: int) -> tuple[float, FloatArray]:
         center = state.point(self.center_frame, np.asarray(self.center_offset_m))
         offset = state.position(frame) - center
-        distance = float(np.linalg.norm(offset))
+        distance = norm(offset)
         return distance, offset / max(distance, 1e-9)
 
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
