@@ -164,8 +164,8 @@ def _teach(
 def _recorded(
     args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
 ) -> Any:
+    from sas.teaching.plan import pizza_teaching_scene
     from sas.teaching.scene import read_scene
-    from sas.teaching.synthetic import pizza_teaching_scene
 
     if args.arm not in base.arms:
         raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")

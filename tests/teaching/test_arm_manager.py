@@ -17,8 +17,9 @@ from sas.language.ast import PrimitiveKind
 from sas.teaching.arm_manager import ArmManager, Segment, SegmentationConfig
 from sas.teaching.events import Command, CommandKind, read_events
 from sas.teaching.mvnx import read_mvnx
+from sas.teaching.plan import PlannedMotion, plan_session
 from sas.teaching.session import run_session
-from sas.teaching.synthetic import PlannedMotion, plan_session, teach_synthetic
+from sas.teaching.synthetic import teach_synthetic
 
 ONE_TOPPING = "take tomato, pour on pizza, put it back"
 CONFIG = SegmentationConfig()
@@ -270,7 +271,7 @@ def test_invalid_configuration_is_refused() -> None:
 
 
 def test_plan_rejects_a_script_that_pours_with_an_empty_hand() -> None:
-    from sas.teaching.synthetic import pizza_teaching_scene
+    from sas.teaching.plan import pizza_teaching_scene
 
     with pytest.raises(InputError, match="empty left hand"):
         plan_session("left", "pour on pizza", pizza_teaching_scene("left"), seed=0)

@@ -18,8 +18,8 @@ def test_teach_synthetic_example(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    learned = module.main(str(tmp_path), 7)
+    assert module.main(["--out", str(tmp_path), "--seed", "7"]) == 0
     out = capsys.readouterr().out
     assert out.count("7 segments (3 NOA), 2 grasping actions") == 8
-    _, diagnostics = check(load_files([learned]))
+    _, diagnostics = check(load_files([tmp_path / "learned.schema"]))
     assert diagnostics == []

@@ -10,7 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.errors import InputError
-from sas.teaching.mvnx import BodyPart, SegmentTrack, read_mvnx, write_mvnx
+from sas.teaching.mvnx import BodyPart, read_mvnx
+from sas.teaching.mvnx_writer import SegmentTrack, write_mvnx
 
 DATA = Path(__file__).parent / "data"
 FIXTURE = DATA / "xsens_23_segments_60hz.mvnx"

@@ -11,16 +11,12 @@ from hypothesis import strategies as st
 
 from sas.errors import InputError
 from sas.teaching.events import CommandKind, read_events
+from sas.teaching.human import HumanBody
 from sas.teaching.mvnx import BodyPart, read_mvnx
+from sas.teaching.plan import pizza_teaching_scene, plan_session
 from sas.teaching.retarget import RobotGeometry, retarget_arm
 from sas.teaching.scene import read_scene
-from sas.teaching.synthetic import (
-    HumanBody,
-    parse_script,
-    pizza_script,
-    pizza_teaching_scene,
-    plan_session,
-)
+from sas.teaching.script import parse_script, pizza_script
 
 from .conftest import TaughtPizza
 
