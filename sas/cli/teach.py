@@ -276,6 +276,14 @@ def _summary(outcome: Any, console: Any, verbose: bool) -> None:
             f"{parent}: {len(segments)} segments ({noa} NOA), "
             f"{len(items) - len(segments)} grasping actions"
         )
+    others = sorted(
+        {c.arm for c in outcome.commands if c.kind.is_hand and c.arm != outcome.teaching.arm}
+    )
+    if others:
+        console.print(
+            f"[yellow]hand commands for the {', '.join(others)} arm ignored: this session "
+            f"teaches the {outcome.teaching.arm} arm[/]"
+        )
     if outcome.unbound:
         console.print(f"[yellow]{len(outcome.unbound)} item(s) not bound to any subtask[/]")
     if verbose:
