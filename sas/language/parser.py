@@ -207,21 +207,22 @@ class _AstBuilder:
 
     def _term(self, node: Token | Term) -> Term:
         """A term from a child: single tokens arrive unwrapped (the grammar does not wrap them,
-        which saves a reduction per leaf)."""
-        if not isinstance(node, Token):
-            return node
+        which saves a reduction per leaf). Hot path: written for speed."""
+        if type(node) is not Token:
+            return node  # type: ignore[return-value]
+        span = Span(self.file, node.line, node.column, node.end_line, node.end_column - 1)  # type: ignore[arg-type, operator]
         kind = node.type
         if kind == "VAR":
-            return Var(node.value, self._span(node))
+            return Var(node.value, span)
         if kind == "STRING":
-            return Str(_unquote(node.value), self._span(node))
-        return Const(self._name(node), self._span(node))
+            return Str(_unquote(node.value), span)
+        return Const(self._name(node) if kind == "NAME" else node.value, span)
 
     def compound(self, children: list[Any]) -> Compound:
         functor, *args, closing = children
         return Compound(
             self._name(functor),
-            tuple(self._term(arg) for arg in args),
+            tuple([self._term(arg) for arg in args]),
             self._join(self._span(functor), self._span(closing)),
         )
 
@@ -248,13 +249,15 @@ class _AstBuilder:
         return condition
 
     def atom(self, children: list[Token]) -> Atom:
-        parts = tuple(
-            Var(token.value, self._span(token))
-            if token.type == "VAR"
-            else Const(self._name(token), self._span(token))
-            for token in children
-        )
-        return Atom(parts, self._join(parts[0].span, parts[-1].span))
+        file = self.file
+        parts: list[Var | Const] = []
+        for token in children:
+            span = Span(file, token.line, token.column, token.end_line, token.end_column - 1)  # type: ignore[arg-type, operator]
+            if token.type == "VAR":
+                parts.append(Var(token.value, span))
+            else:
+                parts.append(Const(self._name(token), span))
+        return Atom(tuple(parts), self._join(parts[0].span, parts[-1].span))
 
 
 def _source_line(text: str, line: int) -> str:
