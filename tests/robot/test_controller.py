@@ -7,7 +7,7 @@ import pytest
 
 from sas.errors import InputError
 from sas.robot.controller import ControllerSettings, WholeBodyController
-from sas.sim.grasping import side_grasp_rotation
+from sas.sim.grasping import rotation_about_x, side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
 
 
@@ -97,3 +97,17 @@ def test_bad_targets_are_refused(position: np.ndarray, rotation: np.ndarray | No
     controller = WholeBodyController(kitchen)
     with pytest.raises(InputError):
         controller.set_target("left", position, rotation)
+
+
+def test_a_stalled_goal_is_replanned_and_reached() -> None:
+    """Close to the chest, turned 2 rad about the approach: one-step tracking stalls there."""
+    position = np.array([0.3217, 0.0, 1.036])
+    rotation = side_grasp_rotation(np.array([0.3217, -0.1081, 0.0])) @ rotation_about_x(-2.0)
+    outcomes = {}
+    for stall_updates in (10**9, 20):  # never re-plan, then the default
+        kitchen = KitchenSim.build(seed=0)
+        controller = WholeBodyController(kitchen, ControllerSettings(stall_updates=stall_updates))
+        controller.set_target("left", position, rotation)
+        _run(kitchen, controller, 4.0)
+        outcomes[stall_updates] = controller.update().converged
+    assert outcomes == {10**9: False, 20: True}
