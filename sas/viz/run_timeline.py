@@ -137,9 +137,9 @@ class _Builder:
     def _decision(self, decision: Mapping[str, Any], t: float) -> None:
         node_id = int(decision["node"])
         resource = decision.get("resource")
+        self._close_wait(node_id, t)  # any new decision on the node ends its last wait
         if decision.get("outcome") != "waits" or not resource or resource[0] != "object":
             return
-        self._close_wait(node_id, t)
         rival_id = decision.get("rival")
         rival = self.tasks.get(rival_id, "") if rival_id is not None else ""
         self.open_waits[node_id] = (decision["arm"], decision["task"], resource[1], rival, t)

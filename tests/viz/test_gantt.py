@@ -140,3 +140,23 @@ def test_parts_of_one_subtask_are_labelled_once() -> None:
         (0.0, 2.0, "subtask(pour,oil)"),
         (2.0, 3.0, "subtask(wipe,pizza) [failed]"),
     ]
+
+
+def test_a_wait_ends_with_the_next_decision_on_its_node() -> None:
+    wait_pizza = {
+        "node": 2,
+        "task": "b",
+        "arm": "right",
+        "outcome": "waits",
+        "resource": ["object", "pizza"],
+        "rival": 1,
+        "reason": "",
+    }
+    wait_arm = {**wait_pizza, "resource": ["arm", "right"]}
+    lines = [
+        {"type": "cycle", "t": 0.0, "decisions": [wait_pizza]},
+        {"type": "cycle", "t": 1.5, "decisions": [wait_arm]},
+        {"type": "cycle", "t": 4.0},
+    ]
+    timeline = timeline_of_lines(("right",), lines)
+    assert [(w.resource, w.start_s, w.end_s) for w in timeline.waits] == [("pizza", 0.0, 1.5)]

@@ -1,0 +1,208 @@
+"""Make the pictures of the README and the docs (``docs/images/*.png``) from real runs.
+
+- ``pipeline.png``: the teaching and execution flows of sas, drawn with matplotlib;
+- ``wm.png``: the working memory of the shipped pizza in the symbolic world (seed 2) at the
+  first cycle where one arm waited for the other (``sas wm``'s picture);
+- ``robot_frame.png``: a frame of the learned pizza running on the simulated robot in MuJoCo,
+  captioned with each arm's current subtask (what a ``--video`` shows);
+- ``timeline.png``: that MuJoCo run's Gantt chart (``sas timeline``).
+
+The MuJoCo run uses a pizza taught to both arms by the synthetic teacher. Everything is seeded,
+so the pictures only change when the code does. Run ``python docs/make_images.py`` (about a
+minute).
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from sas.contention.resources import ResourceKind
+from sas.executive import Executive, ExecutiveConfig, run_until_done
+from sas.language.parser import parse_task
+from sas.ltm import LTM
+from sas.resources import shipped_ltm
+from sas.sim.mujoco_world import MujocoWorld
+from sas.sim.render import write_png
+from sas.teaching.events import read_events
+from sas.teaching.learned_ltm import write_learned_ltm
+from sas.teaching.mvnx import read_mvnx
+from sas.teaching.pipeline import teach_arm
+from sas.teaching.synthetic import teach_synthetic
+from sas.trace import TraceWriter, load_trace, trace_header
+from sas.viz.figure_io import new_figure, save_figure
+from sas.viz.gantt import draw_gantt
+from sas.viz.overlay import caption_lines, overlay_text
+from sas.viz.run_timeline import read_timeline
+from sas.viz.trace_frames import trace_frames
+from sas.world.factory import WorldRequest, make_world
+from sas.world.scene import load_scene
+from sas.world.symbolic import SymbolicWorld
+
+IMAGES = Path(__file__).resolve().parent / "images"
+PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+
+TEACHING = (
+    "MVNX recording\nor synthetic teacher",
+    "retargeting\nEq. (1)",
+    "whole-body IK\n(robot follows)",
+    "arm managers:\nsegments FOA / NOA / grasp",
+    "fit LinearDS / DMP\n+ WTA binding to the WM",
+    "learned LTM\n.schema + .primitives.npz",
+)
+EXECUTION = (
+    ".schema task",
+    "parser -> LTM\n(sas check)",
+    "alive allocates\nthe WM",
+    "releasers, σ, λ, μ,\nemphasis e = μ/λ",
+    "contention: WTA\nover arms, objects",
+    "World: symbolic\nor MuJoCo robot",
+)
+
+
+def pipeline(path: Path) -> None:
+    """Two rows of boxes and arrows: the teaching flow above the execution flow."""
+    from matplotlib.patches import FancyArrowPatch, FancyBboxPatch
+
+    figure = new_figure(13.0, 4.2, 100)
+    axes = figure.add_axes((0, 0, 1, 1))
+    axes.set_xlim(0, 13)
+    axes.set_ylim(0, 4.2)
+    axes.set_axis_off()
+    rows = (("teaching", TEACHING, 3.0, "#d6e6f5"), ("execution", EXECUTION, 1.0, "#dff0d8"))
+    for title, boxes, y, colour in rows:
+        axes.text(0.15, y + 0.75, title, fontsize=12, weight="bold")
+        for i, text in enumerate(boxes):
+            x = 0.15 + i * 2.15
+            axes.add_patch(
+                FancyBboxPatch(
+                    (x, y - 0.45),
+                    1.85,
+                    0.9,
+                    facecolor=colour,
+                    edgecolor="#444444",
+                    boxstyle="round,pad=0,rounding_size=0.08",
+                )
+            )
+            axes.text(x + 0.925, y, text, ha="center", va="center", fontsize=8.5)
+            if i:
+                axes.add_patch(
+                    FancyArrowPatch(
+                        (x - 0.3, y), (x, y), arrowstyle="-|>", mutation_scale=12, color="#444444"
+                    )
+                )
+    axes.add_patch(
+        FancyArrowPatch(
+            (11.8, 2.55),
+            (2.6, 1.45),
+            arrowstyle="-|>",
+            mutation_scale=12,
+            color="#1a7f1a",
+            linestyle="--",
+            connectionstyle="arc3,rad=-0.08",
+        )
+    )
+    axes.text(
+        7.2,
+        2.05,
+        "a learned LTM is a task: run it on the robot",
+        color="#1a7f1a",
+        fontsize=9,
+        ha="center",
+    )
+    axes.text(
+        12.9,
+        0.2,
+        "every cycle: facts and positions back into the WM, every decision into the trace",
+        fontsize=8.5,
+        ha="right",
+        color="#555555",
+    )
+    save_figure(figure, path)
+
+
+def symbolic_wm(path: Path, folder: Path) -> None:
+    """The WM picture at the first cycle where an arm waited for an object."""
+    from sas.viz.wm_picture import draw_wm
+
+    trace_path = folder / "pizza.jsonl"
+    executive = Executive(PIZZA, SymbolicWorld(SCENE, 2))
+    with TraceWriter(trace_path, trace_header(executive, "symbolic", 2, SCENE)) as writer:
+        writer.close(run_until_done(executive, on_report=writer.write))
+    for frame in trace_frames(load_trace(trace_path)):
+        if any(
+            not d.won and d.resource is not None and d.resource.kind is ResourceKind.OBJECT
+            for d in frame.decisions
+        ):
+            title = f"pizza, symbolic world, seed 2: cycle {frame.cycle}, t={frame.time_s:.2f} s"
+            save_figure(draw_wm(frame.snapshot, frame.marks, title, dpi=80), path)
+            return
+    raise RuntimeError("no arm waited for an object in the symbolic pizza")
+
+
+def learned_pizza(folder: Path) -> LTM:
+    teachings = []
+    for seed, arm in enumerate(PIZZA.arms):
+        demo = teach_synthetic(arm, folder, seed=seed)
+        outcome = teach_arm(
+            PIZZA,
+            parse_task("pizza"),
+            arm,
+            read_mvnx(demo.mvnx_path),
+            read_events(demo.events_path, PIZZA.arms),
+            demo.scene,
+        )
+        teachings.append(outcome.teaching)
+    write_learned_ltm(folder / "learned.schema", PIZZA, teachings)
+    return LTM.load(folder / "learned.schema")
+
+
+def robot_run(frame_path: Path, timeline_path: Path, folder: Path) -> None:
+    """Run the learned pizza on the robot; keep the first frame after 6 s with both arms busy."""
+    ltm = learned_pizza(folder)
+    world = make_world("mujoco", WorldRequest(ltm, SCENE, 1))
+    assert isinstance(world, MujocoWorld)
+    executive = Executive(ltm, world, ExecutiveConfig())
+    kept: list[np.ndarray] = []
+
+    def capture(observed: MujocoWorld) -> None:
+        running = {arm: observed.running_task(arm) for arm in observed.arms}
+        if kept or observed.time_s() < 6.0 or not all(running.values()):
+            return
+        frame = observed.kitchen.render(width=640, height=480)
+        kept.append(overlay_text(frame, caption_lines(observed.time_s(), running)))
+
+    world.add_observer(capture)
+    trace_path = folder / "robot.jsonl"
+    with TraceWriter(trace_path, trace_header(executive, "mujoco", 1, SCENE)) as writer:
+        writer.close(run_until_done(executive, executive.config.period_s, on_report=writer.write))
+    world.kitchen.close()
+    if not kept:
+        raise RuntimeError("the two arms never ran at the same time after 6 s")
+    write_png(frame_path, kept[0])
+    figure = draw_gantt(read_timeline(trace_path), "learned pizza on the MuJoCo robot, seed 1")
+    save_figure(figure, timeline_path)
+
+
+def main() -> int:
+    IMAGES.mkdir(exist_ok=True)
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = Path(scratch)
+        pipeline(IMAGES / "pipeline.png")
+        symbolic_wm(IMAGES / "wm.png", folder)
+        robot_run(IMAGES / "robot_frame.png", IMAGES / "timeline.png", folder)
+    for name in sorted(p.name for p in IMAGES.glob("*.png")):
+        print(f"docs/images/{name}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
