@@ -85,6 +85,31 @@ def _rename_head(head: Term, names: Iterable[str]) -> Term:
     return substitute(head, {name: Var(_HEAD_PREFIX + name) for name in names})
 
 
+def _caller_bindings(
+    task: Term, head_names: Sequence[str], unifier: dict[str, Term]
+) -> tuple[dict[str, Term], Term]:
+    """The head's variables in the task's terms, and the unified task.
+
+    A head variable the unification left unbound (``add(A,f(X))`` against ``add(left,O)``:
+    ``O = f(X)``) gets a fresh name that no variable of the task uses, so no internal name
+    leaks and no task variable is captured.
+    """
+    taken = set(variable_names(task))
+    fresh: dict[str, Term] = {}
+    for name in head_names:
+        internal = _HEAD_PREFIX + name
+        if internal not in unifier:
+            new_name = name
+            while new_name in taken:
+                new_name += "_"
+            taken.add(new_name)
+            fresh[internal] = Var(new_name)
+    if fresh:
+        unifier = {key: substitute(value, fresh) for key, value in unifier.items()} | fresh
+    bindings = {name: unifier[_HEAD_PREFIX + name] for name in head_names}
+    return bindings, substitute(task, unifier)
+
+
 class LTM:
     """A loaded, checked repertoire of schemata and primitives (see the module docstring)."""
 
@@ -182,10 +207,7 @@ class LTM:
     def _method(
         self, schema: Schema, prepared: _Prepared, task: Term, unifier: dict[str, Term]
     ) -> Method:
-        bindings: dict[str, Term] = {
-            name: unifier.get(_HEAD_PREFIX + name, Var(name)) for name in prepared.head_variables
-        }
-        head = substitute(task, unifier)
+        bindings, head = _caller_bindings(task, prepared.head_variables, unifier)
         taken = set(variable_names(head))
         body = []
         for index, (item, local_names) in enumerate(
@@ -219,9 +241,9 @@ class LTM:
             unifier = unify(head, task)
             if unifier is not None:
                 names = variable_names(primitive.task)
-                bindings = {n: unifier.get(_HEAD_PREFIX + n, Var(n)) for n in names}
+                bindings, unified = _caller_bindings(task, names, unifier)
                 return Primitive(
-                    substitute(task, unifier),
+                    unified,
                     primitive.kind,
                     substitute(primitive.arm, bindings),
                     substitute(primitive.target, bindings),

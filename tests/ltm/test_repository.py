@@ -5,11 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sas.language.ast import BodyItem, Compound, Const, PrimitiveKind, Var
 from sas.language.parser import parse_task
 from sas.language.printer import body_item_str, condition_str, term_str
-from sas.ltm import LTM, SchemaCheckError
+from sas.ltm import LTM, SchemaCheckError, unify
 from sas.ltm.unify import variable_names
 
 BASE = """
@@ -139,3 +141,40 @@ def test_methods_leave_a_task_variable_bound_by_the_head() -> None:
     ltm = LTM.from_text(BASE + "schema(add(left,oil), <>, oil.used).\n")
     methods = ltm.methods(Compound("add", (Var("A"), Const("oil"))))
     assert [term_str(m.head) for m in methods] == ["add(A,oil)", "add(left,oil)"]
+
+
+def test_head_variables_left_open_get_fresh_names_not_internal_ones() -> None:
+    ltm = LTM.from_text(
+        "schema(hold(A,f(X)), <(grab(A,X), true)>, true).\nschema(grab(A,X), <>, true).\n"
+    )
+    (method,) = ltm.methods(parse_task("hold(left,X)"))
+    assert term_str(method.head) == "hold(left,f(X_))"
+    assert method.bindings == {"A": Const("left"), "X": Var("X_")}
+    assert texts(method.body) == ["(grab(left,X_), true)"]
+
+
+@settings(max_examples=200)
+@given(
+    st.lists(
+        st.one_of(
+            st.sampled_from(["A", "O", "A_1", "X"]).map(Var),
+            st.sampled_from(["left", "oil"]).map(Const),
+        ),
+        min_size=2,
+        max_size=2,
+    )
+)
+def test_methods_never_leak_internal_names_or_capture_task_variables(
+    args: list[Var | Const],
+) -> None:
+    ltm = LTM.from_text(BASE + "schema(pair(A,A), <(add(A,B), true)>, true).\n")
+    for functor in ("add", "pair"):
+        task = Compound(functor, tuple(args))
+        for method in ltm.methods(task):
+            printed = [term_str(method.head), *texts(method.body)]
+            assert not any("%" in text for text in printed)
+            assert unify(method.schema.head, method.head) is not None
+            task_names = set(variable_names(task))
+            for item in method.body:
+                local = set(variable_names(item.task)) - set(variable_names(method.head))
+                assert local.isdisjoint(task_names)
