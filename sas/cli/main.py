@@ -6,7 +6,8 @@ parsed arguments returning the exit status). Modules import heavy dependencies (
 Pinocchio) inside their handlers so that ``sas --help`` and ``sas check`` stay fast.
 
 Exit statuses: 0 success, 1 diagnostics found (``sas check``), 2 bad input or usage. A
-:class:`~sas.errors.SasError` is printed as one message without a traceback unless ``--debug``.
+:class:`~sas.errors.SasError`, or an :class:`OSError` (the file system refused a read or a write),
+is printed as one message without a traceback unless ``--debug``.
 """
 
 from __future__ import annotations
@@ -55,6 +56,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.debug:
             raise
         print(f"sas {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except OSError as error:  # the file system refused (disk full, permissions): bad input
+        if args.debug:
+            raise
+        where = f"{error.filename}: " if error.filename else ""
+        print(f"sas {args.command}: error: {where}{error.strerror or error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"sas {args.command}: interrupted", file=sys.stderr)

@@ -74,6 +74,8 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
+    from sas.executive.root import check_task
+    from sas.io.atomic import check_writable
     from sas.language.parser import parse_task
     from sas.ltm import LTM
     from sas.resources import shipped_ltm
@@ -85,17 +87,26 @@ def run(args: argparse.Namespace) -> int:
     base = LTM.load(base_path)
     parameters = load_learned_ltm(base_path)[1] if base.primitives else {}
     task = parse_task(args.task)
+    check_task(base, task)
+    out = Path(args.out)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except FileExistsError as error:
+        raise InputError(f"cannot write {out}: {out.parent} is a file, not a folder") from error
+    except OSError as error:
+        raise InputError(f"cannot write {out}: {error.strerror}") from error
+    check_writable(out)
     segmentation = SegmentationConfig(args.radius, args.hysteresis)
     if args.synthetic:
         if args.demo or args.events:
             raise InputError("--synthetic makes its own demonstrations: drop --demo/--events")
+        if args.arm:
+            raise InputError("--arm goes with --demo; the synthetic teacher takes --arms")
         outcomes = _synthetic(args, base, task, segmentation, console)
     else:
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
         outcomes = [_recorded(args, base, task, segmentation, console)]
-    out = Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
     write_learned_ltm(out, base, [o.teaching for o in outcomes], parameters)
     scene = base_path.with_name(base_path.name.removesuffix(".schema") + ".scene.toml")
     if scene.is_file():

@@ -23,6 +23,8 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
     if mode not in ("w", "wb"):
         raise ValueError(f"atomic_open writes only, with mode 'w' or 'wb', not {mode!r}")
     target = Path(path)
+    if target.is_dir():
+        raise InputError(f"cannot write {target}: it is a folder")
     folder = target.parent if str(target.parent) else Path(".")
     try:
         fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
@@ -34,7 +36,10 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
             yield handle
             handle.flush()
             os.fsync(handle.fileno())
-        os.replace(tmp_name, target)
+        try:
+            os.replace(tmp_name, target)
+        except OSError as error:
+            raise InputError(f"cannot write {target}: {error.strerror}") from error
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp_name)
@@ -46,3 +51,19 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> None:
     payload = data.encode("utf-8") if isinstance(data, str) else data
     with atomic_open(path, "wb") as handle:
         handle.write(payload)
+
+
+def check_writable(path: str | os.PathLike[str]) -> None:
+    """:class:`InputError` unless a file can be written at ``path`` atomically: its folder
+    exists and takes new files, and ``path`` is no folder. For commands that work a long time
+    before they write, so that a bad output path fails at once."""
+    target = Path(path)
+    if target.is_dir():
+        raise InputError(f"cannot write {target}: it is a folder")
+    folder = target.parent if str(target.parent) else Path(".")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".probe", dir=folder)
+    except OSError as error:
+        raise InputError(f"cannot write {target}: {error.strerror}") from error
+    os.close(fd)
+    os.unlink(probe)
