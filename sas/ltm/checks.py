@@ -10,7 +10,8 @@ Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact sour
   the cycle);
 * duplicate head - two schemata (or two primitives) with the same head up to renaming variables;
 * unknown arm or object - when the files declare ``arms``/``objects``: the first part of a state
-  atom, the ``uses`` objects and a primitive's arm and target must be declared;
+  atom, the ``uses`` objects and a primitive's arm and target must be declared, and a constant
+  in a subtask must be declared or be a word some head uses (``take`` in ``subtask(A,take,O)``);
 * unreachable postcondition (warning) - a postcondition atom that no leaf below the schema makes
   true (a leaf's postcondition is what it makes true; a primitive's effect is in the scene file,
   so a subtree with a primitive is assumed able to make anything true).
@@ -82,6 +83,16 @@ def _conditions(condition: Condition) -> Iterator[Condition]:
             stack.extend(reversed(node.operands))
 
 
+def _subterms(term: Term) -> Iterator[Term]:
+    """The arguments of ``term`` at every depth (not ``term`` itself)."""
+    stack = list(term.args) if isinstance(term, Compound) else []
+    while stack:
+        current = stack.pop()
+        yield current
+        if isinstance(current, Compound):
+            stack.extend(current.args)
+
+
 def _shape(atom: Atom) -> AtomShape:
     return tuple(part.name if isinstance(part, Const) else None for part in atom.parts)
 
@@ -133,6 +144,13 @@ class _Checker:
                 self.arities.setdefault(key[0], set()).add(key[1])
         self.declared = bool(ltm.arms or ltm.objects)
         self.known_names = frozenset(ltm.arms) | frozenset(ltm.objects)
+        #: Constants written in heads (``take``, ``pour``): the vocabulary of subtasks.
+        self.head_words = frozenset(
+            term.name
+            for head in [s.head for s in ltm.schemas] + [p.task for p in ltm.primitives]
+            for term in _subterms(head)
+            if isinstance(term, Const)
+        )
 
     def error(self, node: object, message: str) -> None:
         self.found.append(self.lines.at(getattr(node, "span", None), Severity.ERROR, message))
@@ -192,6 +210,28 @@ class _Checker:
             if isinstance(term, Const) and self.declared and term.name not in self.ltm.objects:
                 self.error(term, f"unknown object '{term.name}' in uses{self._declared_list()}")
 
+    def _check_arguments(self, task: Term) -> None:
+        """A constant in a subtask must be an arm, an object or a word some head uses (``take``):
+        anything else (``add(A,tomatoo)``) would match a general head and go unnoticed."""
+        if not self.declared or not isinstance(task, Compound):
+            return
+        stack = list(task.args)
+        while stack:
+            term = stack.pop()
+            if isinstance(term, Compound):
+                stack.extend(term.args)
+            elif (
+                isinstance(term, Const)
+                and not term.name.isdigit()
+                and term.name not in self.known_names
+                and term.name not in self.head_words
+            ):
+                self.error(
+                    term,
+                    f"unknown arm or object '{term.name}' in subtask {term_str(task)}"
+                    f"{self._declared_list()}",
+                )
+
     def _check_primitive(self, primitive: Primitive) -> None:
         names = set(variable_names(primitive.task))
         task_text = term_str(primitive.task)
@@ -234,8 +274,10 @@ class _Checker:
         """The schemata ``task`` matches; None (after reporting) if unknown or a primitive."""
         schemas = self.ltm.schemas_for(task)
         if schemas:
+            self._check_arguments(task)
             return schemas
         if self.ltm.primitive(task) is not None:
+            self._check_arguments(task)
             return None
         key = task_key(task)
         text = term_str(task)

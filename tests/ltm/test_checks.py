@@ -114,6 +114,12 @@ def test_duplicate_primitives() -> None:
         ("schema(a, <>, true, uses(pizzza)).\n", 3, 26, "unknown object 'pizzza'"),
         ('primitive(p, foa, middle, pizza, "r").\n', 3, 19, "unknown arm 'middle'"),
         ('primitive(p, foa, left, plate, "r").\n', 3, 25, "unknown object 'plate'"),
+        (
+            "schema(a, <(add(left,tomatoo), true)>, true).\nschema(add(A,O), <>, true).\n",
+            3,
+            22,
+            "unknown arm or object 'tomatoo' in subtask add(left,tomatoo)",
+        ),
     ],
 )
 def test_unknown_arm_or_object(body: str, line: int, column: int, fragment: str) -> None:
