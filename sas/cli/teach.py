@@ -15,7 +15,6 @@ extends it (another arm, another topping) and keeps what it had.
 from __future__ import annotations
 
 import argparse
-import shutil
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -75,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from sas.executive.root import check_task
-    from sas.io.atomic import check_writable
+    from sas.io.atomic import check_writable, write_atomic
     from sas.language.parser import parse_task
     from sas.ltm import LTM
     from sas.resources import shipped_ltm
@@ -112,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
     if scene.is_file():
         target = out.with_name(out.name.removesuffix(".schema") + ".scene.toml")
         if target.resolve() != scene.resolve():
-            shutil.copyfile(scene, target)
+            write_atomic(target, scene.read_bytes())
     for outcome in outcomes:
         _summary(outcome, console, args.verbose)
     if args.video and not args.follow:
