@@ -4,7 +4,8 @@ One row per arm; each behaviour is a bar from its start to its end, coloured by 
 belongs to (:mod:`sas.viz.run_timeline`); back-to-back parts of one subtask (learned segments)
 are labelled once, when the label fits. A failed behaviour has a thick dark red edge. A behaviour
 kept waiting for an object held by the other arm (contention, paper Sec. III-C) is drawn as a
-red hatched strip under its arm's row, labelled with the contended object.
+red hatched strip under its arm's row, labelled with the contended object; waits that overlap
+in time get lanes of their own.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 from sas.viz.figure_io import new_figure
-from sas.viz.run_timeline import Bar, RunTimeline
+from sas.viz.run_timeline import Bar, RunTimeline, Wait
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -34,6 +35,8 @@ TASK_COLOURS = (
 WAIT_COLOUR = "#c0392b"
 FAILED_EDGE = "#8b0000"
 ROW_IN = 0.9
+#: Height of one lane of waits under an arm's bars, in rows.
+LANE = 0.32
 CHAR_IN = 0.55 * 8 / 72  # mean character width of 8 pt DejaVu Sans, inches
 
 
@@ -60,20 +63,48 @@ def label_spans(bars: Sequence[Bar]) -> list[tuple[float, float, str]]:
     return spans
 
 
+def wait_lanes(waits: Sequence[Wait]) -> list[int]:
+    """A lane per wait (0 = just under the bars) so that waits of one arm never overlap."""
+    lanes: list[int] = []
+    lane_ends: dict[str, list[float]] = {}
+    for wait in waits:
+        ends = lane_ends.setdefault(wait.arm, [])
+        lane = next((k for k, end in enumerate(ends) if end <= wait.start_s + 1e-9), len(ends))
+        if lane == len(ends):
+            ends.append(wait.end_s)
+        else:
+            ends[lane] = wait.end_s
+        lanes.append(lane)
+    return lanes
+
+
 def draw_gantt(
     timeline: RunTimeline, title: str = "", width_in: float = 12.0, dpi: float = 100.0
 ) -> Figure:
     """A figure of the run's timeline (save it with :func:`sas.viz.figure_io.save_figure`)."""
     arms = timeline.arms
-    height_in = 1.6 + ROW_IN * max(len(arms), 1) + 0.3 * ((len(timeline.groups()) + 3) // 4)
+    waits = sorted(timeline.waits, key=lambda w: (w.start_s, w.node_id))
+    lanes = wait_lanes(waits)
+    lane_count = {
+        arm: 1 + max((k for w, k in zip(waits, lanes, strict=True) if w.arm == arm), default=-1)
+        for arm in arms
+    }
+    rows: dict[str, float] = {}
+    y = 0.1  # from the bottom: each arm's lanes of waits, then its bars (0.6 high), a gap
+    for arm in reversed(arms):
+        rows[arm] = y + LANE * lane_count[arm] + 0.3
+        y = rows[arm] + 0.3 + 0.4
+    units = y - 0.3
+    legend_rows = (len(timeline.groups()) + 4) // 4
+    height_in = 1.0 + ROW_IN * units + 0.25 * legend_rows
     figure = new_figure(width_in, height_in, dpi)
-    axes = figure.add_axes((0.1, 0.32, 0.87, 0.56) if len(arms) <= 2 else (0.1, 0.2, 0.87, 0.7))
+    bottom = (0.55 + 0.25 * legend_rows) / height_in
+    axes = figure.add_axes((0.1, bottom, 0.87, 1.0 - bottom - 0.4 / height_in))
     colours = {
         group: TASK_COLOURS[i % len(TASK_COLOURS)] for i, group in enumerate(timeline.groups())
     }
     end_s = max(timeline.end_s, 1e-3)
     plot_width_in = width_in * 0.87
-    rows = {arm: len(arms) - 1 - i for i, arm in enumerate(arms)}
     for bar in timeline.bars:
         failed = bar.status == "failure"
         axes.broken_barh(
@@ -97,27 +128,28 @@ def draw_gantt(
                     fontsize=8,
                     clip_on=True,
                 )
-    for wait in timeline.waits:
-        wait_y = rows[wait.arm] - 0.38
+    for wait, lane in zip(waits, lanes, strict=True):
+        wait_y = rows[wait.arm] - 0.3 - LANE * (lane + 0.5)
         axes.broken_barh(
             [(wait.start_s, max(wait.end_s - wait.start_s, end_s * 0.003))],
-            (wait_y - 0.07, 0.14),
+            (wait_y - LANE * 0.35, LANE * 0.7),
             facecolors="none",
             edgecolors=WAIT_COLOUR,
             hatch="////",
             linewidth=0.8,
         )
         axes.text(
-            wait.start_s,
-            wait_y - 0.1,
+            wait.start_s + end_s * 0.004,
+            wait_y,
             f"waits for {wait.resource}",
             color=WAIT_COLOUR,
             fontsize=7,
-            va="top",
+            va="center",
             ha="left",
+            bbox={"facecolor": "white", "edgecolor": "none", "pad": 0.5},
         )
     axes.set_yticks([rows[arm] for arm in arms], [f"{arm} arm" for arm in arms])
-    axes.set_ylim(-0.7, len(arms) - 0.4)
+    axes.set_ylim(0.0, units)
     axes.set_xlim(0.0, end_s * 1.01)
     axes.set_xlabel("world time, s")
     axes.grid(axis="x", color="#dddddd", linewidth=0.6)
