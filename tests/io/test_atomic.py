@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -57,3 +58,14 @@ def test_killed_writer_keeps_previous_file(tmp_path: Path) -> None:
 def test_missing_folder_is_a_clear_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="cannot write"):
         write_atomic(tmp_path / "absent" / "x.txt", "data")
+
+
+def test_new_file_gets_ordinary_permissions_and_old_file_keeps_its_own(tmp_path: Path) -> None:
+    fresh = tmp_path / "fresh.txt"
+    write_atomic(fresh, "x")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert fresh.stat().st_mode & 0o777 == 0o666 & ~umask
+    fresh.chmod(0o640)
+    write_atomic(fresh, "y")
+    assert fresh.stat().st_mode & 0o777 == 0o640
