@@ -29,6 +29,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "teach",
     "wm",
     "timeline",
+    "experiment",
 )
 
 

@@ -2,16 +2,26 @@
 
 * :class:`PrimitiveMotion` runs a FOA (:class:`~sas.primitives.LinearDS`) or NOA
   (:class:`~sas.primitives.DMP`) position primitive with its orientation primitive
-  (:class:`~sas.primitives.EulerDMP`) online: every control period it steps both primitives
-  in the segment's frame (:mod:`sas.execution.frames`, re-targeted to where the target is now,
-  following it if it moves), adds a FOA's clearance arch (:mod:`sas.execution.clearance`) and
-  sends the hand pose to the whole-body IK. It succeeds when the primitive has converged (the
-  demonstrated duration has passed, the DS state is within ``goal_tolerance_m`` of its goal and
-  the real hand within ``hand_tolerance_m`` of its target); it fails when the hand cannot follow
-  (further than ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
+  (:class:`~sas.primitives.EulerDMP`) in the segment's frame (:mod:`sas.execution.frames`:
+  re-targeted to where the target is now, its origin following the target every control
+  period), adds a FOA's clearance arch (:mod:`sas.execution.clearance`) and sends the hand pose
+  to the whole-body IK every control period. Both primitives start from the hand's pose at rest
+  and run toward the taught local goal; since the frame, not the goal, follows the object, the
+  local motion never changes once started, so it is generated once at the start by
+  ``rollout`` at the control period (the same samples as stepping online, tested in
+  :mod:`sas.primitives`; a vectorised DMP rollout costs less than a hundred steps) over the
+  demonstrated duration plus ``settle_horizon_s`` (a DMP reaches its goal asymptotically), then
+  read one sample per control period, the last one held after that. It succeeds when the
+  primitive has converged (the demonstrated duration has passed, the DS state is within
+  ``goal_tolerance_m`` of its goal, the real hand within ``hand_tolerance_m`` and
+  ``angle_tolerance_rad`` of its target); it fails when the hand cannot follow (further than
+  ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
 * :class:`HandCommand` closes or opens the gripper (a learned grasp or release), then waits
   ``settle_s`` for the fingers; it succeeds when the physics says the hand holds the object
-  (grasp) or holds nothing (release), never because it was commanded.
+  (grasp) or holds nothing (release), never because it was commanded. A grasp first holds the
+  hand still for ``settle_s`` with the fingers open, so a bottle the fingers brushed on the way
+  down stands upright again before the weld fixes how it sits in the hand (a bottle held tilted
+  by a few degrees would miss the kitchen's pouring angle).
 * :class:`Refusal` fails at once with a reason (a leaf the world cannot execute).
 """
 
@@ -21,12 +31,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.execution.clearance import Arch, arch_height
+from sas.execution.clearance import Arch, arch
 from sas.execution.frames import SegmentFrame, segment_frame
 from sas.execution.plant import Plant
 from sas.language.ast import PrimitiveKind
 from sas.primitives import DMP, EulerDMP, LinearDS
-from sas.primitives.base import FloatArray, PrimitiveState
+from sas.primitives.base import FloatArray
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
@@ -34,7 +44,8 @@ from sas.world.protocol import BehaviourSpec, BehaviourStatus
 @dataclass(frozen=True)
 class MotionSettings:
     """Convergence, tracking and timing limits of :class:`PrimitiveMotion` and
-    :class:`HandCommand` (metres, seconds, radians)."""
+    :class:`HandCommand` (metres, seconds, radians); ``settle_horizon_s`` is how long past the
+    demonstrated duration a primitive is generated (its approach to the goal)."""
 
     goal_tolerance_m: float = 0.003
     hand_tolerance_m: float = 0.01
@@ -44,6 +55,7 @@ class MotionSettings:
     timeout_factor: float = 2.0
     timeout_margin_s: float = 3.0
     settle_s: float = 0.25
+    settle_horizon_s: float = 1.0
 
 
 class PrimitiveMotion(Behaviour):
@@ -63,9 +75,10 @@ class PrimitiveMotion(Behaviour):
         self.orientation = orientation
         self.settings = settings or MotionSettings()
         self.frame = SegmentFrame(np.zeros(3), 0.0)
-        self.arch = Arch(np.zeros(3), np.zeros(3), 0.0)
-        self._position_state: PrimitiveState | None = None
-        self._orientation_state: PrimitiveState | None = None
+        self.arch = Arch(np.zeros(3), np.zeros(3))
+        self._positions_m = np.zeros((1, 3))
+        self._rotations = np.eye(3)[None]
+        self._step = 0
         self._target_m = np.zeros(3)
         self._target_rotation = np.eye(3)
         self._lagging_s = 0.0
@@ -89,34 +102,37 @@ class PrimitiveMotion(Behaviour):
             self.position.goal,
             self.orientation,
         )
+        period = self.plant.control_period_s
         start = self.frame.to_local(hand_m)
-        self._position_state = self.position.initial_state(start, self.position.goal)
+        goal = self.position.goal
+        horizon = self.duration_s + self.settings.settle_horizon_s
+        self._positions_m = self.position.rollout(start, goal, period, horizon_s=horizon).positions
         angles = self.orientation.to_angles(self.frame.rotation_to_taught(hand_rotation))
-        self._orientation_state = self.orientation.initial_state(
-            angles, self.orientation.goal, duration_s=self.position.duration_s
+        self._rotations = self.orientation.to_rotations(
+            self.orientation.rollout(
+                angles, self.orientation.goal, period, duration_s=self.duration_s, horizon_s=horizon
+            ).positions
         )
-        height = 0.0
+        lift, lower = 0.0, 0.0
         if self.spec.kind is PrimitiveKind.FOA:
-            involved = tuple(o for o in (self.spec.target, *self.spec.objects) if o is not None)
-            height = arch_height(
+            lift, lower = arch(
                 self.frame.to_world(start),
-                self.frame.to_world(self.position.goal),
-                self.plant.surroundings(arm, involved),
+                self.frame.to_world(goal),
+                self.plant.surroundings(arm),
                 self.plant.carried(arm),
             )
-        self.arch = Arch(start, self.position.goal.copy(), height)
+        self.arch = Arch(start, goal.copy(), lift, lower)
+        self._step = 0
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
-        assert self._position_state is not None and self._orientation_state is not None
         period = self.plant.control_period_s
-        measured_m, measured_rotation = self.plant.measured_hand_pose(self.spec.arm)
+        measured_m = self.plant.measured_hand_position(self.spec.arm)
         error_m = float(np.linalg.norm(measured_m - self._target_m))
         self._lagging_s = (
             self._lagging_s + period if error_m > self.settings.tracking_limit_m else 0.0
         )
-        state = self._position_state
-        elapsed = state.time_s
+        elapsed = self._step * period
         if self._lagging_s >= self.settings.lag_limit_s:
             self.failure_reason = (
                 f"the {self.spec.arm} hand cannot follow {self.spec.task}: "
@@ -124,31 +140,35 @@ class PrimitiveMotion(Behaviour):
                 f"(the IK does not reach {np.round(self._target_m, 3).tolist()})"
             )
             return BehaviourStatus.FAILURE
-        angle = _angle_between(measured_rotation, self._target_rotation)
-        converged = (
+        local = self._positions_m[min(self._step, len(self._positions_m) - 1)]
+        finished = (
             elapsed >= self.duration_s - 1e-9
-            and float(np.linalg.norm(state.position - state.goal)) <= self.settings.goal_tolerance_m
+            and float(np.linalg.norm(local - self.arch.goal_m)) <= self.settings.goal_tolerance_m
             and error_m <= self.settings.hand_tolerance_m
-            and angle <= self.settings.angle_tolerance_rad
         )
-        if converged:
+        angle = self._angle_error() if finished or self._lagging_s > 0.0 else 0.0
+        if finished and angle <= self.settings.angle_tolerance_rad:
             return BehaviourStatus.SUCCESS
         limit = self.settings.timeout_factor * self.duration_s + self.settings.timeout_margin_s
         if elapsed >= limit:
             self.failure_reason = (
                 f"{self.spec.task} timed out after {elapsed:.1f} s (demonstrated "
                 f"{self.duration_s:.1f} s): hand {error_m * 100:.1f} cm, "
-                f"{np.rad2deg(angle):.0f} deg from its target"
+                f"{np.rad2deg(self._angle_error()):.0f} deg from its target"
             )
             return BehaviourStatus.FAILURE
-        self._position_state = self.position.step(state, period)
-        self._orientation_state = self.orientation.step(self._orientation_state, period)
+        self._step += 1
         self.frame = self.frame.moved_to(self._origin())
         self._send()
         return BehaviourStatus.RUNNING
 
     def terminate(self, status: BehaviourStatus) -> None:
         self.plant.hold_arm(self.spec.arm)
+
+    def _angle_error(self) -> float:
+        """Angle (rad) between the real hand's rotation and the last target rotation."""
+        _, rotation = self.plant.measured_hand_pose(self.spec.arm)
+        return _angle_between(rotation, self._target_rotation)
 
     def _origin(self) -> FloatArray:
         """The target's position now; where it was taken from if this hand holds it."""
@@ -160,11 +180,10 @@ class PrimitiveMotion(Behaviour):
         return self.plant.object_position(target)
 
     def _send(self) -> None:
-        assert self._position_state is not None and self._orientation_state is not None
-        local = self._position_state.position
-        self._target_m = self.frame.to_world(local + self.arch.offset(local))
-        taught = self.orientation.to_rotations(self._orientation_state.position)
-        self._target_rotation = _orthonormal(self.frame.rotation_to_world(taught))
+        index = min(self._step, len(self._positions_m) - 1)
+        local = self._positions_m[index]
+        self._target_m = self.frame.to_world(self.arch.apply(local))
+        self._target_rotation = self.frame.rotation_to_world(self._rotations[index])
         self.plant.set_hand_target(self.spec.arm, self._target_m, self._target_rotation)
 
 
@@ -179,13 +198,20 @@ class HandCommand(Behaviour):
         self.settings = settings or MotionSettings()
         self.closing = spec.kind is PrimitiveKind.GRASP
         self._started_s = 0.0
+        self._commanded = False
 
     def initialise(self, time_s: float) -> None:
         self._started_s = time_s
+        self._commanded = False
         self.plant.hold_arm(self.spec.arm)
-        self.plant.set_gripper(self.spec.arm, closed=self.closing)
+        if not self.closing:
+            self._command(time_s)
 
     def update(self, time_s: float) -> BehaviourStatus:
+        if not self._commanded:
+            if time_s - self._started_s < self.settings.settle_s - 1e-9:
+                return BehaviourStatus.RUNNING
+            self._command(time_s)
         if time_s - self._started_s < self.settings.settle_s - 1e-9:
             return BehaviourStatus.RUNNING
         held = self.plant.held(self.spec.arm)
@@ -211,6 +237,11 @@ class HandCommand(Behaviour):
     def terminate(self, status: BehaviourStatus) -> None:
         """Nothing to undo: the gripper stays as commanded (holding what it grasped)."""
 
+    def _command(self, time_s: float) -> None:
+        self.plant.set_gripper(self.spec.arm, closed=self.closing)
+        self._commanded = True
+        self._started_s = time_s
+
 
 class Refusal(Behaviour):
     """A behaviour the world cannot execute: it fails on its first tick with ``reason``."""
@@ -234,13 +265,3 @@ def _angle_between(first: FloatArray, second: FloatArray) -> float:
     """Angle (rad) of the rotation taking ``first`` (3, 3) to ``second`` (3, 3)."""
     cosine = (float(np.trace(first.T @ second)) - 1.0) / 2.0
     return float(np.arccos(np.clip(cosine, -1.0, 1.0)))
-
-
-def _orthonormal(rotation: FloatArray) -> FloatArray:
-    """The rotation nearest ``rotation`` (3, 3) (removes round-off drift; SVD projection)."""
-    u, _, vt = np.linalg.svd(rotation)
-    nearest: FloatArray = u @ vt
-    if np.linalg.det(nearest) < 0:
-        u[:, -1] = -u[:, -1]
-        nearest = u @ vt
-    return nearest

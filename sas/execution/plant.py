@@ -29,6 +29,10 @@ class Plant(Protocol):
         """Hand position (3,) and rotation (3, 3) as the physics has it now."""
         ...
 
+    def measured_hand_position(self, arm: str) -> FloatArray:
+        """Hand position (3,) as the physics has it now (cheaper than the whole pose)."""
+        ...
+
     def object_position(self, name: str) -> FloatArray:
         """Where object ``name`` is now, shape (3,)."""
         ...
@@ -45,8 +49,9 @@ class Plant(Protocol):
         """Position (3,) of the arm's shoulder (its first joint) at the home posture."""
         ...
 
-    def surroundings(self, arm: str, involved: tuple[str, ...]) -> Surroundings:
-        """What a motion of ``arm`` must clear: every object except ``involved`` and the held."""
+    def surroundings(self, arm: str) -> Surroundings:
+        """What a motion of ``arm`` must clear: every object no hand holds, its own target too
+        (a reach must come down onto its bottle, not sweep into its cap from the side)."""
         ...
 
     def carried(self, arm: str) -> Carried | None:

@@ -1,0 +1,27 @@
+"""``sas experiment NAME ...``: run a registered experiment (:mod:`sas.experiment.registry`).
+
+``sas experiment pizza --trials 10 --seed 0 [--workers N] [--backend local|ray] [--out DIR]``
+prints the paper's Table I; each experiment adds its own options.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+def register(subparsers: Any) -> None:
+    from sas.experiment.registry import DESCRIPTIONS, experiment_names, register_experiment
+
+    parser = subparsers.add_parser(
+        "experiment",
+        help="run an experiment (pizza: the paper's Table I)",
+        description="Run a registered experiment and write its results.",
+    )
+    experiments = parser.add_subparsers(dest="experiment", required=True, metavar="NAME")
+    for name in experiment_names():
+        register_experiment(
+            name,
+            experiments.add_parser(
+                name, help=DESCRIPTIONS.get(name, ""), description=DESCRIPTIONS.get(name, "")
+            ),
+        )

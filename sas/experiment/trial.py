@@ -1,0 +1,255 @@
+"""One trial: a pure function of (config, condition, seed) to a :class:`TrialResult`.
+
+A trial loads the learned LTM and the scene named by its :class:`TrialConfig`, builds the world
+(by name, :mod:`sas.world.factory`) with the objects drawn from the seed, and runs the task under
+the executive with the arms of its condition: both (``dual``), or one (``single``, the arm
+alternating with the seed over ``single_arms`` as the paper's single-arm runs alternated sides).
+Both conditions of a seed therefore run on the same scene. Nothing else goes in: the result is
+the same in any process, on any backend (thread counts pinned by the backends), and the wall
+time is kept out of the comparison.
+
+The result holds what Table I and the figure need: success, the simulated execution time (the
+world time at which the root task retired), the arm-against-arm contact count (MuJoCo), each
+behaviour as it ran, and the run's lower bound (:mod:`sas.experiment.lower_bound`).
+"""
+
+from __future__ import annotations
+
+import enum
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from sas.executive.report import CycleReport
+from sas.experiment.lower_bound import LowerBound, Span, TaskNode, lower_bound
+
+
+class Condition(enum.Enum):
+    """The two conditions of Table I."""
+
+    SINGLE = "single"
+    DUAL = "dual"
+
+
+@dataclass(frozen=True)
+class TrialConfig:
+    """What every trial of an experiment shares: the learned LTM (``.schema`` with its sidecar),
+    the scene file, the world, the task (None: the LTM's top-level one), a simulated time limit
+    (s), and the arms single-arm trials alternate over."""
+
+    ltm_path: str
+    scene_path: str
+    world: str = "mujoco"
+    task: str | None = None
+    max_time_s: float = 300.0
+    single_arms: tuple[str, ...] = ("left", "right")
+
+    def arms(self, condition: Condition, seed: int) -> tuple[str, ...] | None:
+        """The arms of a trial: None (all) for dual, one arm by seed parity for single."""
+        if condition is Condition.DUAL:
+            return None
+        return (self.single_arms[seed % len(self.single_arms)],)
+
+
+@dataclass(frozen=True)
+class Interval:
+    """One behaviour as it ran on an arm: task, the subtask it is part of (itself unless it is a
+    learned segment), the root's subtask it belongs to (``group``, e.g. ``add(left,tomato)``),
+    start and end (s), outcome."""
+
+    arm: str
+    task: str
+    subtask: str
+    group: str
+    start_s: float
+    end_s: float
+    status: str
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    """The outcome of one trial (see the module docstring); ``wall_s`` is not compared."""
+
+    condition: Condition
+    seed: int
+    arms: tuple[str, ...]
+    status: str
+    time_s: float
+    cycles: int
+    reason: str
+    contact_episodes: int
+    intervals: tuple[Interval, ...]
+    bound: LowerBound
+    wall_s: float = field(default=0.0, compare=False)
+
+    @property
+    def success(self) -> bool:
+        """Whether the root task retired (its postcondition held) in time."""
+        return self.status == "done"
+
+    def to_data(self) -> dict[str, Any]:
+        """Plain data (JSON)."""
+        return {
+            "condition": self.condition.value,
+            "seed": self.seed,
+            "arms": list(self.arms),
+            "status": self.status,
+            "time_s": self.time_s,
+            "cycles": self.cycles,
+            "reason": self.reason,
+            "contact_episodes": self.contact_episodes,
+            "intervals": [vars(i) for i in self.intervals],
+            "bound": {
+                "chain_s": self.bound.chain_s,
+                "chain": list(self.bound.chain),
+                "hold_s": self.bound.hold_s,
+                "held_object": self.bound.held_object,
+            },
+            "wall_s": self.wall_s,
+        }
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> TrialResult:
+        """Inverse of :meth:`to_data` (``KeyError``/``ValueError`` on malformed data)."""
+        bound = data["bound"]
+        return cls(
+            Condition(data["condition"]),
+            int(data["seed"]),
+            tuple(str(a) for a in data["arms"]),
+            str(data["status"]),
+            float(data["time_s"]),
+            int(data["cycles"]),
+            str(data["reason"]),
+            int(data["contact_episodes"]),
+            tuple(
+                Interval(
+                    str(i["arm"]),
+                    str(i["task"]),
+                    str(i["subtask"]),
+                    str(i["group"]),
+                    float(i["start_s"]),
+                    float(i["end_s"]),
+                    str(i["status"]),
+                )
+                for i in data["intervals"]
+            ),
+            LowerBound(
+                float(bound["chain_s"]),
+                tuple(str(t) for t in bound["chain"]),
+                float(bound["hold_s"]),
+                None if bound["held_object"] is None else str(bound["held_object"]),
+            ),
+            float(data.get("wall_s", 0.0)),
+        )
+
+
+@dataclass
+class _Recorder:
+    """Gathers, cycle by cycle, the WM nodes, the behaviours as they ran and their objects."""
+
+    executive: Any
+    nodes: dict[int, TaskNode] = field(default_factory=dict)
+    open: dict[int, tuple[str, str, float, bool, tuple[str, ...]]] = field(default_factory=dict)
+    spans: list[Span] = field(default_factory=list)
+    intervals: list[Interval] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        for record in self.executive.wm.records():
+            self._keep(record.id)
+
+    def add(self, report: CycleReport) -> None:
+        for allocation in report.allocated:
+            self._keep(allocation.node_id)
+        for ended in (*report.ended, *report.stopped):
+            if ended.node_id in self.open:
+                status = ended.status.value if ended in report.ended else "stopped"
+                self._close(ended.node_id, report.time_s, status)
+        for spec in report.started:
+            self.open[spec.node_id] = (
+                spec.arm,
+                spec.task,
+                report.time_s,
+                spec.kind is not None,
+                spec.objects,
+            )
+
+    def finish(self, time_s: float) -> None:
+        for node_id in list(self.open):
+            self._close(node_id, time_s, "running")
+
+    def _keep(self, node_id: int) -> None:
+        from sas.wm.conditions import atoms
+
+        if node_id in self.nodes or node_id not in self.executive.wm:
+            return
+        record = self.executive.wm[node_id]
+        post = record.postcondition
+        self.nodes[node_id] = TaskNode(
+            node_id,
+            record.task,
+            record.parent,
+            frozenset(atoms(record.releaser)),
+            frozenset(atoms(post)) if post is not None else frozenset(),
+        )
+
+    def _close(self, node_id: int, end_s: float, status: str) -> None:
+        arm, task, start_s, segment, objects = self.open.pop(node_id)
+        self.spans.append(Span(node_id, task, start_s, end_s, segment, objects))
+        node = self.nodes.get(node_id)
+        parent = self.nodes.get(node.parent) if node is not None and node.parent else None
+        subtask = parent.task if segment and parent is not None else task
+        group = self._group(node_id)
+        self.intervals.append(Interval(arm, task, subtask, group, start_s, end_s, status))
+
+    def _group(self, node_id: int) -> str:
+        """The task of the root's child above ``node_id`` (the node's own if none)."""
+        root = self.executive.alive.root_task
+        current = self.nodes.get(node_id)
+        while current is not None and current.parent is not None and current.parent != root:
+            above = self.nodes.get(current.parent)
+            if above is None:
+                break
+            current = above
+        return current.task if current is not None else ""
+
+
+def run_trial(config: TrialConfig, condition: Condition, seed: int) -> TrialResult:
+    """Run one trial (see the module docstring)."""
+    from sas.executive import Executive, ExecutiveConfig, run_until_done
+    from sas.ltm import LTM
+    from sas.world.factory import WorldRequest, make_world
+    from sas.world.scene import load_scene
+
+    started = time.perf_counter()
+    ltm = LTM.load(config.ltm_path)
+    scene = load_scene(config.scene_path)
+    arms = config.arms(condition, seed)
+    world = make_world(config.world, WorldRequest(ltm, scene, seed, arms))
+    initial = world.facts()
+    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), config.task)
+    recorder = _Recorder(executive)
+    symbolic = config.world == "symbolic"
+    dt_s = None if symbolic else executive.config.period_s
+    cycles = 1_000_000 if symbolic else int(config.max_time_s / executive.config.period_s) + 1
+    result = run_until_done(executive, dt_s, cycles, recorder.add)
+    recorder.finish(result.time_s)
+    root = executive.alive.root_task
+    bound = (
+        lower_bound(recorder.nodes, recorder.spans, root, initial)
+        if root is not None
+        else LowerBound(0.0, (), 0.0, None)
+    )
+    contacts = getattr(world, "contacts", None)
+    return TrialResult(
+        condition,
+        seed,
+        tuple(executive.arms),
+        result.status.value,
+        result.time_s,
+        result.cycles,
+        result.reason,
+        int(contacts.episodes) if contacts is not None else 0,
+        tuple(sorted(recorder.intervals, key=lambda i: (i.start_s, i.arm, i.task))),
+        bound,
+        time.perf_counter() - started,
+    )
