@@ -65,11 +65,14 @@ def load_text(text: str, file: str) -> LoadedFiles:
 
 
 def _load(path: Path, include: Include | None, loaded: LoadedFiles, seen: set[Path]) -> None:
-    resolved = path.resolve()
-    if resolved in seen:
-        return
-    seen.add(resolved)
     try:
+        try:
+            resolved = path.resolve()
+        except (OSError, ValueError) as error:  # a NUL byte in the name, a symlink loop
+            raise InputError(f"cannot read {str(path)!r}: {error}") from error
+        if resolved in seen:
+            return
+        seen.add(resolved)
         text = read_source(path)
     except SchemaSyntaxError as error:
         loaded.diagnostics.append(from_syntax_error(error))
