@@ -9,7 +9,9 @@ pour subtasks and its two leaves), then measures in the same run:
   garbage collector while it allocates); the pair is timed once as a user runs them and once
   with the collector paused for both, to show what is left of the comparison;
 * ``sas check FILE`` in a fresh process, end to end (target < 5 s);
-* ``sas check`` on a ~1 MB file of deep and wide schemata (no blow-up: target a few seconds).
+* ``sas check`` on 1 MB of such schemata, and on 0.25, 0.5 and 1 MB of a stress file (a long
+  decomposition chain, wide bodies, thousands of heads of one functor, terms and conditions
+  nested 30-40 levels): seconds per MB must stay constant (no blow-up).
 
 Prints schemata/s for both and the ratio (target >= 50 %).
 Run: ``python benchmarks/bench_parse.py``.
@@ -30,7 +32,7 @@ from lark import Lark
 from sas.ltm import LTM
 
 SCHEMATA = 10_000
-REPEATS = 3
+REPEATS = 5
 
 MINIMAL_GRAMMAR = r"""
 start: statement*
@@ -85,16 +87,20 @@ def large_file(target_bytes: int) -> str:
 
 
 def best_seconds(actions: dict[str, Callable[[], object]], gc_paused: bool) -> dict[str, float]:
-    """Best of REPEATS wall times of each action, interleaved so that load noise hits all."""
+    """Best of REPEATS CPU times of each action, interleaved so that load noise hits all.
+
+    CPU time (not wall time) because the machine is shared: other processes then slow both
+    sides less unevenly.
+    """
     best = dict.fromkeys(actions, float("inf"))
     for _ in range(REPEATS):
         for name, action in actions.items():
             gc.collect()
             if gc_paused:
                 gc.disable()
-            start = time.perf_counter()
+            start = time.process_time()
             action()
-            best[name] = min(best[name], time.perf_counter() - start)
+            best[name] = min(best[name], time.process_time() - start)
             gc.enable()
     return best
 
@@ -123,14 +129,21 @@ def main() -> None:
         best = best_seconds(actions, paused)
         bare_s, sas_s = best["bare"], best["sas"]
         print(f"[{label}]")
-        print(f"  bare Lark LALR parse : {count / bare_s:8.0f} schemata/s ({bare_s:.3f} s)")
-        print(f"  sas parse+AST+checks : {count / sas_s:8.0f} schemata/s ({sas_s:.3f} s)")
+        print(f"  bare Lark LALR parse : {count / bare_s:8.0f} schemata/s ({bare_s:.3f} CPU s)")
+        print(f"  sas parse+AST+checks : {count / sas_s:8.0f} schemata/s ({sas_s:.3f} CPU s)")
         print(f"  ratio sas / bare     : {bare_s / sas_s:8.1%} (target >= 50 %)")
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "bench.schema"
         path.write_text(text, encoding="utf-8")
         seconds, status = check_seconds(path)
         print(f"sas check end to end : {seconds:10.2f} s, exit {status} (target < 5 s)")
+        plain = Path(folder) / "plain.schema"
+        plain.write_text(generated_file(int(SCHEMATA * 1.0e6 / len(text))), encoding="utf-8")
+        seconds, status = check_seconds(plain)
+        size_mb = plain.stat().st_size / 1e6
+        print(
+            f"sas check {size_mb:4.2f} MB of Eq. (3)-sized schemata: {seconds:6.2f} s, exit {status}"
+        )
         for megabytes in (0.25, 0.5, 1.0):
             big = Path(folder) / "large.schema"
             big.write_text(large_file(int(megabytes * 1_000_000)), encoding="utf-8")
