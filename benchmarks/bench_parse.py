@@ -142,7 +142,8 @@ def main() -> None:
         seconds, status = check_seconds(plain)
         size_mb = plain.stat().st_size / 1e6
         print(
-            f"sas check {size_mb:4.2f} MB of Eq. (3)-sized schemata: {seconds:6.2f} s, exit {status}"
+            f"sas check {size_mb:4.2f} MB of Eq. (3)-sized schemata: {seconds:6.2f} s, "
+            f"exit {status}"
         )
         for megabytes in (0.25, 0.5, 1.0):
             big = Path(folder) / "large.schema"
