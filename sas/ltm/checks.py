@@ -9,6 +9,7 @@ Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact sour
 * cyclic decomposition - a task that can decompose into itself (reported at the item that closes
   the cycle);
 * duplicate head - two schemata (or two primitives) with the same head up to renaming variables;
+* a name declared both as an arm and as an object;
 * unknown arm or object - when the files declare ``arms``/``objects``: the first part of a state
   atom, the ``uses`` objects and a primitive's arm and target must be declared, and a constant
   in a subtask must be declared or be a word some head uses (``take`` in ``subtask(A,take,O)``);
@@ -33,6 +34,7 @@ from sas.language.ast import (
     Const,
     Done,
     Not,
+    ObjectsDecl,
     Or,
     Primitive,
     Schema,
@@ -159,6 +161,7 @@ class _Checker:
         self.found.append(self.lines.at(getattr(node, "span", None), Severity.WARNING, message))
 
     def run(self) -> list[Diagnostic]:
+        self._check_declarations()
         self._check_duplicates()
         for schema in self.ltm.schemas:
             self._check_schema(schema)
@@ -167,6 +170,19 @@ class _Checker:
         post_order = self._check_cycles()
         self._check_postconditions(post_order)
         return self.found
+
+    # -------------------------------------------------------------------- declarations
+    def _check_declarations(self) -> None:
+        """A name cannot be both an arm and an object (resources would be ambiguous)."""
+        arms = frozenset(self.ltm.arms)
+        for tree in self.ltm.files:
+            for statement in tree.statements:
+                if isinstance(statement, ObjectsDecl):
+                    for name in statement.names:
+                        if name in arms:
+                            self.error(
+                                statement, f"'{name}' is declared both as an arm and an object"
+                            )
 
     # ---------------------------------------------------------------------- duplicates
     def _check_duplicates(self) -> None:

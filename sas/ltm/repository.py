@@ -134,6 +134,8 @@ class LTM:
                     schemas.append(statement)
                 elif isinstance(statement, Primitive):
                     primitives.append(statement)
+        #: The parsed files in file order (an included file at its include's place).
+        self.files: tuple[SchemaFile, ...] = tuple(files)
         self.arms: tuple[str, ...] = tuple(arms)
         self.objects: tuple[str, ...] = tuple(objects)
         self.schemas: tuple[Schema, ...] = tuple(schemas)

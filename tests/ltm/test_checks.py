@@ -129,6 +129,12 @@ def test_unknown_arm_or_object(body: str, line: int, column: int, fragment: str)
     assert "(arms: left, right; objects: pizza, tomato)" in diagnostic.message
 
 
+def test_a_name_cannot_be_both_an_arm_and_an_object() -> None:
+    diagnostic = only("objects bowl,\n  left.\n")
+    assert located(diagnostic) == ("error", 3, 1)
+    assert diagnostic.message == "'left' is declared both as an arm and an object"
+
+
 def test_without_declarations_names_are_not_checked() -> None:
     _, diagnostics = check(load_text("schema(a, <>, anything.goes, uses(x)).\n", "t.schema"))
     assert diagnostics == []
