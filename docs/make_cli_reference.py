@@ -7,6 +7,7 @@ file differs. After changing a sub-command, run ``python docs/make_cli_reference
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import io
 import os
@@ -46,12 +47,28 @@ def help_text(arguments: list[str]) -> str:
     return out.getvalue().rstrip() + "\n"
 
 
+def command_paths(
+    parser: argparse.ArgumentParser, path: tuple[str, ...] = ()
+) -> list[tuple[str, ...]]:
+    """Every sub-command under ``parser``, depth first (``("experiment", "pizza")``)."""
+    paths = []
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, child in action.choices.items():
+                paths.append((*path, name))
+                paths.extend(command_paths(child, (*path, name)))
+    return paths
+
+
 def cli_reference() -> str:
     """The whole text of ``docs/cli.md``."""
     parts = [INTRO, "## sas\n", "```text\n" + help_text([]) + "```\n"]
-    for name in COMMAND_MODULES:
-        parts.append(f"## sas {name}\n")
-        parts.append("```text\n" + help_text([name]) + "```\n")
+    paths = command_paths(build_parser())
+    assert [p[0] for p in paths if len(p) == 1] == list(COMMAND_MODULES)
+    for path in paths:
+        heading = "##" if len(path) == 1 else "###"
+        parts.append(f"{heading} sas {' '.join(path)}\n")
+        parts.append("```text\n" + help_text(list(path)) + "```\n")
     return "\n".join(parts)
 
 

@@ -1,0 +1,58 @@
+"""The README and the docs: the first lines, pictures and links exist, the CLI reference is
+generated from the parsers."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+from pathlib import Path
+
+import imageio.v3 as iio
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "README.md"
+DOCS = sorted((ROOT / "docs").glob("*.md"))
+
+
+def test_readme_starts_with_the_two_commands() -> None:
+    lines = README.read_text(encoding="utf-8").splitlines()
+    assert lines[:6] == [
+        "# sas",
+        "",
+        "```bash",
+        "pip install -e . && sas demo",
+        "pip install -e '.[test]' && pytest",
+        "```",
+    ]
+
+
+def test_readme_pictures_are_real_pngs() -> None:
+    pictures = re.findall(r"!\[[^\]]+\]\(([^)]+)\)", README.read_text(encoding="utf-8"))
+    assert len(pictures) >= 4
+    for picture in pictures:
+        image = iio.imread(ROOT / picture)
+        assert image.ndim == 3 and min(image.shape[:2]) >= 200, picture
+        assert image[:, :, :3].std() > 10, f"{picture} is blank"
+
+
+@pytest.mark.parametrize("page", [README, *DOCS], ids=lambda p: p.name)
+def test_relative_links_exist(page: Path) -> None:
+    for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", page.read_text(encoding="utf-8")):
+        if re.match(r"[a-z]+://", target):
+            continue
+        assert (page.parent / target).exists(), f"{page.name} links to missing {target}"
+
+
+def test_cli_reference_is_up_to_date() -> None:
+    spec = importlib.util.spec_from_file_location("make_cli", ROOT / "docs/make_cli_reference.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    expected = module.cli_reference()
+    actual = (ROOT / "docs" / "cli.md").read_text(encoding="utf-8")
+    assert actual == expected, "docs/cli.md is out of date: run python docs/make_cli_reference.py"
+    from sas.cli.main import COMMAND_MODULES
+
+    for name in COMMAND_MODULES:
+        assert f"## sas {name}\n" in actual
