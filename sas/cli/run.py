@@ -50,6 +50,9 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--live", action="store_true", help="show the WM, arms and decisions live while running"
     )
+    parser.add_argument(
+        "--video", metavar="FILE.mp4", help="record the run (--world mujoco), 10 frames/s"
+    )
     parser.set_defaults(handler=run)
 
 
@@ -73,6 +76,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.executive import CycleReport, Executive, ExecutiveConfig, run_until_done
     from sas.executive.timeline import Timeline
     from sas.ltm import LTM
+    from sas.sim.video import video_recording
     from sas.trace import TraceWriter, trace_header
     from sas.viz.live import live_observer
     from sas.world.factory import WorldRequest, make_world
@@ -92,7 +96,8 @@ def run(args: argparse.Namespace) -> int:
     timeline = Timeline()
     start_positions = dict(world.positions())
     dt_s = None if args.world == "symbolic" else executive.config.period_s
-    with live_observer(executive, args.live, timeline.add) as observe:
+    recording = video_recording(world, args.video)
+    with recording, live_observer(executive, args.live, timeline.add) as observe:
         if args.trace is None:
             result = run_until_done(executive, dt_s, args.max_cycles, observe)
         else:

@@ -115,9 +115,10 @@ class PrimitiveMotion(Behaviour):
         )
         lift, lower = 0.0, 0.0
         if self.spec.kind is PrimitiveKind.FOA:
+            yaw = self.frame.rotation
             lift, lower = arch(
-                self.frame.to_world(start),
-                self.frame.to_world(goal),
+                self.frame.origin_m + self._positions_m @ yaw.T,
+                yaw @ self._rotations,
                 self.plant.surroundings(arm),
                 self.plant.carried(arm),
             )

@@ -18,10 +18,12 @@ at rest): it **lifts** by ``H_s`` above the start during the first ``ramp`` of t
 with ``S`` the smoothstep 3x^2 - 2x^3 clipped to [0, 1], ``a`` the ramp and ``r`` the DS's small
 deviation from its line. A flat arch (``H_s = H_g = 0``: nothing in the way) leaves the DS
 output as it is. The start and the goal are kept (h = 0, w in {0, 1} there). ``H_s`` and
-``H_g`` are the smallest heights (2 cm steps, total first) for which, during the travel, the free
-hand (or the bottom of what it carries) passes above every bottle it comes near and a carried
-object stays above the table (or the pizza, over it); if none up to ``max_height_m`` does, the
-pair with the largest margin. The vertical lift and lowering happen where the teacher's hand was.
+``H_g`` are the smallest heights (2 cm steps, total first) for which, at every sample of the
+travel, the free hand (a ball), or every point of the bottle it carries (its centre and the
+ends of its axis, posed by the hand's rotation at that sample: a bottle tilting on the way
+sweeps sideways), passes above every bottle it comes near horizontally, and a carried bottle
+stays above the table (or the pizza, over it); if none up to ``max_height_m`` does, the pair
+with the largest margin. The vertical lift and lowering happen where the teacher's hand was.
 """
 
 from __future__ import annotations
@@ -40,7 +42,8 @@ class Surroundings:
     ``obstacles_m`` shape (k, 3) are the centres of the upright objects not involved in the
     motion (bottles: radius ``obstacle_radius_m``, top ``obstacle_top_m`` above the centre);
     ``pizza_m`` (3,) and ``pizza_radius_m`` the disc a carried bottle must pass above;
-    ``table_z_m`` the table top. The free hand is a ball of ``hand_radius_m``; whatever passes
+    ``table_z_m`` the table top. The hand is two balls of ``hand_radius_m``, at its frame and
+    ``palm_offset_m`` behind it (the palm); whatever passes
     within ``side_margin_m`` (horizontally) of an obstacle must pass ``lift_margin_m`` above it.
     """
 
@@ -51,17 +54,29 @@ class Surroundings:
     obstacle_radius_m: float = 0.03
     obstacle_top_m: float = 0.11
     hand_radius_m: float = 0.06
+    palm_offset_m: float = 0.055
     side_margin_m: float = 0.03
     lift_margin_m: float = 0.03
 
 
 @dataclass(frozen=True)
 class Carried:
-    """A held object's centre and bottom as offsets (3,) m from the hand, world axes."""
+    """A held bottle in the hand's frame: its centre (3,) m, unit axis (3,), half length and
+    radius (m)."""
 
-    centre_offset_m: FloatArray
-    bottom_offset_m: FloatArray
+    centre_in_hand_m: FloatArray
+    axis_in_hand: FloatArray
+    half_length_m: float
     radius_m: float
+
+    def points_m(self, rotations: FloatArray) -> FloatArray:
+        """Offsets from the hand (world axes) of the centre and both axis ends, for hand
+        rotations (n, 3, 3): shape (n, 3, 3) as (sample, point, xyz)."""
+        centre = rotations @ self.centre_in_hand_m
+        axis = rotations @ self.axis_in_hand
+        ends = self.half_length_m * axis
+        points: FloatArray = np.stack([centre, centre + ends, centre - ends], axis=1)
+        return points
 
 
 @dataclass(frozen=True)
@@ -117,60 +132,75 @@ def profile(
 
 
 def arch(
-    start_m: FloatArray,
-    goal_m: FloatArray,
+    path_m: FloatArray,
+    rotations: FloatArray,
     surroundings: Surroundings,
     carried: Carried | None = None,
+    ramp: float = 0.25,
     max_height_m: float = 0.30,
-    samples: int = 41,
 ) -> tuple[float, float]:
-    """The lift ``H_s`` and lowering ``H_g`` (m) of the arch over the world line ``start_m`` ->
-    ``goal_m`` (see the module docstring)."""
-    w = np.linspace(0.0, 1.0, samples)
-    start, goal = np.asarray(start_m), np.asarray(goal_m)
-    line = start + np.outer(w, goal - start)
+    """The lift ``H_s`` and lowering ``H_g`` (m) of the arch over a DS path (see the module
+    docstring): ``path_m`` (n, 3) the DS hand positions and ``rotations`` (n, 3, 3) the hand
+    rotations at the same samples, world frame, from the start to the goal."""
+    path = np.asarray(path_m, dtype=np.float64)
+    start, goal = path[0], path[-1]
+    line = goal - start
+    length2 = float(line @ line)
+    if length2 < 1e-12 or path.shape[0] < 3:
+        return 0.0, 0.0
+    u = np.clip((path - start) @ line / length2, 0.0, 1.0)
+    travel_phase = (u >= ramp) & (u <= 1.0 - ramp)
+    if not np.any(travel_phase):
+        return 0.0, 0.0
+    w, _ = profile(u[travel_phase], 0.0, 0.0, ramp)
+    base = start + np.outer(w, line) + (path - (start + np.outer(u, line)))[travel_phase]
+    need = _needed_height(base, rotations[travel_phase], surroundings, carried)
     heights = np.arange(0.0, max_height_m + 1e-9, 0.02)
-    pairs = sorted(
-        ((float(hs), float(hg)) for hs in heights for hg in heights), key=lambda p: (sum(p), p)
-    )
-    best, best_margin = (0.0, 0.0), -np.inf
-    for lift, lower in pairs:
-        raised = line.copy()
-        raised[:, 2] += (1.0 - w) * lift + w * lower
-        margin = _margin(raised, surroundings, carried)
-        if margin >= 0.0:
-            return lift, lower
-        if margin > best_margin:
-            best, best_margin = (lift, lower), margin
-    return best
-
-
-def _margin(path_m: FloatArray, surroundings: Surroundings, carried: Carried | None) -> float:
-    """Smallest slack (m) of every clearance along the travel ``path_m`` (n, 3); negative if
-    violated: the lowest point of what moves (the free hand's ball, or the carried object's
-    bottom) must pass above every obstacle it comes near horizontally, and a carried object's
-    bottom above the table (or the pizza)."""
-    if carried is None:
-        lowest_z = path_m[:, 2] - surroundings.hand_radius_m
-        axis_xy = path_m[:, :2]
-        radius = surroundings.hand_radius_m
+    lift, lower = np.meshgrid(heights, heights, indexing="ij")
+    raised = base[None, None, :, 2] + (1.0 - w) * lift[..., None] + w * lower[..., None]
+    margin = np.min(raised - need, axis=2)
+    total = lift + lower
+    feasible = margin >= 0.0
+    if np.any(feasible):
+        index = np.unravel_index(np.argmin(np.where(feasible, total, np.inf)), total.shape)
     else:
-        lowest_z = path_m[:, 2] + carried.bottom_offset_m[2]
-        axis_xy = path_m[:, :2] + carried.centre_offset_m[:2]
-        radius = carried.radius_m
-    margins = [np.inf]
-    obstacles = surroundings.obstacles_m
-    if obstacles.size:
-        apart = np.linalg.norm(axis_xy[:, None, :] - obstacles[None, :, :2], axis=2)
-        near = apart < radius + surroundings.obstacle_radius_m + surroundings.side_margin_m
-        over = obstacles[None, :, 2] + surroundings.obstacle_top_m + surroundings.lift_margin_m
-        slack = np.where(near, lowest_z[:, None] - over, np.inf)
-        margins.append(float(np.min(slack)))
+        index = np.unravel_index(np.argmax(margin), margin.shape)
+    return float(lift[index]), float(lower[index])
+
+
+def _needed_height(
+    base_m: FloatArray, rotations: FloatArray, surroundings: Surroundings, carried: Carried | None
+) -> FloatArray:
+    """The least hand height (m) at each travel sample (n,) for every clearance to hold, the
+    travel's horizontal positions being those of ``base_m`` (n, 3).
+
+    What moves is a set of balls posed by the hand's rotation at each sample: the hand frame
+    and the palm behind it (``palm_offset_m`` back along the approach axis), and a carried
+    bottle's centre and axis ends; only the bottle must also stay above the table or pizza.
+    """
+    palm = rotations @ np.array([-surroundings.palm_offset_m, 0.0, 0.0])
+    parts = [(np.zeros_like(palm), surroundings.hand_radius_m, False)]
+    parts.append((palm, surroundings.hand_radius_m, False))
     if carried is not None:
-        over_pizza = (
-            np.linalg.norm(axis_xy - surroundings.pizza_m[:2], axis=1)
-            < surroundings.pizza_radius_m + carried.radius_m
-        )
-        support = np.where(over_pizza, surroundings.pizza_m[2], surroundings.table_z_m)
-        margins.append(float(np.min(lowest_z - support - surroundings.lift_margin_m)))
-    return float(min(margins))
+        points = carried.points_m(rotations)
+        parts += [(points[:, k], carried.radius_m, True) for k in range(points.shape[1])]
+    obstacles = surroundings.obstacles_m
+    over = obstacles[:, 2] + surroundings.obstacle_top_m + surroundings.lift_margin_m
+    hand_need = np.full(base_m.shape[0], -np.inf)
+    for offset, radius, supported in parts:
+        xy = base_m[:, :2] + offset[:, :2]
+        need = np.full(base_m.shape[0], -np.inf)
+        if obstacles.size:
+            apart = np.linalg.norm(xy[:, None, :] - obstacles[None, :, :2], axis=2)
+            near = apart < radius + surroundings.obstacle_radius_m + surroundings.side_margin_m
+            need = np.max(np.where(near, over[None, :], -np.inf), axis=1)
+        if supported:
+            over_pizza = (
+                np.linalg.norm(xy - surroundings.pizza_m[:2], axis=1)
+                < surroundings.pizza_radius_m + radius
+            )
+            support = np.where(over_pizza, surroundings.pizza_m[2], surroundings.table_z_m)
+            need = np.maximum(need, support + surroundings.lift_margin_m)
+        # a ball of radius r at hand height h + offset_z clears a level z when h + offset_z - r >= z
+        hand_need = np.maximum(hand_need, need - offset[:, 2] + radius)
+    return hand_need

@@ -15,8 +15,10 @@ Positions are the hand frames and the objects' bodies; a position is reported as
 moved by more than ``position_tolerance_m`` since it was last reported.
 
 Objects are placed per seed by :func:`sas.sim.layout.draw_object_positions` inside the scene's
-areas (two bottles per side, pizza in the central area, all reachable by either arm). Contacts
-between the two arms are counted every control step (:mod:`sas.sim.contacts`).
+areas (two bottles per side, pizza in the central area, all reachable by either arm). While
+both arms work, each side area is its own arm's and the central one is shared, as in the paper
+(:mod:`sas.sim.work_areas`); a lone arm works everywhere. Contacts between the two arms are
+counted every control step (:mod:`sas.sim.contacts`).
 """
 
 from __future__ import annotations
@@ -52,6 +54,7 @@ from sas.sim.layout import (
     TABLE_TOP_Z_M,
     draw_object_positions,
 )
+from sas.sim.work_areas import WorkAreas
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 
@@ -90,6 +93,7 @@ class MujocoWorld:
         parameters: Mapping[str, MotionPrimitive],
         arms: tuple[str, ...] | None = None,
         settings: MujocoWorldSettings | None = None,
+        work_areas: WorkAreas | None = None,
     ) -> None:
         self.settings = settings or MujocoWorldSettings()
         if abs(self.settings.controller.control_period_s - self.settings.control_period_s) > 1e-12:
@@ -104,6 +108,7 @@ class MujocoWorld:
                 f"the robot has no arm {', '.join(unknown)} (arms: {', '.join(robot_arms)})"
             )
         self._arms = tuple(chosen)
+        self.work_areas = work_areas
         self.controller = WholeBodyController(kitchen, self.settings.controller)
         self.contacts = ArmContactMonitor(
             kitchen.model,
@@ -239,11 +244,14 @@ class MujocoWorld:
         bottle = self.kitchen.held(arm)
         if bottle is None:
             return None
-        hand_m, _ = self.measured_hand_pose(arm)
+        hand_m, hand_rotation = self.measured_hand_pose(arm)
         pose = self.kitchen.object_pose(bottle)
-        centre = pose.position_m - hand_m
-        bottom = centre - np.array([0.0, 0.0, BOTTLE_HEIGHT_M / 2])  # as if upright: the lowest
-        return Carried(centre, bottom, BOTTLE_RADIUS_M)
+        return Carried(
+            hand_rotation.T @ (pose.position_m - hand_m),
+            hand_rotation.T @ pose.rotation()[:, 2],
+            BOTTLE_HEIGHT_M / 2,
+            BOTTLE_RADIUS_M,
+        )
 
     def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
         self.controller.set_target(arm, position_m, rotation)
@@ -292,6 +300,16 @@ class MujocoWorld:
 
     def _behaviour_for(self, spec: BehaviourSpec) -> Behaviour:
         motion = self.settings.motion
+        if self.work_areas is not None and spec.target in self._object_body:
+            target = spec.target
+            where = (
+                self.taken_from(target)
+                if self.holder(target) == spec.arm
+                else self.object_position(target)
+            )
+            reason = self.work_areas.refusal(spec.arm, target, where)
+            if reason:
+                return Refusal(spec, reason)
         if spec.kind in (PrimitiveKind.GRASP, PrimitiveKind.RELEASE):
             return HandCommand(spec, self, motion)
         if spec.kind is None or spec.params_ref is None:
@@ -336,4 +354,5 @@ def from_request(request: WorldRequest) -> MujocoWorld:
         )
     kitchen = KitchenSim.build(draw_object_positions(request.seed), seed=request.seed)
     arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
-    return MujocoWorld(kitchen, learned_parameters(request.ltm), arms)
+    areas = WorkAreas.of_scene(request.scene, arms)
+    return MujocoWorld(kitchen, learned_parameters(request.ltm), arms, work_areas=areas)
