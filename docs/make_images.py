@@ -31,6 +31,7 @@ from sas.ltm import LTM
 from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import write_png
+from sas.sim.video import subtask_of
 from sas.teaching.events import read_events
 from sas.teaching.learned_ltm import write_learned_ltm
 from sas.teaching.mvnx import read_mvnx
@@ -165,6 +166,11 @@ def learned_pizza(folder: Path) -> LTM:
     return LTM.load(folder / "learned.schema")
 
 
+def subtask(task: str | None) -> str | None:
+    """The subtask a running learned segment belongs to (``None`` for an idle arm)."""
+    return None if task is None else subtask_of(task)
+
+
 def robot_run(frame_path: Path, timeline_path: Path, folder: Path) -> None:
     """Run the learned pizza on the robot; keep the first frame after 6 s with both arms busy."""
     ltm = learned_pizza(folder)
@@ -174,7 +180,7 @@ def robot_run(frame_path: Path, timeline_path: Path, folder: Path) -> None:
     kept: list[np.ndarray] = []
 
     def capture(observed: MujocoWorld) -> None:
-        running = {arm: observed.running_task(arm) for arm in observed.arms}
+        running = {arm: subtask(observed.running_task(arm)) for arm in observed.arms}
         if kept or observed.time_s() < 6.0 or not all(running.values()):
             return
         frame = observed.kitchen.render(width=640, height=480)

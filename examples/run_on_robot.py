@@ -30,6 +30,7 @@ from sas.ltm import LTM
 from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import VideoWriter
+from sas.sim.video import subtask_of
 from sas.teaching.events import read_events
 from sas.teaching.learned_ltm import write_learned_ltm
 from sas.teaching.mvnx import read_mvnx
@@ -61,6 +62,11 @@ def learned_pizza(folder: Path, arms: tuple[str, ...], script: str | None = None
     return LTM.load(folder / "learned.schema")
 
 
+def subtask(task: str | None) -> str | None:
+    """The subtask a running learned segment belongs to (``None`` for an idle arm)."""
+    return None if task is None else subtask_of(task)
+
+
 def film(world: MujocoWorld, video: VideoWriter, every: int, size: tuple[int, int]) -> None:
     """Add a captioned frame to ``video`` every ``every`` control steps of ``world``."""
     steps = iter(range(10**9))
@@ -69,7 +75,7 @@ def film(world: MujocoWorld, video: VideoWriter, every: int, size: tuple[int, in
         if next(steps) % every:
             return
         frame = observed.kitchen.render(width=size[0], height=size[1])
-        running = {arm: observed.running_task(arm) for arm in observed.arms}
+        running = {arm: subtask(observed.running_task(arm)) for arm in observed.arms}
         video.append(overlay_text(frame, caption_lines(observed.time_s(), running)))
 
     world.add_observer(observe)
