@@ -4,9 +4,10 @@ A trial is a pure function of (kind, seed, world): the seed draws the scene's ob
 then a fault-free run of the same scene (the *nominal* run) tells when things happen, and the
 fault is placed where it hurts (:func:`plan_fault`):
 
-* ``object_moved``: a bottle moved to another free spot of its area, a third of the way into
-  the reach that takes it;
-* ``object_dropped``: a bottle slips a third of the way into the pour that carries it;
+* ``object_moved``: a bottle moved to another free spot of its areas, a third of the way into
+  a reach for it (a take, or a segment of a learned one);
+* ``object_dropped``: a bottle slips a third of the way into a carry of it to the pizza (a
+  pour, or a segment of a learned one);
 * ``arm_disabled``: a random arm breaks at a random time in the first 70 % of the nominal run;
 * ``unreachable``: a random bottle is out of every arm's workspace;
 * ``object_removed``: a random bottle leaves the scene at a random time before an arm first
@@ -28,7 +29,7 @@ import enum
 import json
 import time
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -60,6 +61,9 @@ from sas.world.scene import Scene
 #: Objects a fault may hit: the bottles (the pizza is shared and never carried).
 SUBJECTS = ("tomato", "oil", "cheese", "basil")
 
+#: Actions that reach for an object from afar: the symbolic take, a learned far-object action.
+REACHES = ("take", "foa")
+
 
 class FaultOutcome(enum.Enum):
     """How a trial under a fault ended (the columns of the table)."""
@@ -72,14 +76,29 @@ class FaultOutcome(enum.Enum):
 
 @dataclass(frozen=True)
 class Span:
-    """One behaviour of the nominal run: what, on which arm, with which subject, from when to
-    when (world time, s)."""
+    """One behaviour of the nominal run: its action (verb or primitive kind), on which arm,
+    aimed at which object, holding which bottle when it started (None: an empty hand), from
+    when to when (world time, s).
+
+    A *reach* goes from afar to a bottle with an empty hand (a take, or the FOA of a learned
+    one); a *carry* goes to the pizza holding a bottle (a pour, or its segments).
+    """
 
     action: str
     arm: str
-    subject: str | None
+    target: str | None
+    held: str | None
     start_s: float
     end_s: float
+
+
+@dataclass(frozen=True)
+class Nominal:
+    """The fault-free run of a seed: its behaviours, its end (s) and the objects at the start."""
+
+    spans: tuple[Span, ...]
+    end_s: float
+    positions_m: Mapping[str, tuple[float, float, float]]
 
 
 @dataclass(frozen=True)
@@ -111,68 +130,91 @@ class FaultTrialResult:
         return cls(**fields)
 
 
-def nominal_spans(
-    ltm: LTM, scene: Scene, seed: int, world_name: str, dt_s: float | None
-) -> tuple[list[Span], float]:
-    """The behaviours of a fault-free run of the scene drawn from ``seed``, and its end time."""
+def nominal_run(ltm: LTM, scene: Scene, seed: int, world_name: str) -> Nominal:
+    """The fault-free run of the scene drawn from ``seed`` (see :class:`Nominal`)."""
     world = make_world(world_name, WorldRequest(ltm, scene, seed))
+    positions = {n: (float(p[0]), float(p[1]), float(p[2])) for n, p in world.positions().items()}
     executive = Executive(ltm, world, ExecutiveConfig(keep_going=True))
-    open_spans: dict[int, tuple[str, str, str | None, float]] = {}
+    open_spans: dict[int, tuple[str, str, str | None, str | None, float]] = {}
     spans: list[Span] = []
 
     def record(report: CycleReport) -> None:
         for ended in (*report.ended, *report.stopped):
             if ended.node_id in open_spans:
-                action, arm, subject, start_s = open_spans.pop(ended.node_id)
-                spans.append(Span(action, arm, subject, start_s, report.time_s))
+                action, arm, target, held, start_s = open_spans.pop(ended.node_id)
+                spans.append(Span(action, arm, target, held, start_s, report.time_s))
+        facts = executive.facts()
         for spec in report.started:
-            open_spans[spec.node_id] = (spec.action, spec.arm, spec.subject, report.time_s)
+            held = next((b for b in SUBJECTS if f"{spec.arm}.{b}.taken" in facts), None)
+            open_spans[spec.node_id] = (spec.action, spec.arm, spec.target, held, report.time_s)
 
-    run = supervise(executive, dt_s, on_report=record)
-    return spans, run.time_s
+    run = supervise(executive, _step_s(world_name), on_report=record)
+    return Nominal(tuple(spans), run.time_s, positions)
 
 
-def plan_fault(
-    kind: FaultKind, seed: int, scene: Scene, spans: Sequence[Span], end_s: float
-) -> Fault:
+def plan_fault(kind: FaultKind, seed: int, scene: Scene, nominal: Nominal) -> Fault:
     """Where and when the fault of ``kind`` hits the run of ``seed`` (see the module docstring)."""
     rng = np.random.default_rng([seed, list(FaultKind).index(kind)])
-    if kind is FaultKind.OBJECT_MOVED or kind is FaultKind.OBJECT_DROPPED:
-        verb = "take" if kind is FaultKind.OBJECT_MOVED else "pour"
-        chosen = [
-            s for s in spans if s.subject in SUBJECTS and s.action in (verb, _kind_verb(verb))
+    if kind is FaultKind.OBJECT_MOVED:
+        reaches = [
+            s
+            for s in nominal.spans
+            if s.held is None and s.target in SUBJECTS and s.action in REACHES
         ]
-        if not chosen:
-            raise InputError(f"the nominal run of seed {seed} has no {verb} to put a fault in")
-        span = chosen[int(rng.integers(len(chosen)))]
-        at_s = span.start_s + (span.end_s - span.start_s) / 3.0
-        assert span.subject is not None
-        if kind is FaultKind.OBJECT_DROPPED:
-            return object_dropped(span.subject, at_s)
-        return object_moved(span.subject, at_s, _free_spot(scene, span.subject, rng))
+        span = _pick(reaches, rng, f"the nominal run of seed {seed} reaches for no bottle")
+        assert span.target is not None
+        to = _free_spot(scene, span.target, nominal.positions_m, rng)
+        return object_moved(span.target, _third_into(span), to)
+    if kind is FaultKind.OBJECT_DROPPED:
+        carries = [s for s in nominal.spans if s.held is not None and s.target not in SUBJECTS]
+        span = _pick(carries, rng, f"the nominal run of seed {seed} carries no bottle")
+        assert span.held is not None
+        return object_dropped(span.held, _third_into(span))
     if kind is FaultKind.ARM_DISABLED:
         arm = sorted(scene.arms)[int(rng.integers(len(scene.arms)))]
-        return arm_disabled(arm, float(rng.uniform(0.0, 0.7 * end_s)))
+        return arm_disabled(arm, float(rng.uniform(0.0, 0.7 * nominal.end_s)))
     subject = SUBJECTS[int(rng.integers(len(SUBJECTS)))]
     if kind is FaultKind.UNREACHABLE:
         return unreachable(subject)
-    takes = [s.start_s for s in spans if s.subject == subject]
-    return object_removed(subject, float(rng.uniform(0.0, min(takes, default=end_s))))
+    first = min((s.start_s for s in nominal.spans if s.target == subject), default=nominal.end_s)
+    return object_removed(subject, float(rng.uniform(0.0, first)))
 
 
-def _kind_verb(verb: str) -> str:
-    """The primitive kind that does a verb's job in a learned LTM (grasp for take, noa for
-    pour)."""
-    return {"take": "grasp", "pour": "noa"}[verb]
+def _pick(spans: Sequence[Span], rng: np.random.Generator, empty: str) -> Span:
+    if not spans:
+        raise InputError(empty)
+    return spans[int(rng.integers(len(spans)))]
 
 
-def _free_spot(scene: Scene, subject: str, rng: np.random.Generator) -> tuple[float, float, float]:
-    """A point of one of ``subject``'s areas, on the table (metres)."""
+def _third_into(span: Span) -> float:
+    return span.start_s + (span.end_s - span.start_s) / 3.0
+
+
+def _free_spot(
+    scene: Scene,
+    subject: str,
+    positions_m: Mapping[str, tuple[float, float, float]],
+    rng: np.random.Generator,
+) -> tuple[float, float, float]:
+    """A point on the table in one of ``subject``'s areas, ``separation_m`` from the other
+    objects (metres; the last of 200 draws if none is that free)."""
     areas = scene.objects[subject].areas
-    area = scene.areas[areas[int(rng.integers(len(areas)))]]
-    x = float(rng.uniform(area.min_m[0], area.max_m[0]))
-    y = float(rng.uniform(area.min_m[1], area.max_m[1]))
-    return (x, y, scene.table_height_m)
+    others = [np.array(p[:2]) for n, p in positions_m.items() if n != subject]
+    spot = (0.0, 0.0, scene.table_height_m)
+    for _ in range(200):
+        area = scene.areas[areas[int(rng.integers(len(areas)))]]
+        x = float(rng.uniform(area.min_m[0], area.max_m[0]))
+        y = float(rng.uniform(area.min_m[1], area.max_m[1]))
+        spot = (x, y, scene.table_height_m)
+        gap = scene.separation_m + 0.02
+        if all(np.linalg.norm(np.array((x, y)) - o) >= gap for o in others):
+            break
+    return spot
+
+
+def _step_s(world_name: str) -> float | None:
+    """How a world advances: the symbolic one from event to event, the others at 100 Hz."""
+    return None if world_name == "symbolic" else ExecutiveConfig().period_s
 
 
 def run_fault_trial(
@@ -182,18 +224,21 @@ def run_fault_trial(
     seed: int,
     world_name: str = "symbolic",
     watchdog: Watchdog | None = None,
+    nominal: Nominal | None = None,
 ) -> FaultTrialResult:
-    """One trial (see the module docstring); never raises for a fault the run could not take."""
+    """One trial (see the module docstring); never raises for a fault the run could not take.
+    ``nominal``: the fault-free run of ``seed``, if already run (it is the same for every kind).
+    """
     started = time.perf_counter()
     fault_text = ""
     try:
-        dt_s = None if world_name == "symbolic" else ExecutiveConfig().period_s
-        spans, end_s = nominal_spans(ltm, scene, seed, world_name, dt_s)
-        fault = plan_fault(kind, seed, scene, spans, end_s)
+        if nominal is None:
+            nominal = nominal_run(ltm, scene, seed, world_name)
+        fault = plan_fault(kind, seed, scene, nominal)
         fault_text = fault_str(fault)
         world = FaultInjector(make_world(world_name, WorldRequest(ltm, scene, seed)), [fault])
         executive = Executive(ltm, world, ExecutiveConfig(keep_going=True))
-        run = supervise(executive, dt_s, watchdog or Watchdog())
+        run = supervise(executive, _step_s(world_name), watchdog or Watchdog())
     except SasError as error:
         return _result(
             kind,
@@ -294,11 +339,17 @@ def run_experiment(
     """Every (kind, seed) trial, keeping finished ones from ``out`` when resuming."""
     results = load_results(out) if (out is not None and resume) else []
     done = {(r.kind, r.seed, r.world) for r in results}
-    for kind in kinds:
-        for seed in seeds:
+    for seed in seeds:
+        nominal: Nominal | None = None
+        for kind in kinds:
             if (kind.value, seed, world_name) in done:
                 continue
-            result = run_fault_trial(ltm, scene, kind, seed, world_name)
+            if nominal is None:
+                try:
+                    nominal = nominal_run(ltm, scene, seed, world_name)
+                except SasError:
+                    nominal = None  # the trial itself reports it
+            result = run_fault_trial(ltm, scene, kind, seed, world_name, nominal=nominal)
             results.append(result)
             if out is not None:
                 save_results(out, results)

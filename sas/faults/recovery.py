@@ -23,8 +23,9 @@ import numpy as np
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 
-#: A target must move by more than this (metres) before a reach is re-aimed.
-RETARGET_TOLERANCE_M = 1e-3
+#: A target must move by more than this (metres) before a reach is re-aimed: a bottle nudged by
+#: a finger is no new target.
+RETARGET_TOLERANCE_M = 0.01
 
 
 @runtime_checkable

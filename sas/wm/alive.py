@@ -27,7 +27,9 @@ tasks/behaviours according to their denotations in the LTM". Here, every cycle:
   bottle slips from the hand after its take) while a step of that task still waiting or failing
   reads it in its releaser, the task restarts from its first step: its subtree is deallocated
   and re-expanded, and its instance commitment released, so either arm may take the object again
-  from where it now lies. At most ``max_restarts`` times per task; then the task fails.
+  from where it now lies. So does a task all of whose steps retired while its postcondition
+  does not hold (a pour that poured nothing). At most ``max_restarts`` times per task; then the
+  task fails with the reason.
 
 Conditions are re-evaluated incrementally: only nodes that read a changed fact, nodes that read
 ``done(...)`` after a retirement, and nodes whose parent changed state.
@@ -467,13 +469,15 @@ class Alive:
             for atom in made:
                 self._achieved_readers[atom].add(parent.id)
         self._deallocate(top)
+        if parent is not None and parent.kind is NodeKind.TASK and parent.id != self.root_task:
+            self._check_exhausted(parent)
 
     def _fail(self, node: WMNode, reason: str) -> None:
         if node.state is NodeState.FAILED:
             return
         if node.kind is NodeKind.TASK:
             lost = self._lost_context(node)
-            if lost is not None and self._restart(node, lost):
+            if lost is not None and self._restart(node, _lost_str(lost)):
                 return
         node.state = NodeState.FAILED
         node.failure = reason
@@ -530,22 +534,31 @@ class Alive:
             ):
                 continue
             lost = self._lost_context(node)
-            if lost is not None and not self._restart(node, lost):
-                step, postcondition = lost
-                self._fail(
-                    node,
-                    f"{condition_str(postcondition)} (made by {step}) was lost "
-                    f"{self._restarts.get(node.id, 0) + 1} times",
-                )
+            if lost is not None and not self._restart(node, _lost_str(lost)):
+                self._fail(node, f"{_lost_str(lost)} {self._restarts.get(node.id, 0) + 1} times")
 
-    def _restart(self, node: WMNode, lost: tuple[str, Condition]) -> bool:
-        """Start ``node`` over from its first step; False once its restarts are used up."""
+    def _check_exhausted(self, node: WMNode) -> None:
+        """A task all of whose steps retired while its postcondition does not hold (a pour that
+        poured nothing) starts over, or past the budget fails: it must not wait forever."""
+        if (
+            node.state not in _ACTIVE
+            or not node.expanded
+            or node.children
+            or node.postcondition is None
+            or holds(node.postcondition, self.facts, self.retired)
+        ):
+            return
+        what = f"every step is done but {condition_str(node.postcondition)} does not hold"
+        if not self._restart(node, what):
+            self._fail(node, f"{what} ({self._restarts.get(node.id, 0) + 1} times)")
+
+    def _restart(self, node: WMNode, what: str) -> bool:
+        """Start ``node`` over from its first step because of ``what``; False once its restarts
+        are used up."""
         count = self._restarts.get(node.id, 0)
         if count >= self.max_restarts:
             return False
         self._restarts[node.id] = count + 1
-        step, postcondition = lost
-        what = f"{condition_str(postcondition)} (made by {step}) was lost"
         self.restarted.append((node.id, node.task, what))
         self._deallocate(node, keep_root=True)
         self._forget_achieved(node.id)
@@ -589,6 +602,11 @@ class Alive:
             self.group_path.pop(node_id, None)
         self.events.deallocated.extend(self.wm.remove_subtree(node.id, keep_root=keep_root))
         self.magnitudes_stale = True
+
+
+def _lost_str(lost: tuple[str, Condition]) -> str:
+    step, postcondition = lost
+    return f"{condition_str(postcondition)} (made by {step}) was lost"
 
 
 def _verb(term: Term, ltm: LTM) -> str:

@@ -16,7 +16,7 @@ from sas.experiment.faults import (
     FaultTrialResult,
     fault_table,
     load_results,
-    nominal_spans,
+    nominal_run,
     plan_fault,
     run_experiment,
     run_fault_trial,
@@ -25,6 +25,9 @@ from sas.faults import (
     Fault,
     FaultInjector,
     FaultKind,
+    ObjectDropped,
+    ObjectMoved,
+    ObjectRemoved,
     Verdict,
     arm_disabled,
     object_dropped,
@@ -60,20 +63,25 @@ def test_each_fault_is_recovered_or_reported_with_a_reason(kind: FaultKind) -> N
 
 
 def test_faults_are_placed_inside_the_behaviour_they_are_meant_to_hit() -> None:
-    spans, end_s = nominal_spans(PIZZA, SCENE, 3, "symbolic", None)
-    moved = plan_fault(FaultKind.OBJECT_MOVED, 3, SCENE, spans, end_s)
-    assert isinstance(moved, type(object_moved("x", 0, (0, 0, 0))))
+    nominal = nominal_run(PIZZA, SCENE, 3, "symbolic")
+    moved = plan_fault(FaultKind.OBJECT_MOVED, 3, SCENE, nominal)
+    assert isinstance(moved, ObjectMoved)
     assert any(
-        s.action == "take" and s.subject == moved.obj and s.start_s < moved.at_s < s.end_s
-        for s in spans
+        s.target == moved.obj and s.held is None and s.start_s < moved.at_s < s.end_s
+        for s in nominal.spans
     )
-    dropped = plan_fault(FaultKind.OBJECT_DROPPED, 3, SCENE, spans, end_s)
+    assert SCENE.area_of(np.array(moved.to_m)) in SCENE.objects[moved.obj].areas
+    others = [p for n, p in nominal.positions_m.items() if n not in (moved.obj, "left", "right")]
+    assert all(np.linalg.norm(np.subtract(moved.to_m, p)[:2]) >= SCENE.separation_m for p in others)
+    dropped = plan_fault(FaultKind.OBJECT_DROPPED, 3, SCENE, nominal)
+    assert isinstance(dropped, ObjectDropped)
     assert any(
-        s.action == "pour" and s.subject == dropped.obj and s.start_s < dropped.at_s < s.end_s
-        for s in spans
+        s.held == dropped.obj and s.target == "pizza" and s.start_s < dropped.at_s < s.end_s
+        for s in nominal.spans
     )
-    area = SCENE.area_of(np.array(moved.to_m))
-    assert area in SCENE.objects[moved.obj].areas
+    removed = plan_fault(FaultKind.OBJECT_REMOVED, 3, SCENE, nominal)
+    assert isinstance(removed, ObjectRemoved)
+    assert removed.at_s <= min(s.start_s for s in nominal.spans if s.target == removed.obj)
 
 
 def test_a_trial_is_a_pure_function_of_kind_and_seed() -> None:
