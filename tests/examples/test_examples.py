@@ -35,6 +35,7 @@ def test_every_example_has_a_test() -> None:
         "teach_synthetic.py",  # run by tests/teaching/test_example.py
         "run_on_robot.py",
         "plot_timeline.py",
+        "table_one.py",
     }
     assert set(SCRIPTS) == tested
 
@@ -71,6 +72,11 @@ def test_plot_timeline(tmp_path: Path) -> None:
     assert "gantt.png" in out and "wm.png" in out
     for name in ("gantt.png", "wm.png"):
         assert (tmp_path / name).stat().st_size > 10_000
+
+
+def test_table_one() -> None:
+    out = run("table_one.py")
+    assert "dual-arm" in out and "single-arm" in out and "Success rate" in out
 
 
 @pytest.mark.parametrize("script", SCRIPTS)
