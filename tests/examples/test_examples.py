@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -38,6 +39,11 @@ def test_every_example_has_a_test() -> None:
         "table_one.py",
     }
     assert set(SCRIPTS) == tested
+
+
+def test_the_index_lists_every_script() -> None:
+    index = (EXAMPLES / "README.md").read_text(encoding="utf-8")
+    assert sorted(re.findall(r"\[(\w+\.py)\]", index)) == SCRIPTS
 
 
 def test_write_and_check_task(tmp_path: Path) -> None:
