@@ -56,3 +56,23 @@ def test_cli_reference_is_up_to_date() -> None:
 
     for name in COMMAND_MODULES:
         assert f"## sas {name}\n" in actual
+
+
+def test_readme_symbolic_commands_run(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The README's first look, up to the teaching (the tutorial's test covers teaching)."""
+    import io
+    import shlex
+
+    from sas.cli.main import main
+
+    block = re.search(r"## A first look\n\n```bash\n(.*?)```", README.read_text(), re.S)
+    assert block is not None
+    lines = [line.split("#")[0].strip() for line in block.group(1).splitlines()]
+    symbolic = [line for line in lines if line.startswith("sas ") and "learned" not in line]
+    assert len(symbolic) == 6
+    (tmp_path / "ltm").symlink_to(ROOT / "ltm")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("sys.stdin", io.StringIO("n\nb\nq\n"))
+    for line in symbolic:
+        assert main(shlex.split(line)[1:]) == 0, line
+    assert (tmp_path / "wm.png").is_file() and (tmp_path / "gantt.png").is_file()
