@@ -92,7 +92,7 @@ def load_many(path: str | os.PathLike[str]) -> dict[str, Primitive]:
             arrays = {key: archive[key] for key in archive.files}
     except FileNotFoundError as error:
         raise InputError(f"{source}: no such primitive file") from error
-    except (OSError, ValueError, zipfile.BadZipFile) as error:
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
         raise InputError(f"{source}: not a sas primitive file (.npz): {error}") from error
     meta = _meta(source, arrays)
     loaded: dict[str, Primitive] = {}

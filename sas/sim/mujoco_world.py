@@ -330,15 +330,16 @@ class MujocoWorld:
 def learned_parameters(ltm: LTM) -> dict[str, MotionPrimitive]:
     """The primitive parameters of every learned file of ``ltm`` (their sidecars), merged."""
     from sas.primitives import load_many
-    from sas.teaching.learned_ltm import sidecar_path
+    from sas.teaching.learned_ltm import check_parameters, sidecar_path
 
     files = sorted({p.span.file for p in ltm.primitives if p.span is not None})
     parameters: dict[str, MotionPrimitive] = {}
     for file in files:
         sidecar = sidecar_path(file)
-        if not Path(sidecar).is_file():
+        if not Path(sidecar).exists():
             raise InputError(f"{file} names learned primitives but {sidecar} is missing")
         parameters.update(load_many(sidecar))
+    check_parameters(ltm, parameters, ", ".join(files))
     return parameters
 
 

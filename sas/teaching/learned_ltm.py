@@ -327,7 +327,7 @@ def write_learned_ltm(
     }
     parameters.update(learned)
     ltm = LTM.from_text(text, str(target))
-    _check_parameters(ltm, parameters, str(target))
+    check_parameters(ltm, parameters, str(target))
     write_atomic(sidecar, to_bytes(parameters))
     write_atomic(target, text)
     return ltm
@@ -338,7 +338,9 @@ def _ref_prefix(name: str) -> str:
     return name.rsplit(".", 2)[0]
 
 
-def _check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where: str) -> None:
+def check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where: str) -> None:
+    """:class:`InputError` unless every FOA/NOA of ``ltm`` has its position and orientation
+    parameters in ``parameters`` (a sidecar that does not match its ``.schema`` file)."""
     for primitive in ltm.primitives:
         if primitive.kind in (PrimitiveKind.FOA, PrimitiveKind.NOA):
             for part in ("position", "orientation"):
@@ -354,5 +356,5 @@ def load_learned_ltm(path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]
     ltm = LTM.load(path)
     sidecar = sidecar_path(path)
     parameters = load_many(sidecar) if ltm.primitives else {}
-    _check_parameters(ltm, parameters, str(path))
+    check_parameters(ltm, parameters, str(path))
     return ltm, parameters
