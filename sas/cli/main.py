@@ -30,6 +30,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "wm",
     "timeline",
     "experiment",
+    "demo",
 )
 
 

@@ -17,7 +17,9 @@ from __future__ import annotations
 
 import enum
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from sas.executive.report import CycleReport
@@ -213,10 +215,23 @@ class _Recorder:
         return current.task if current is not None else ""
 
 
-def run_trial(config: TrialConfig, condition: Condition, seed: int) -> TrialResult:
-    """Run one trial (see the module docstring)."""
+#: Called with every cycle's report and the executive (e.g. to snapshot the WM for a picture).
+ReportHook = Callable[[CycleReport, Any], None]
+
+
+def run_trial(
+    config: TrialConfig,
+    condition: Condition,
+    seed: int,
+    *,
+    video: str | Path | None = None,
+    on_report: ReportHook | None = None,
+) -> TrialResult:
+    """Run one trial (see the module docstring); ``video`` records it (MuJoCo world, 10 frames
+    per simulated second) and ``on_report`` watches it, neither changing its result."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
     from sas.ltm import LTM
+    from sas.sim.video import video_recording
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
@@ -231,7 +246,13 @@ def run_trial(config: TrialConfig, condition: Condition, seed: int) -> TrialResu
     symbolic = config.world == "symbolic"
     dt_s = None if symbolic else executive.config.period_s
     cycles = 1_000_000 if symbolic else int(config.max_time_s / executive.config.period_s) + 1
-    result = run_until_done(executive, dt_s, cycles, recorder.add)
+    def observe(report: CycleReport) -> None:
+        recorder.add(report)
+        if on_report is not None:
+            on_report(report, executive)
+
+    with video_recording(world, video):
+        result = run_until_done(executive, dt_s, cycles, observe)
     recorder.finish(result.time_s)
     root = executive.alive.root_task
     bound = (
