@@ -92,7 +92,7 @@ def _write_gif(trace: Trace, cycles: Sequence[int], path: Path, fps: float, dpi:
     for frame in _frames_at(trace, cycles):
         layout = tree_layout(frame.snapshot)
         labels = {
-            p.info.id: node_lines(p.info, frame.marks.mark_of(p.info.id)) for p in layout.nodes
+            p.info.id: node_lines(p.info, frame.marks.label_of(p.info.id)) for p in layout.nodes
         }
         w, h = picture_geometry(layout, labels).size_px(dpi)
         width_px, height_px = max(width_px, w), max(height_px, h)

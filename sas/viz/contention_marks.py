@@ -39,9 +39,18 @@ class ContentionMarks:
         return cls(cycle, frozenset(winners), frozenset(losers), tuple(contested))
 
     def mark_of(self, node_id: int) -> str:
-        """``"won"``, ``"waits"`` or ``""`` for a node."""
+        """``"won"``, ``"waits"`` or ``""`` for a node (how to draw it)."""
         if node_id in self.winners:
             return "won"
         if node_id in self.losers:
             return "waits"
         return ""
+
+    def label_of(self, node_id: int) -> str:
+        """What to write on a node: ``won``, ``waits for pizza`` (the resource it lost, e.g.
+        ``left arm`` or an object), or ``""``."""
+        mark = self.mark_of(node_id)
+        if mark != "waits":
+            return mark
+        resource = dict(self.contested).get(node_id)
+        return f"waits for {resource}" if resource else mark

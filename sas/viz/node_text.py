@@ -54,7 +54,8 @@ def attention_line(info: NodeInfo) -> str:
 
 
 def node_lines(info: NodeInfo, mark: str = "") -> list[str]:
-    """All label lines of a node; ``mark`` is ``won``/``waits`` from the last contention."""
+    """All label lines of a node; ``mark`` is what the last contention says of it
+    (:meth:`~sas.viz.contention_marks.ContentionMarks.label_of`: ``won``, ``waits for pizza``)."""
     lines = [title_line(info), state_line(info) + (f" · {mark}" if mark else "")]
     if info.kind is NodeKind.ROOT:
         return lines

@@ -40,7 +40,7 @@ def wm_dot(
     for info in snapshot:
         mark = marks.mark_of(info.id)
         attributes = [
-            f"label={dot_string(chr(10).join(node_lines(info, mark)))}",
+            f"label={dot_string(chr(10).join(node_lines(info, marks.label_of(info.id))))}",
             f'fillcolor="{STATE_COLOURS[info.state]}"',
         ]
         if mark == "won":

@@ -79,7 +79,7 @@ def draw_wm(
     """A figure of the WM snapshot (save it with :func:`sas.viz.figure_io.save_figure`)."""
     marks = marks or ContentionMarks()
     layout = tree_layout(snapshot)
-    labels = {p.info.id: node_lines(p.info, marks.mark_of(p.info.id)) for p in layout.nodes}
+    labels = {p.info.id: node_lines(p.info, marks.label_of(p.info.id)) for p in layout.nodes}
     geometry = picture_geometry(layout, labels)
     figure = new_figure(geometry.width_in, geometry.height_in, dpi)
     axes = figure.add_axes((0.0, 0.0, 1.0, 1.0))

@@ -27,7 +27,7 @@ STATE_STYLES: dict[NodeState, str] = {
 
 
 def node_markup(info: NodeInfo, mark: str = "") -> str:
-    """One rich-markup line for a node."""
+    """One rich-markup line for a node; ``mark`` as for :func:`sas.viz.node_text.node_lines`."""
     style = STATE_STYLES[info.state]
     parts = [f"[{style}]{escape(title_line(info))}[/{style}]", escape(f"[{state_line(info)}]")]
     if info.kind is not NodeKind.ROOT:
@@ -39,8 +39,8 @@ def node_markup(info: NodeInfo, mark: str = "") -> str:
         parts.append("holds " + escape(", ".join(info.held)))
     if mark == "won":
         parts.append("[bold green]◀ won[/bold green]")
-    elif mark == "waits":
-        parts.append("[bold red]◀ waits[/bold red]")
+    elif mark:
+        parts.append(f"[bold red]◀ {escape(mark)}[/bold red]")
     if info.failure:
         parts.append(f"[red]failed: {escape(info.failure)}[/red]")
     return "  ".join(parts)
@@ -52,7 +52,7 @@ def wm_tree(snapshot: Sequence[NodeInfo], marks: ContentionMarks | None = None) 
     branches: dict[int, Tree] = {}
     root: Tree | None = None
     for info in snapshot:
-        label = node_markup(info, marks.mark_of(info.id))
+        label = node_markup(info, marks.label_of(info.id))
         if info.parent is None or info.parent not in branches:
             if root is None:
                 root = branches[info.id] = Tree(label)

@@ -54,3 +54,10 @@ def test_held_resources_show_on_running_behaviours(pizza_frames: list[TraceFrame
 
 def test_strings_are_escaped() -> None:
     assert dot_string('say "hi"\\now\nnext') == '"say \\"hi\\"\\\\now\\nnext"'
+
+
+def test_losers_say_what_they_wait_for(contended: TraceFrame) -> None:
+    statements = node_statements(wm_dot(contended.snapshot, contended.marks))
+    for decision in contended.decisions:
+        if not decision.won and decision.resource is not None:
+            assert f"waits for {decision.resource}" in statements[decision.node_id]

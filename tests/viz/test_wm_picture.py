@@ -21,7 +21,7 @@ from sas.viz.wm_picture import draw_wm, picture_geometry
 
 def expected_size(frame: TraceFrame, dpi: float) -> tuple[int, int]:
     layout = tree_layout(frame.snapshot)
-    labels = {p.info.id: node_lines(p.info, frame.marks.mark_of(p.info.id)) for p in layout.nodes}
+    labels = {p.info.id: node_lines(p.info, frame.marks.label_of(p.info.id)) for p in layout.nodes}
     return picture_geometry(layout, labels).size_px(dpi)
 
 
