@@ -30,11 +30,13 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from sas.errors import InputError
+    from sas.io.atomic import check_writable
     from sas.viz.figure_io import PICTURE_FORMATS, picture_format, save_figure
     from sas.viz.gantt import draw_gantt
     from sas.viz.run_timeline import read_timeline
 
     picture_format(args.out, PICTURE_FORMATS)
+    check_writable(args.out)
     if args.width <= 1 or args.dpi <= 0:
         raise InputError("--width must exceed 1 inch and --dpi be positive")
     timeline = read_timeline(args.trace)

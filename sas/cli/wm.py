@@ -49,12 +49,13 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sas.io.atomic import write_atomic
+    from sas.io.atomic import check_writable, write_atomic
     from sas.viz.figure_io import picture_format, save_figure
     from sas.viz.wm_dot import wm_dot
     from sas.viz.wm_picture import draw_wm
 
     file_format = picture_format(args.out, WM_FORMATS)
+    check_writable(args.out)
     if args.at is not None and args.at < 0:
         raise InputError(f"--at must not be negative, not {args.at}")
     if args.dpi is not None and args.dpi <= 0:

@@ -11,8 +11,8 @@ slider, buttons and the arrow keys, with no file or network access.
 from __future__ import annotations
 
 import html
+import io
 import os
-import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from sas.errors import InputError
-from sas.io.atomic import write_atomic
+from sas.io.atomic import check_writable, write_atomic
 from sas.trace.replay import Trace
 from sas.viz.figure_io import figure_bytes, figure_rgb, picture_format
 from sas.viz.layout import tree_layout
@@ -73,6 +73,7 @@ def animate_wm(
 ) -> int:
     """Write the animated WM of ``trace`` to ``path`` (.gif or .html); returns the frame count."""
     file_format = picture_format(path, ANIMATION_FORMATS)
+    check_writable(path)
     if fps <= 0:
         raise InputError(f"frames per second must be positive, not {fps}")
     cycles = chosen_cycles(trace_frames(trace), max_frames)
@@ -96,17 +97,13 @@ def _write_gif(trace: Trace, cycles: Sequence[int], path: Path, fps: float, dpi:
         }
         w, h = picture_geometry(layout, labels).size_px(dpi)
         width_px, height_px = max(width_px, w), max(height_px, h)
-    handle, name = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".gif", dir=path.parent)
-    os.close(handle)
-    try:
-        writer: Any = imageio.get_writer(name, mode="I", duration=1000.0 / fps, loop=0)
-        with writer:
-            for frame in _frames_at(trace, cycles):
-                figure = draw_wm(frame.snapshot, frame.marks, frame_title(trace, frame), dpi)
-                writer.append_data(_padded(figure_rgb(figure), height_px, width_px))
-        os.replace(name, path)
-    finally:
-        Path(name).unlink(missing_ok=True)
+    buffer = io.BytesIO()
+    writer: Any = imageio.get_writer(buffer, format="GIF", mode="I", duration=1000.0 / fps, loop=0)
+    with writer:
+        for frame in _frames_at(trace, cycles):
+            figure = draw_wm(frame.snapshot, frame.marks, frame_title(trace, frame), dpi)
+            writer.append_data(_padded(figure_rgb(figure), height_px, width_px))
+    write_atomic(path, buffer.getvalue())
 
 
 def _padded(rgb: np.ndarray, height_px: int, width_px: int) -> np.ndarray:

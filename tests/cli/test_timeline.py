@@ -36,6 +36,7 @@ def test_single_arm_run_has_one_row(tmp_path: Path) -> None:
         (["/nonexistent.jsonl", "--out", "g.png"], "cannot read trace"),
         (["TRACE", "--out", "g.bmp"], "must end in .png"),
         (["TRACE", "--out", "g.png", "--dpi", "0"], "--dpi be positive"),
+        (["TRACE", "--out", "/nonexistent/g.png"], "cannot write /nonexistent/g.png"),
     ],
 )
 def test_user_mistakes_exit_2(

@@ -64,6 +64,7 @@ def test_animation_needs_a_trace(tmp_path: Path, trace: Path) -> None:
         (["--out", "wm.dot", "--trace", "TRACE", "--at", "999"], "not 999"),
         (["oil", "--out", "wm.dot", "--trace", "TRACE"], "ran task pizza, not oil"),
         (["--out", "wm.dot", "--trace", "/nonexistent.jsonl"], "cannot read trace"),
+        (["--out", "/nonexistent/wm.png"], "cannot write /nonexistent/wm.png"),
     ],
 )
 def test_user_mistakes_exit_2_without_traceback(
