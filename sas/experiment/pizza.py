@@ -37,6 +37,7 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--ltm", metavar="FILE.schema", help="learned LTM (default: teach it synthetically)"
     )
     parser.add_argument("--teach-seed", type=int, default=0, help="synthetic teacher's seed")
+    parser.add_argument("--task", help="task to run (default: the LTM's top-level task)")
     parser.add_argument(
         "--conditions", default="both", choices=("both", "dual", "single"), help="conditions"
     )
@@ -85,8 +86,12 @@ def run(args: argparse.Namespace) -> int:
     schema = Path(args.ltm) if args.ltm else learned_ltm(out / "learned", args.teach_seed)
     if not schema.is_file():
         raise InputError(f"no learned LTM {schema}")
-    config = TrialConfig(str(schema.resolve()), str(scene_of(schema).resolve()))
-    config = TrialConfig(config.ltm_path, config.scene_path, max_time_s=args.max_time)
+    config = TrialConfig(
+        str(schema.resolve()),
+        str(scene_of(schema).resolve()),
+        task=args.task,
+        max_time_s=args.max_time,
+    )
     store = ResultStore(out, _identity(config))
     store.open()
     conditions = {

@@ -46,6 +46,9 @@ class ArmContactMonitor:
         self._geoms_b = np.flatnonzero(np.isin(model.geom_bodyid, second))
         model.geom_contype[self._geoms_a] |= ARM_CONTACT_BIT
         model.geom_conaffinity[self._geoms_b] |= ARM_CONTACT_BIT
+        # MuJoCo's broad phase filters on the bits of whole bodies, compiled from their geoms
+        model.body_contype[list(first)] |= ARM_CONTACT_BIT
+        model.body_conaffinity[list(second)] |= ARM_CONTACT_BIT
         self._side = np.zeros(model.ngeom, dtype=np.int8)
         self._side[self._geoms_a] = 1
         self._side[self._geoms_b] = 2

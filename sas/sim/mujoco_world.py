@@ -53,6 +53,7 @@ from sas.sim.layout import (
     PIZZA_RADIUS_M,
     TABLE_TOP_Z_M,
     draw_object_positions,
+    resting_height_m,
 )
 from sas.sim.work_areas import WorkAreas
 from sas.world.behaviour import Behaviour
@@ -274,6 +275,23 @@ class MujocoWorld:
     def add_observer(self, observer: Observer) -> None:
         """Call ``observer(world)`` after every control step (video, live views)."""
         self._observers.append(observer)
+
+    def move_object(self, name: str, position_m: FloatArray) -> None:
+        """Put bottle ``name`` upright at (x, y) of ``position_m`` (its z is the resting height),
+        at rest, unless a hand holds it: someone moved it on the table."""
+        import mujoco
+
+        if name not in BOTTLES:
+            raise InputError(f"no bottle {name!r} to move (bottles: {', '.join(BOTTLES)})")
+        if self.holder(name) is not None:
+            return
+        model, data = self.kitchen.model, self.kitchen.data
+        joint = model.body(name).jntadr[0]
+        qpos, qvel = model.jnt_qposadr[joint], model.jnt_dofadr[joint]
+        x, y = (float(v) for v in np.asarray(position_m, dtype=np.float64)[:2])
+        data.qpos[qpos : qpos + 7] = [x, y, resting_height_m(name), 1.0, 0.0, 0.0, 0.0]
+        data.qvel[qvel : qvel + 6] = 0.0
+        mujoco.mj_forward(model, data)
 
     def running_task(self, arm: str) -> str | None:
         """The task of the behaviour running on ``arm``, ``None`` if it is idle."""

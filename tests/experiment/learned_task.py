@@ -1,0 +1,44 @@
+"""A small learned LTM for the execution tests, taught here by the real teaching pipeline.
+
+The shipped synthetic teacher demonstrates one topping (take it, pour it on the pizza, put it
+back) with one arm; the demonstration goes through the MVNX reader, retargeting, the arm
+manager's segmentation, learning and binding, and the learned LTM is written next to the
+shipped pizza scene. A run of ``add(ARM,TOPPING)`` on it takes about ten simulated seconds.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from sas.language.parser import parse_task
+from sas.ltm import LTM
+from sas.resources import shipped_ltm
+from sas.sim.layout import AREAS, draw_object_positions
+from sas.teaching.events import read_events
+from sas.teaching.learned_ltm import write_learned_ltm
+from sas.teaching.mvnx import read_mvnx
+from sas.teaching.pipeline import teach_arm
+from sas.teaching.synthetic import teach_synthetic
+
+
+def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed: int = 0) -> Path:
+    """Teach ``topping`` to ``arm`` into ``folder/learned.schema``; returns its path."""
+    base = LTM.load(shipped_ltm("pizza.schema"))
+    script = f"take {topping}, pour on pizza, put it back"
+    demo = teach_synthetic(arm, folder, seed=seed, script=script)
+    capture = read_mvnx(demo.mvnx_path)
+    commands = read_events(demo.events_path, base.arms)
+    outcome = teach_arm(base, parse_task("pizza"), arm, capture, commands, demo.scene)
+    schema = folder / "learned.schema"
+    write_learned_ltm(schema, base, [outcome.teaching])
+    shutil.copyfile(shipped_ltm("pizza.scene.toml"), folder / "learned.scene.toml")
+    return schema
+
+
+def seed_with(name: str, area: str, start: int = 0) -> int:
+    """The first scene seed from ``start`` whose layout puts object ``name`` in ``area``."""
+    for seed in range(start, start + 1000):
+        if AREAS[area].contains(draw_object_positions(seed)[name]):
+            return seed
+    raise AssertionError(f"no seed puts {name} in the {area} area")
