@@ -1,6 +1,7 @@
 """Make the pictures of the README and the docs (``docs/images/*.png``) from real runs.
 
 - ``pipeline.png``: the teaching and execution flows of sas, drawn with matplotlib;
+- ``live.png``: the live terminal view of ``sas run --live`` at that cycle;
 - ``wm.png``: the working memory of the shipped pizza in the symbolic world (seed 2) at the
   first cycle where one arm waited for the other (``sas wm``'s picture);
 - ``robot_frame.png``: a frame of the learned pizza running on the simulated robot in MuJoCo,
@@ -23,6 +24,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from rich.console import RenderableType
 
 from sas.contention.resources import ResourceKind
 from sas.executive import Executive, ExecutiveConfig, run_until_done
@@ -149,6 +151,56 @@ def symbolic_wm(path: Path, folder: Path) -> None:
     raise RuntimeError("no arm waited for an object in the symbolic pizza")
 
 
+def terminal_png(path: Path, renderable: RenderableType, columns: int = 120) -> None:
+    """Draw a rich renderable as a dark terminal would show it (DejaVu Sans Mono, 15 px)."""
+    from matplotlib import font_manager
+    from PIL import Image, ImageDraw, ImageFont
+    from rich.console import Console
+    from rich.terminal_theme import MONOKAI
+
+    console = Console(width=columns, force_terminal=True, color_system="truecolor")
+    lines = console.render_lines(renderable, console.options, pad=True)
+    font = ImageFont.truetype(font_manager.findfont("DejaVu Sans Mono"), 15)
+    cell_w, cell_h = round(font.getlength("M")), 19
+    image = Image.new("RGB", (columns * cell_w + 24, len(lines) * cell_h + 24), (30, 30, 30))
+    draw = ImageDraw.Draw(image)
+    for row, line in enumerate(lines):
+        column = 0
+        for segment in line:
+            red, green, blue = 220, 220, 220
+            style = segment.style
+            if style is not None and style.color is not None:
+                red, green, blue = style.color.get_truecolor(MONOKAI)
+            if style is not None and style.dim:
+                red, green, blue = red // 2 + 40, green // 2 + 40, blue // 2 + 40
+            draw.text(
+                (12 + column * cell_w, 12 + row * cell_h),
+                segment.text,
+                font=font,
+                fill=(red, green, blue),
+            )
+            column += len(segment.text)
+    write_png(path, np.asarray(image))
+
+
+def live_view(path: Path, folder: Path) -> None:
+    """The live view of the symbolic pizza (seed 2) right after its first object contention."""
+    from sas.viz.live import LiveView
+
+    executive = Executive(PIZZA, SymbolicWorld(SCENE, 2))
+    view = LiveView(executive, console=None)
+    while True:
+        report = executive.cycle()
+        view.add(report)
+        if any(
+            not d.won and d.resource is not None and d.resource.kind is ResourceKind.OBJECT
+            for d in report.decisions
+        ):
+            break
+        executive.world.advance(None)
+    terminal_png(path, view.renderable())
+
+
 def learned_pizza(folder: Path) -> LTM:
     teachings = []
     for seed, arm in enumerate(PIZZA.arms):
@@ -204,6 +256,7 @@ def main() -> int:
         folder = Path(scratch)
         pipeline(IMAGES / "pipeline.png")
         symbolic_wm(IMAGES / "wm.png", folder)
+        live_view(IMAGES / "live.png", folder)
         robot_run(IMAGES / "robot_frame.png", IMAGES / "timeline.png", folder)
     for name in sorted(p.name for p in IMAGES.glob("*.png")):
         print(f"docs/images/{name}")
