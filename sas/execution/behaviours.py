@@ -77,6 +77,7 @@ class PrimitiveMotion(Behaviour):
         self.frame = SegmentFrame(np.zeros(3), 0.0)
         self.arch = Arch(np.zeros(3), np.zeros(3))
         self._positions_m = np.zeros((1, 3))
+        self._shaped_m = np.zeros((1, 3))
         self._rotations = np.eye(3)[None]
         self._step = 0
         self._target_m = np.zeros(3)
@@ -123,6 +124,7 @@ class PrimitiveMotion(Behaviour):
                 self.plant.carried(arm),
             )
         self.arch = Arch(start, goal.copy(), lift, lower)
+        self._shaped_m = self.arch.apply_all(self._positions_m)
         self._step = 0
         self._send()
 
@@ -182,8 +184,7 @@ class PrimitiveMotion(Behaviour):
 
     def _send(self) -> None:
         index = min(self._step, len(self._positions_m) - 1)
-        local = self._positions_m[index]
-        self._target_m = self.frame.to_world(self.arch.apply(local))
+        self._target_m = self.frame.to_world(self._shaped_m[index])
         self._target_rotation = self.frame.rotation_to_world(self._rotations[index])
         self.plant.set_hand_target(self.spec.arm, self._target_m, self._target_rotation)
 

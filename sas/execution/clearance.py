@@ -100,15 +100,23 @@ class Arch:
     def apply(self, position_m: FloatArray) -> FloatArray:
         """The reshaped position (3,) of a DS position ``position_m`` (3,); the DS position
         itself when the arch is flat."""
+        reshaped: FloatArray = self.apply_all(np.asarray(position_m, dtype=np.float64)[None])[0]
+        return reshaped
+
+    def apply_all(self, positions_m: FloatArray) -> FloatArray:
+        """:meth:`apply` of every row of ``positions_m`` (n, 3) at once."""
+        positions = np.asarray(positions_m, dtype=np.float64)
         if self.lift_m == 0.0 and self.lower_m == 0.0:
-            return np.asarray(position_m, dtype=np.float64)
-        u = self.progress(position_m)
+            return positions.copy()
         line = self.goal_m - self.start_m
-        residual = np.asarray(position_m) - (self.start_m + u * line)
+        length2 = float(line @ line)
+        if length2 < 1e-12:
+            return positions.copy()
+        u = np.clip((positions - self.start_m) @ line / length2, 0.0, 1.0)
+        residual = positions - (self.start_m + np.outer(u, line))
         travel, height = profile(u, self.lift_m, self.lower_m, self.ramp)
-        reshaped: FloatArray = (
-            self.start_m + float(travel) * line + residual + np.array([0.0, 0.0, float(height)])
-        )
+        reshaped: FloatArray = self.start_m + np.outer(travel, line) + residual
+        reshaped[:, 2] += height
         return reshaped
 
 

@@ -71,16 +71,24 @@ class MujocoWorldSettings:
     """Rates and limits of the MuJoCo world.
 
     ``control_period_s`` (0.01 s: the suit's 100 Hz) is the behaviours' and the IK's period;
-    the physics steps at the model's 2 ms under it. The controller's ramp limits are raised above
-    the teacher's hand speeds (the primitives are smooth, so the ramp only guards against jumps).
+    the physics steps at the model's 2 ms under it. An arm that does not take part in the run
+    rests with its hand at ``rest_m`` (y mirrored to its side: beside the body, below the
+    shoulder, off the table), out of the working arm's way. The controller's ramp limits are
+    raised above the teacher's hand speeds (the primitives are smooth: the ramp only guards
+    against jumps), and one DLS iteration per control step is enough to track targets that move
+    at most a centimetre a step (two give the same runs to the centisecond, 20 % slower).
     """
 
     control_period_s: float = 0.01
     position_tolerance_m: float = 1e-3
+    rest_m: tuple[float, float, float] = (0.10, 0.40, 0.90)
     motion: MotionSettings = field(default_factory=MotionSettings)
     controller: ControllerSettings = field(
         default_factory=lambda: ControllerSettings(
-            control_period_s=0.01, max_speed_m_s=1.5, max_angular_speed_rad_s=4.0
+            control_period_s=0.01,
+            max_speed_m_s=1.5,
+            max_angular_speed_rad_s=4.0,
+            iterations_per_update=1,
         )
     )
 
@@ -129,9 +137,16 @@ class MujocoWorld:
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in BOTTLES}
         self._behaviours: dict[str, Behaviour] = {}
+        for arm in robot_arms:
+            if arm not in self._arms:
+                self._rest(arm)
         self._observers: list[Observer] = []
         self._reported_facts: frozenset[str] = frozenset()
-        self._reported_m: dict[str, FloatArray] = {}
+        self._reported_names = (*self._arms, *self._object_body)
+        self._reported_bodies = np.array(
+            [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
+        )
+        self._reported_m = np.full((len(self._reported_names), 3), np.inf)
 
     # ------------------------------------------------------------------ World protocol
 
@@ -158,12 +173,12 @@ class MujocoWorld:
         facts = self.facts()
         added, removed = facts - self._reported_facts, self._reported_facts - facts
         self._reported_facts = facts
-        moved: dict[str, np.ndarray] = {}
-        for name, position in self.positions().items():
-            last = self._reported_m.get(name)
-            if last is None or np.linalg.norm(position - last) > self.settings.position_tolerance_m:
-                moved[name] = position
-                self._reported_m[name] = position.copy()
+        now = self.kitchen.data.xpos[self._reported_bodies]
+        moved_rows = np.flatnonzero(
+            np.linalg.norm(now - self._reported_m, axis=1) > self.settings.position_tolerance_m
+        )
+        self._reported_m[moved_rows] = now[moved_rows]
+        moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
         return WorldChanges(added, removed, moved)
 
     def start(self, behaviour: BehaviourSpec) -> None:
@@ -304,6 +319,13 @@ class MujocoWorld:
         if arm not in self._arms:
             raise InputError(f"world has no arm {arm!r} (arms: {', '.join(self._arms)})")
         return arm
+
+    def _rest(self, arm: str) -> None:
+        """Send the idle ``arm``'s hand to its resting place beside the body."""
+        x, y, z = self.settings.rest_m
+        side = 1.0 if self._shoulders[arm][1] >= 0.0 else -1.0
+        _, rotation = self.commanded_hand_pose(arm)
+        self.controller.set_target(arm, np.array([x, side * abs(y), z]), rotation)
 
     def _control_step(self) -> None:
         self.controller.update()

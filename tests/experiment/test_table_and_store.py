@@ -1,0 +1,98 @@
+"""Table I from results, and the output folder: results, resume, refusal of a mixed folder."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from sas.errors import InputError
+from sas.experiment.lower_bound import LowerBound
+from sas.experiment.store import ResultStore
+from sas.experiment.table import render_lines, table_one
+from sas.experiment.trial import Condition, Interval, TrialResult
+
+
+def _result(condition: Condition, seed: int, time_s: float, status: str = "done") -> TrialResult:
+    return TrialResult(
+        condition,
+        seed,
+        ("left", "right") if condition is Condition.DUAL else ("left",),
+        status,
+        time_s,
+        int(time_s * 100),
+        "" if status == "done" else "stuck",
+        0,
+        (
+            Interval(
+                "left",
+                "segment(subtask(left,take,oil),1)",
+                "subtask(left,take,oil)",
+                "add(A_1,oil)",
+                0.0,
+                1.5,
+                "success",
+            ),
+        ),
+        LowerBound(time_s * 0.9, ("subtask(left,take,oil)",), 2.0, "pizza"),
+        wall_s=1.0,
+    )
+
+
+def test_the_gain_is_computed_as_the_paper_does() -> None:
+    results = [_result(Condition.DUAL, 0, 281.6), _result(Condition.SINGLE, 0, 332.4)]
+    table = table_one(results)
+    assert round(100 * table.gain, 2) == 18.04  # the paper's 18.04 % for 332.4 vs 281.6 s
+    assert table.bound_s == pytest.approx(0.9 * 281.6)
+    assert table.bound_excess == pytest.approx(1 / 0.9 - 1)
+    assert any("18.04 %" in line for line in render_lines(table))
+
+
+def test_failed_trials_count_against_success_but_not_in_the_times() -> None:
+    results = [
+        _result(Condition.DUAL, 0, 20.0),
+        _result(Condition.DUAL, 1, 30.0),
+        _result(Condition.DUAL, 2, 5.0, status="stuck"),
+    ]
+    row = table_one(results).row(Condition.DUAL)
+    assert row is not None
+    assert (row.trials, row.successes) == (3, 2)
+    assert row.success_rate == pytest.approx(2 / 3)
+    assert row.mean_s == 25.0 and row.std_s == pytest.approx(math.sqrt(50.0))
+    assert math.isnan(table_one(results).gain)  # no single-arm row
+
+
+def test_a_result_survives_its_json_form() -> None:
+    result = _result(Condition.SINGLE, 7, 36.5)
+    again = TrialResult.from_data(json.loads(json.dumps(result.to_data())))
+    assert again == result
+
+
+def test_the_store_keeps_trials_and_writes_results(tmp_path: Path) -> None:
+    config = {"experiment": "pizza", "ltm_sha256": "abc"}
+    store = ResultStore(tmp_path / "out", config)
+    store.open()
+    results = [_result(Condition.DUAL, 0, 24.0), _result(Condition.SINGLE, 0, 36.0)]
+    for result in results:
+        store.save(result)
+    resumed = ResultStore(tmp_path / "out", dict(config))
+    resumed.open()
+    assert resumed.finished() == {(r.condition, r.seed): r for r in results}
+    resumed.write_results(results, table_one(results).to_data())
+    rows = list(csv.DictReader((tmp_path / "out" / "results.csv").open()))
+    assert [(r["condition"], r["success"], r["time_s"]) for r in rows] == [
+        ("dual", "1", "24.00"),
+        ("single", "1", "36.00"),
+    ]
+    document = json.loads((tmp_path / "out" / "results.json").read_text())
+    assert document["table"]["rows"][0]["condition"] == "dual"
+    assert len(document["trials"]) == 2
+
+
+def test_a_folder_of_another_configuration_is_refused(tmp_path: Path) -> None:
+    ResultStore(tmp_path, {"ltm_sha256": "abc"}).open()
+    with pytest.raises(InputError, match="another configuration"):
+        ResultStore(tmp_path, {"ltm_sha256": "def"}).open()
