@@ -1,7 +1,8 @@
 """``sas demo [--out DIR] [--fast]``: the whole story on the shipped pizza task, in a few minutes.
 
-1. **Teach** both arms with the shipped synthetic teacher (``sas teach --synthetic``): a
-   demonstration per arm, retargeted, segmented, learned and bound to the pizza task.
+1. **Teach** both arms with the shipped synthetic teacher (``sas teach --synthetic --seed``
+   ``TEACH_SEED``, see :mod:`sas.experiment.pizza`): a demonstration per arm, retargeted,
+   segmented, learned and bound to the pizza task.
 2. **Execute** the learned task with both arms on the simulated robot (MuJoCo), the scene drawn
    from ``--seed``, while recording a video at 10 frames per simulated second with each arm's
    current subtask written on the frames.
@@ -22,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from sas.errors import InputError
+from sas.experiment.pizza import TEACH_SEED
 
 
 def register(subparsers: Any) -> None:
@@ -33,7 +35,9 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("--out", default="sas-demo", help="output folder (default: sas-demo)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the scene (0)")
-    parser.add_argument("--teach-seed", type=int, default=0, help="seed of the teacher (0)")
+    parser.add_argument(
+        "--teach-seed", type=int, default=TEACH_SEED, help=f"seed of the teacher ({TEACH_SEED})"
+    )
     parser.add_argument(
         "--fast", action="store_true", help="skip the single-arm comparison, smaller video"
     )
