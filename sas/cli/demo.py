@@ -38,9 +38,7 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--teach-seed", type=int, default=TEACH_SEED, help=f"seed of the teacher ({TEACH_SEED})"
     )
-    parser.add_argument(
-        "--fast", action="store_true", help="skip the single-arm comparison, smaller video"
-    )
+    parser.add_argument("--fast", action="store_true", help="skip the single-arm comparison run")
     parser.set_defaults(handler=run)
 
 
