@@ -246,6 +246,7 @@ def run_trial(
     symbolic = config.world == "symbolic"
     dt_s = None if symbolic else executive.config.period_s
     cycles = 1_000_000 if symbolic else int(config.max_time_s / executive.config.period_s) + 1
+
     def observe(report: CycleReport) -> None:
         recorder.add(report)
         if on_report is not None:
