@@ -151,7 +151,7 @@ class _Recorder:
 
     executive: Any
     nodes: dict[int, TaskNode] = field(default_factory=dict)
-    open: dict[int, tuple[str, str, float, bool, tuple[str, ...]]] = field(default_factory=dict)
+    running: dict[int, tuple[str, str, float, bool, tuple[str, ...]]] = field(default_factory=dict)
     spans: list[Span] = field(default_factory=list)
     intervals: list[Interval] = field(default_factory=list)
 
@@ -163,11 +163,11 @@ class _Recorder:
         for allocation in report.allocated:
             self._keep(allocation.node_id)
         for ended in (*report.ended, *report.stopped):
-            if ended.node_id in self.open:
+            if ended.node_id in self.running:
                 status = ended.status.value if ended in report.ended else "stopped"
                 self._close(ended.node_id, report.time_s, status)
         for spec in report.started:
-            self.open[spec.node_id] = (
+            self.running[spec.node_id] = (
                 spec.arm,
                 spec.task,
                 report.time_s,
@@ -176,7 +176,7 @@ class _Recorder:
             )
 
     def finish(self, time_s: float) -> None:
-        for node_id in list(self.open):
+        for node_id in list(self.running):
             self._close(node_id, time_s, "running")
 
     def _keep(self, node_id: int) -> None:
@@ -195,7 +195,7 @@ class _Recorder:
         )
 
     def _close(self, node_id: int, end_s: float, status: str) -> None:
-        arm, task, start_s, segment, objects = self.open.pop(node_id)
+        arm, task, start_s, segment, objects = self.running.pop(node_id)
         self.spans.append(Span(node_id, task, start_s, end_s, segment, objects))
         node = self.nodes.get(node_id)
         parent = self.nodes.get(node.parent) if node is not None and node.parent else None

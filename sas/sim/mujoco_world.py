@@ -308,6 +308,10 @@ class MujocoWorld:
         data.qvel[qvel : qvel + 6] = 0.0
         mujoco.mj_forward(model, data)
 
+    def behaviour(self, arm: str) -> Behaviour | None:
+        """The behaviour last started on ``arm`` (``None`` if none, or it was stopped)."""
+        return self._behaviours.get(self._arm(arm))
+
     def running_task(self, arm: str) -> str | None:
         """The task of the behaviour running on ``arm``, ``None`` if it is idle."""
         behaviour = self._behaviours.get(arm)

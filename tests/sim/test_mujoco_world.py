@@ -126,7 +126,7 @@ def test_a_goal_in_the_target_frame_follows_the_object(learned: LTM, tomato_left
     world.start(spec)
     for _ in range(30):
         world.advance(world.control_period_s)
-    behaviour = world._behaviours["left"]
+    behaviour = world.behaviour("left")
     assert isinstance(behaviour, PrimitiveMotion)
     old_goal = behaviour.frame.to_world(goal_local)
     shift = np.array([0.04, -0.03, 0.0])
