@@ -10,10 +10,6 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from sas.ltm.checks import check
-from sas.ltm.diagnostics import Severity
-from sas.ltm.loader import bulk_allocation, load_files
-
 
 def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
@@ -26,6 +22,10 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sas.ltm.checks import check
+    from sas.ltm.diagnostics import Severity
+    from sas.ltm.loader import bulk_allocation, load_files
+
     errors = warnings = 0
     for file in args.files:
         with bulk_allocation():

@@ -6,7 +6,10 @@ prints the paper's Table I; each experiment adds its own options.
 
 from __future__ import annotations
 
+import functools
 from typing import Any
+
+from sas.cli.lazy import LazyParser
 
 
 def register(subparsers: Any) -> None:
@@ -17,11 +20,15 @@ def register(subparsers: Any) -> None:
         help="run an experiment (pizza: the paper's Table I)",
         description="Run a registered experiment and write its results.",
     )
-    experiments = parser.add_subparsers(dest="experiment", required=True, metavar="NAME")
+    # Each experiment's module (which may import the executive) is imported only when that
+    # experiment is on the command line: see LazyParser.
+    experiments = parser.add_subparsers(
+        dest="experiment", required=True, metavar="NAME", parser_class=LazyParser
+    )
     for name in experiment_names():
-        register_experiment(
+        experiments.add_parser(
             name,
-            experiments.add_parser(
-                name, help=DESCRIPTIONS.get(name, ""), description=DESCRIPTIONS.get(name, "")
-            ),
+            help=DESCRIPTIONS.get(name, ""),
+            description=DESCRIPTIONS.get(name, ""),
+            configure=functools.partial(register_experiment, name),
         )

@@ -13,7 +13,6 @@ from typing import Any
 from sas.errors import SasError
 from sas.io.atomic import write_atomic
 from sas.language.errors import SchemaSyntaxError
-from sas.language.parser import parse_text, read_source
 from sas.language.printer import format_file
 
 
@@ -32,6 +31,8 @@ def register(subparsers: Any) -> None:
 
 def canonical_text(text: str, file: str) -> str:
     """The canonical form of ``text``; SasError if it would change the statements."""
+    from sas.language.parser import parse_text
+
     tree = parse_text(text, file)
     formatted = format_file(tree)
     if parse_text(formatted, file).statements != tree.statements:
@@ -40,6 +41,8 @@ def canonical_text(text: str, file: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sas.language.parser import read_source
+
     status = 0
     for file in args.files:
         text = read_source(file)

@@ -13,6 +13,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from sas.cli.lazy import LazyChoices
 from sas.errors import InputError
 
 if TYPE_CHECKING:
@@ -24,8 +25,6 @@ if TYPE_CHECKING:
 
 
 def register(subparsers: Any) -> None:
-    from sas.world.factory import world_names
-
     parser = subparsers.add_parser(
         "run",
         help="run a task to completion on a world",
@@ -34,7 +33,11 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("file", metavar="FILE", help=".schema file with the task")
     parser.add_argument(
-        "--world", default="symbolic", choices=world_names(), help="world to run on"
+        "--world",
+        default="symbolic",
+        choices=LazyChoices("sas.world.factory:world_names"),
+        metavar="WORLD",  # a metavar, so that argparse reads the choices only for help
+        help="world to run on: %(choices)s (default: %(default)s)",
     )
     parser.add_argument(
         "--arms", default="both", help="both, or one arm name (left, right): the arms to use"

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sas.errors import InputError
 from sas.language.ast import Condition, Term, TrueCond
-from sas.language.parser import parse_task
 from sas.language.printer import condition_str, string_literal, term_str
-from sas.ltm.repository import LTM, Method
+
+if TYPE_CHECKING:
+    from sas.ltm.repository import LTM, Method
 
 
 def register(subparsers: Any) -> None:
@@ -97,6 +98,9 @@ def _children(method: Method, indent: str) -> list[_Pending]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from sas.language.parser import parse_task
+    from sas.ltm.repository import LTM
+
     ltm = LTM.load(args.file)
     for line in tree_lines(ltm, parse_task(args.task)):
         print(line)
