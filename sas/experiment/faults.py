@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import enum
 import json
+import tempfile
 import time
 import traceback
 from collections.abc import Callable, Mapping, Sequence
@@ -385,19 +386,31 @@ def save_results(path: Path, results: Sequence[FaultTrialResult]) -> None:
 
 def register(parser: argparse.ArgumentParser) -> None:
     """Options and handler of ``sas experiment faults``."""
+    from sas.experiment.pizza import TEACH_SEED
     from sas.world.factory import world_names
 
-    parser.add_argument("--trials", type=int, default=10, help="seeds per fault kind (N)")
+    parser.add_argument("--trials", type=int, default=10, help="seeds per fault kind (N, 10)")
     parser.add_argument("--seed", type=int, default=0, help="first seed; trials use seed..seed+N-1")
-    parser.add_argument("--world", default="symbolic", choices=world_names())
+    parser.add_argument("--world", default="symbolic", choices=world_names(), help="world")
     parser.add_argument(
         "--faults",
         default=",".join(k.value for k in FaultKind),
         help="comma-separated fault kinds (default: all five)",
     )
-    parser.add_argument("--file", help=".schema file (default: the shipped pizza.schema)")
-    parser.add_argument("--scene", help="scene file (default: FILE's .scene.toml)")
-    parser.add_argument("--out", help="keep finished trials in this JSON Lines file")
+    parser.add_argument(
+        "--ltm",
+        metavar="FILE.schema",
+        help="task LTM (default: the shipped pizza; with --world mujoco, a pizza taught by the "
+        "synthetic teacher)",
+    )
+    parser.add_argument(
+        "--teach-seed",
+        type=int,
+        default=TEACH_SEED,
+        help=f"synthetic teacher's seed ({TEACH_SEED})",
+    )
+    parser.add_argument("--scene", help="scene file (default: the LTM's .scene.toml)")
+    parser.add_argument("--out", metavar="FILE.jsonl", help="keep finished trials in this file")
     parser.add_argument("--resume", action="store_true", help="keep the trials already in --out")
     parser.add_argument("--verbose", action="store_true", help="print every trial's reasons")
     parser.set_defaults(handler=handle)
@@ -405,7 +418,7 @@ def register(parser: argparse.ArgumentParser) -> None:
 
 def handle(args: argparse.Namespace) -> int:
     from sas.cli.run import scene_path_for
-    from sas.resources import shipped_ltm
+    from sas.io.atomic import check_writable
     from sas.world.scene import load_scene
 
     if args.trials < 1:
@@ -415,23 +428,41 @@ def handle(args: argparse.Namespace) -> int:
     if args.resume and args.out is None:
         raise InputError("--resume needs --out FILE.jsonl")
     kinds = _kinds(args.faults)
-    schema_file = Path(args.file) if args.file else shipped_ltm("pizza.schema")
-    ltm = LTM.load(schema_file)
-    scene = load_scene(scene_path_for(schema_file, args.scene))
     out = Path(args.out) if args.out else None
-    seeds = range(args.seed, args.seed + args.trials)
+    if out is not None:
+        check_writable(out)
+    with tempfile.TemporaryDirectory() as scratch:
+        schema_file = _ltm_file(args, out, Path(scratch))
+        ltm = LTM.load(schema_file)
+        scene = load_scene(scene_path_for(schema_file, args.scene))
+        seeds = range(args.seed, args.seed + args.trials)
 
-    def show(result: FaultTrialResult) -> None:
-        if args.verbose:
-            print(f"{result.kind} seed {result.seed}: {result.outcome}  {result.fault}")
-            for reason in result.reasons:
-                print(f"    {reason}")
+        def show(result: FaultTrialResult) -> None:
+            if args.verbose:
+                print(f"{result.kind} seed {result.seed}: {result.outcome}  {result.fault}")
+                for reason in result.reasons:
+                    print(f"    {reason}")
 
-    results = run_experiment(ltm, scene, kinds, seeds, args.world, out, args.resume, show)
-    results = [r for r in results if r.kind in {k.value for k in kinds} and r.world == args.world]
+        results = run_experiment(ltm, scene, kinds, seeds, args.world, out, args.resume, show)
+    wanted = {k.value for k in kinds}
+    results = [r for r in results if r.kind in wanted and r.world == args.world]
     print_table(results, args.world)
     bad = sum(r.outcome in ("hung", "crashed") for r in results)
     return 1 if bad else 0
+
+
+def _ltm_file(args: argparse.Namespace, out: Path | None, scratch: Path) -> Path:
+    """``--ltm``, else the shipped pizza, else (MuJoCo) a pizza taught by the synthetic
+    teacher, kept next to ``--out`` so that a resumed experiment runs the same LTM."""
+    from sas.experiment.pizza import learned_ltm
+    from sas.resources import shipped_ltm
+
+    if args.ltm:
+        return Path(args.ltm)
+    if args.world == "symbolic":
+        return shipped_ltm("pizza.schema")
+    folder = out.with_name(out.name + ".learned") if out is not None else scratch
+    return learned_ltm(folder, args.teach_seed)
 
 
 def _kinds(text: str) -> list[FaultKind]:

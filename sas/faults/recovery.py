@@ -40,31 +40,40 @@ class Retargeter:
 
     def __init__(self, executive: Executive) -> None:
         self.executive = executive
+        world = executive.world
+        self._world = world if isinstance(world, Retargetable) else None
         self.retargets: list[tuple[float, str, str]] = []
+        #: Node id of a running reach -> where its target was when it was last aimed at (m).
         self._aimed_at: dict[int, np.ndarray] = {}
 
     def after(self, report: CycleReport) -> None:
         """Look at the cycle's moved positions and re-aim what must be re-aimed."""
-        world = self.executive.world
+        if self._world is None:
+            return
         running = self.executive.running()
         for node_id in [n for n in self._aimed_at if n not in running.values()]:
             del self._aimed_at[node_id]
-        if not isinstance(world, Retargetable):
+        if report.started:
+            positions = self.executive.world.positions()
+            for started in report.started:
+                if started.target is not None and started.target in positions:
+                    self._aimed_at[started.node_id] = np.asarray(
+                        positions[started.target], dtype=float
+                    )
+        if not report.inputs.positions_m or not self._aimed_at:
             return
         moved = _moved(report)
         facts = self.executive.facts()
         for arm, node_id in running.items():
             spec = self.executive.wm[node_id].spec
             target = spec.target if spec is not None else None
-            if target is None or f"{arm}.{target}.taken" in facts:
+            if target is None or target not in moved or node_id not in self._aimed_at:
                 continue
-            if node_id not in self._aimed_at:
-                self._aimed_at[node_id] = self.executive.world.positions().get(target, np.zeros(3))
-            if target not in moved:
-                continue
+            if f"{arm}.{target}.taken" in facts:
+                continue  # carried by its own hand: it moves with the reach
             position = moved[target]
             if np.linalg.norm(position - self._aimed_at[node_id]) > RETARGET_TOLERANCE_M:
-                world.retarget(arm)
+                self._world.retarget(arm)
                 self._aimed_at[node_id] = position
                 self.retargets.append((report.time_s, arm, target))
 

@@ -76,6 +76,14 @@ BAD_INPUT = [
     (["teach", "--synthetic", "--arms", "middle"], r"unknown arm 'middle' \(arms: both, left"),
     (["teach", "--synthetic", "--seed", "-3"], r"--seed must not be negative, not -3"),
     (["teach", "--arm", "left"], r"give --arm, --demo and --events \(or --synthetic\)"),
+    # sas experiment faults
+    (["experiment", "faults", "--trials", "0"], r"--trials must be at least 1, not 0"),
+    (["experiment", "faults", "--seed", "-2"], r"--seed must not be negative, not -2"),
+    (["experiment", "faults", "--faults", "explode"], r"unknown fault 'explode' \(faults: obj"),
+    (["experiment", "faults", "--resume"], r"--resume needs --out FILE.jsonl"),
+    (["experiment", "faults", "--out", "afile/f.jsonl"], r"cannot write afile/f.jsonl"),
+    (["experiment", "faults", "--out", "garbage.jsonl", "--resume"], r"not a results file"),
+    (["experiment", "faults", "--ltm", "syntax.schema"], r"syntax.schema:3:21: error"),
     # sas show, fmt, replay, timeline
     (["show", PIZZA, "bake"], r"no schema or primitive matches the task bake"),
     (["show", "syntax.schema", "t"], r"syntax.schema:3:21: error"),
@@ -174,3 +182,18 @@ def test_the_command_shows_a_traceback_only_with_debug(folder: Path) -> None:
     debug = run_sas("--debug", "run", "syntax.schema", cwd=folder)
     assert debug.returncode != 0
     assert "Traceback" in debug.stderr and "SchemaCheckError" in debug.stderr
+
+
+def test_experiment_faults_prints_its_table_and_resumes(
+    folder: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["experiment", "faults", "--faults", "unreachable,object_moved", "--out", "f.jsonl"]
+    status, out, _ = sas([*argv, "--trials", "1"], capsys)
+    assert status == 0
+    assert "unreachable" in out and "object_moved" in out and "hung" in out
+    first = (folder / "f.jsonl").read_text().splitlines()
+    assert len(first) == 2
+    status, out, _ = sas([*argv, "--trials", "2", "--resume"], capsys)
+    assert status == 0
+    lines = (folder / "f.jsonl").read_text().splitlines()
+    assert len(lines) == 4 and lines[:2] == first

@@ -11,8 +11,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from sas.cli.main import main
 from sas.experiment.faults import FaultOutcome, Nominal, nominal_run, run_fault_trial
+from sas.experiment.pizza import TEACH_SEED, learned_ltm, scene_of
 from sas.faults import FaultInjector, FaultKind, object_dropped, object_moved, object_removed
 from sas.faults.actuator import actuator_for
 from sas.faults.mujoco_actuator import MujocoActuator
@@ -25,9 +25,8 @@ from sas.world.scene import Scene, load_scene
 
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> tuple[LTM, Scene]:
-    out = tmp_path_factory.mktemp("learned") / "pizza.schema"
-    assert main(["teach", "--synthetic", "--out", str(out)]) == 0
-    return LTM.load(out), load_scene(out.with_name("pizza.scene.toml"))
+    schema = learned_ltm(tmp_path_factory.mktemp("learned"), TEACH_SEED)
+    return LTM.load(schema), load_scene(scene_of(schema))
 
 
 @pytest.fixture(scope="module")
