@@ -6,6 +6,9 @@ base frame (base at the origin facing +x, left arm on +y, metres)::
     table_height_m = 0.75
     speed_m_s = 0.25                       # hand speed of the symbolic world
     separation_m = 0.08                    # least distance between drawn object positions
+    hover_m = 0.10                         # the hand works this far above an object
+    approach_m = 0.10                      # a FOA ends this short of its target's work point
+    at_m = 0.02                            # "the hand is at the object" tolerance
 
     [areas.central]
     min_m = [0.35, -0.12]                  # x, y box on the table
@@ -26,9 +29,28 @@ base frame (base at the origin facing +x, left arm on +y, metres)::
     adds = ["{A}.{O}.taken"]
     removes = ["{A}.hand.free"]
 
+    [actions.grasp]                        # a learned primitive: closes the hand where it is
+    duration_s = 0.5
+    moves_to = "hand"
+    closes = true                          # {G}: the object the hand is at, else FAILURE
+    adds = ["{A}.{G}.taken"]
+    removes = ["{A}.hand.free"]
+
+    [actions.noa]
+    moves_to = "target"
+    holding_adds = ["{H}.used"]            # at the end, at the target, holding {H}
+    holding_targets = ["pizza"]            # only at these targets (empty: any)
+
 In effect templates ``{A}`` is the arm, ``{O}`` the subject object (the first object of the
-behaviour) and ``{T}`` its target. Object positions are drawn from a seed inside their areas
-(:func:`draw_positions`), so a scene plus a seed fixes a trial.
+behaviour), ``{T}`` its target, ``{H}`` the object the arm holds when the action ends and ``{G}``
+the object a closing hand closed on; a template naming ``{H}`` or ``{G}`` when there is none is
+skipped. ``moves_to`` is ``target`` (the target's work point, ``hover_m`` above it; a target in
+the arm's own hand: the hand stays), ``origin`` (above where the subject was taken from),
+``approach`` (towards the target's work point, stopping ``approach_m`` short of it; a target
+in the arm's own hand is carried all the way back above its origin) or ``hand`` (no travel).
+The hand is *at* an object when it is within ``at_m`` of its work point. Object positions are
+drawn from a seed inside their areas (:func:`draw_positions`), so a scene plus a seed fixes a
+trial.
 """
 
 from __future__ import annotations
@@ -46,10 +68,13 @@ from sas.errors import InputError
 
 
 class MoveTarget(enum.Enum):
-    """Where an action moves the hand: to its target object, or back to the subject's origin."""
+    """Where an action moves the hand: to its target object's work point, back to the subject's
+    origin, towards the target (stopping ``approach_m`` short: a FOA), or nowhere."""
 
     TARGET = "target"
     ORIGIN = "origin"
+    APPROACH = "approach"
+    HAND = "hand"
 
 
 @dataclass(frozen=True)
@@ -87,13 +112,24 @@ class ObjectSpec:
 
 @dataclass(frozen=True)
 class ActionEffect:
-    """What a leaf with this verb does in the symbolic world: travel, wait, change facts."""
+    """What a leaf with this verb (or a primitive of this kind) does in the symbolic world:
+    travel, wait, change facts.
+
+    ``closes``: the hand closes on the object it is at (``{G}``); with none, or with another
+    object than the subject, the action fails. ``holding_adds`` apply when the action ends with
+    the hand at its target (one of ``holding_targets``, any if empty) while the arm holds
+    another object ``{H}``: a near-object action over the pizza with a bottle in the hand pours
+    it.
+    """
 
     verb: str
     duration_s: float = 1.0
     moves_to: MoveTarget = MoveTarget.TARGET
     adds: tuple[str, ...] = ()
     removes: tuple[str, ...] = ()
+    closes: bool = False
+    holding_adds: tuple[str, ...] = ()
+    holding_targets: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -108,6 +144,8 @@ class Scene:
     speed_m_s: float = 0.25
     separation_m: float = 0.08
     hover_m: float = 0.10
+    approach_m: float = 0.10
+    at_m: float = 0.02
     source: str = field(default="", compare=False)
 
     def area_of(self, position_m: np.ndarray) -> str | None:
@@ -147,6 +185,8 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
         "speed_m_s": scene.speed_m_s,
         "separation_m": scene.separation_m,
         "hover_m": scene.hover_m,
+        "approach_m": scene.approach_m,
+        "at_m": scene.at_m,
         "areas": {
             a.name: {"min_m": list(a.min_m), "max_m": list(a.max_m)}
             | ({"capacity": a.capacity} if a.capacity is not None else {})
@@ -163,6 +203,9 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
                 "moves_to": e.moves_to.value,
                 "adds": list(e.adds),
                 "removes": list(e.removes),
+                "closes": e.closes,
+                "holding_adds": list(e.holding_adds),
+                "holding_targets": list(e.holding_targets),
             }
             for e in scene.actions.values()
         },
@@ -207,6 +250,9 @@ def _scene_from_data(data: Mapping[str, Any], source: str) -> Scene:
             MoveTarget(spec.get("moves_to", "target")),
             tuple(str(f) for f in spec.get("adds", ())),
             tuple(str(f) for f in spec.get("removes", ())),
+            _flag(spec.get("closes", False), f"action {verb}: closes"),
+            tuple(str(f) for f in spec.get("holding_adds", ())),
+            tuple(str(o) for o in spec.get("holding_targets", ())),
         )
         for verb, spec in data.get("actions", {}).items()
     }
@@ -219,10 +265,18 @@ def _scene_from_data(data: Mapping[str, Any], source: str) -> Scene:
         float(data.get("speed_m_s", 0.25)),
         float(data.get("separation_m", 0.08)),
         float(data.get("hover_m", 0.10)),
+        float(data.get("approach_m", 0.10)),
+        float(data.get("at_m", 0.02)),
         source,
     )
     _validate(scene)
     return scene
+
+
+def _flag(value: Any, what: str) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"{what} must be true or false, not {value!r}")
+    return value
 
 
 def _pair(values: Any) -> tuple[float, float]:
@@ -254,9 +308,14 @@ def _validate(scene: Scene) -> None:
         for name in obj.areas:
             if name not in scene.areas:
                 raise ValueError(f"object {obj.name} in unknown area {name!r} (areas: {known})")
+    if scene.approach_m < 0 or scene.at_m < 0:
+        raise ValueError("approach_m and at_m must not be negative")
     for effect in scene.actions.values():
         if effect.duration_s < 0:
             raise ValueError(f"action {effect.verb}: duration_s must not be negative")
+        for name in effect.holding_targets:
+            if name not in scene.objects:
+                raise ValueError(f"action {effect.verb}: holding target {name!r} is no object")
 
 
 def draw_positions(scene: Scene, seed: int) -> dict[str, np.ndarray]:

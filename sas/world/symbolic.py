@@ -1,24 +1,36 @@
 """A discrete-event world: hands travel in straight lines, actions change facts, time jumps.
 
 Each started behaviour becomes a :class:`TimedAction`: the hand travels from where it is to the
-action's goal (its target object, hovering ``hover_m`` above it, or the subject's origin for a
-``moves_to = "origin"`` action such as putting a bottle back) at the scene's ``speed_m_s``, dwells
-``duration_s``, and then the verb's effects from the scene apply to the facts (``take`` adds
-``left.tomato.taken`` and removes ``left.hand.free``). So a duration is
+action's goal (its target object's work point, hovering ``hover_m`` above it, or the subject's
+origin for a ``moves_to = "origin"`` action such as putting a bottle back) at the scene's
+``speed_m_s``, dwells ``duration_s``, and then the verb's effects from the scene apply to the
+facts (``take`` adds ``left.tomato.taken`` and removes ``left.hand.free``). So a duration is
 ``distance / speed + duration_s``. An object is carried by the hand of arm ``A`` while the fact
-``A.O.taken`` holds, and is set down on the table when it stops holding.
+``A.O.taken`` holds, and is set down on the table below the hand when it stops holding.
+
+Learned primitives (paper Sec. III-B) run by their kind, as the shipped scene says: a FOA
+(``moves_to = "approach"``) travels towards its target's work point and stops ``approach_m``
+short of it (the paper's proximity radius: where the NOA takes over), or carries a held target
+all the way back above its origin; a NOA travels to the work point, and if it ends there holding
+a bottle over the pizza (``holding_adds``) the bottle is poured (``tomato.used``); a GRASP
+(``closes``) closes the hand where it is, on the object whose work point lies within ``at_m``
+of the hand, and fails if there is none or it is not its target; a RELEASE opens the hand where
+it is, leaving what it held on the table below. Every fact so comes from where the hands and
+objects are and what the hands hold, never from what the behaviour was meant to achieve (its
+postcondition, which the world does not read).
 
 ``advance(None)`` jumps to the next completion; ``advance(dt_s)`` moves time by ``dt_s`` (hands
 in between are interpolated), so the same world also runs under a fixed executive rate.
 
 A behaviour fails (status FAILURE with a reason) when its arm is disabled
 (:meth:`SymbolicWorld.disable_arm`), when its target lies in an area the arm does not reach, when
-the scene does not say what its verb does, or when its subject is in the other hand.
+the scene does not say what its verb does, or when its subject is in the other hand; a closing
+action fails when it ends (:meth:`SymbolicWorld._closing_failure`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -33,7 +45,11 @@ if TYPE_CHECKING:
 
 
 class TimedAction(Behaviour):
-    """A straight-line travel from ``start_m`` to ``goal_m`` then a dwell of ``dwell_s``."""
+    """A straight-line travel from ``start_m`` to ``goal_m`` then a dwell of ``dwell_s``.
+
+    ``outcome`` is asked when the time is up: an empty string means success, anything else is
+    the reason it failed (a hand that closed on nothing).
+    """
 
     def __init__(
         self,
@@ -42,8 +58,10 @@ class TimedAction(Behaviour):
         goal_m: np.ndarray,
         speed_m_s: float,
         dwell_s: float,
+        outcome: Callable[[], str] = lambda: "",
     ) -> None:
         super().__init__(spec)
+        self.outcome = outcome
         self.start_m = start_m.copy()
         self.goal_m = goal_m.copy()
         self.speed_m_s = speed_m_s
@@ -60,7 +78,10 @@ class TimedAction(Behaviour):
         self.started_s = time_s
 
     def update(self, time_s: float) -> BehaviourStatus:
-        return BehaviourStatus.SUCCESS if time_s >= self.end_s - 1e-12 else BehaviourStatus.RUNNING
+        if time_s < self.end_s - 1e-12:
+            return BehaviourStatus.RUNNING
+        self.failure_reason = self.outcome()
+        return BehaviourStatus.FAILURE if self.failure_reason else BehaviourStatus.SUCCESS
 
     def terminate(self, status: BehaviourStatus) -> None:
         """Nothing to release: a symbolic action holds no simulator resources."""
@@ -149,6 +170,7 @@ class SymbolicWorld:
             self._effect(behaviour.action).duration_s
             if behaviour.action in self.scene.actions
             else 0.0,
+            lambda: self._closing_failure(behaviour),
         )
         self._actions[arm] = action
         reason = self._refusal(behaviour)
@@ -240,16 +262,25 @@ class SymbolicWorld:
 
     def _goal_of(self, spec: BehaviourSpec) -> np.ndarray:
         effect = self.scene.actions.get(spec.action)
+        moves_to = effect.moves_to if effect is not None else MoveTarget.TARGET
+        hand: np.ndarray = self._positions_m[spec.arm].copy()
         hover = np.array([0.0, 0.0, self.scene.hover_m])
-        if effect is not None and effect.moves_to is MoveTarget.ORIGIN and spec.subject:
+        if moves_to is MoveTarget.HAND:
+            return hand
+        if moves_to is MoveTarget.ORIGIN and spec.subject:
             goal: np.ndarray = self._origins_m[spec.subject] + hover
             return goal
-        if spec.target is not None and spec.target in self._positions_m:
-            if self._holder(spec.target) == spec.arm:
-                return self._positions_m[spec.arm].copy()
-            goal = self._positions_m[spec.target] + hover
-            return goal
-        return self._positions_m[spec.arm].copy()
+        if spec.target is None or spec.target not in self._positions_m:
+            return hand
+        if self._holder(spec.target) == spec.arm:
+            if moves_to is MoveTarget.APPROACH:
+                goal = self._origins_m[spec.target] + hover
+                return goal
+            return hand
+        work_m = self._positions_m[spec.target] + hover
+        if moves_to is MoveTarget.APPROACH:
+            return _short_of(hand, work_m, self.scene.approach_m)
+        return work_m
 
     def _refusal(self, spec: BehaviourSpec) -> str:
         if spec.arm in self._disabled:
@@ -275,16 +306,80 @@ class SymbolicWorld:
 
     def _apply(self, spec: BehaviourSpec) -> None:
         effect = self._effect(spec.action)
-        values = {"{A}": spec.arm, "{O}": spec.subject or "", "{T}": spec.target or ""}
+        held = self._held_by(spec.arm)
+        values = {
+            "{A}": spec.arm,
+            "{O}": spec.subject or "",
+            "{T}": spec.target or "",
+            "{H}": held or "",
+            "{G}": (self._object_at(spec.arm) or "") if effect.closes else "",
+        }
+        adds = list(effect.adds)
+        if (
+            held is not None
+            and spec.target is not None
+            and held != spec.target
+            and (not effect.holding_targets or spec.target in effect.holding_targets)
+            and self._object_at(spec.arm) == spec.target
+        ):
+            adds += effect.holding_adds
         for template in effect.removes:
-            self._remove(_fill(template, values))
-        for template in effect.adds:
-            self._add(_fill(template, values))
+            fact = _fill(template, values)
+            if fact is not None:
+                self._remove(fact)
+        for template in adds:
+            fact = _fill(template, values)
+            if fact is not None:
+                self._add(fact)
+
+    def _closing_failure(self, spec: BehaviourSpec) -> str:
+        """Why a closing action (a grasp) failed when it ended: the hand already held
+        something, was at no object, or at another object than its subject; "" if it did not."""
+        effect = self.scene.actions.get(spec.action)
+        if effect is None or not effect.closes:
+            return ""
+        held = self._held_by(spec.arm)
+        if held is not None:
+            return f"the {spec.arm} hand already holds {held}"
+        grasped = self._object_at(spec.arm)
+        if grasped is not None and (spec.subject is None or grasped == spec.subject):
+            return ""
+        if grasped is not None:
+            return f"the {spec.arm} hand closed on {grasped}, not {spec.subject}"
+        where = ""
+        if spec.subject is not None:
+            hand = self._positions_m[spec.arm]
+            distance_m = float(np.linalg.norm(self._work_point(spec.subject) - hand))
+            where = f": the hand is {distance_m * 100:.1f} cm from where it grasps {spec.subject}"
+        return f"the {spec.arm} hand closed on nothing{where}"
+
+    def _work_point(self, name: str) -> np.ndarray:
+        """Where a hand works on object ``name``: ``hover_m`` above it (metres, shape (3,))."""
+        point: np.ndarray = self._positions_m[name] + np.array([0.0, 0.0, self.scene.hover_m])
+        return point
+
+    def _object_at(self, arm: str) -> str | None:
+        """The free object whose work point is nearest the hand of ``arm``, within ``at_m``."""
+        hand = self._positions_m[arm]
+        best: tuple[float, str] | None = None
+        for name in self._origins_m:
+            if self._holder(name) is not None:
+                continue
+            distance_m = float(np.linalg.norm(self._work_point(name) - hand))
+            if distance_m <= self.scene.at_m + 1e-9 and (best is None or distance_m < best[0]):
+                best = (distance_m, name)
+        return best[1] if best is not None else None
 
     def _holder(self, name: str) -> str | None:
         for arm in self._arms:
             if f"{arm}.{name}.taken" in self._facts:
                 return arm
+        return None
+
+    def _held_by(self, arm: str) -> str | None:
+        for name in self._origins_m:
+            if f"{arm}.{name}.taken" in self._facts:
+                return name
         return None
 
     def _move_hand(self, arm: str, position_m: np.ndarray) -> None:
@@ -328,10 +423,23 @@ class SymbolicWorld:
                     self._moved.add(name)
 
 
-def _fill(template: str, values: Mapping[str, str]) -> str:
+def _fill(template: str, values: Mapping[str, str]) -> str | None:
+    """``template`` with its placeholders filled; ``None`` if it names one that is unbound."""
     for key, value in values.items():
+        if key in template and not value:
+            return None
         template = template.replace(key, value)
     return template
+
+
+def _short_of(start_m: np.ndarray, goal_m: np.ndarray, margin_m: float) -> np.ndarray:
+    """The point ``margin_m`` before ``goal_m`` on the line from ``start_m`` (shape (3,),
+    metres); ``start_m`` itself if it is already that close."""
+    distance_m = float(np.linalg.norm(goal_m - start_m))
+    if distance_m <= margin_m:
+        return start_m.copy()
+    point: np.ndarray = goal_m - (goal_m - start_m) * (margin_m / distance_m)
+    return point
 
 
 def from_request(request: WorldRequest) -> SymbolicWorld:

@@ -79,6 +79,19 @@ def test_data_round_trip() -> None:
         ),
         ("speed_m_s = 0\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n", "speed_m_s must be positive"),
         ("", "no [arms.*] table"),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[actions.grasp]\ncloses='yes'\n",
+            "closes must be true or false",
+        ),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[actions.noa]\nholding_targets=['p']\n",
+            "holding target 'p' is no object",
+        ),
+        (
+            "at_m = -1\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n",
+            "approach_m and at_m must not be negative",
+        ),
+        ("[arms.left]\nhome_m=[0,0,0]\n[actions.foa]\nmoves_to='away'\n", "malformed scene"),
     ],
 )
 def test_malformed_scenes_are_input_errors(text: str, message: str) -> None:
