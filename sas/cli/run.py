@@ -44,6 +44,13 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("--seed", type=int, default=0, help="seed of the object positions")
     parser.add_argument("--task", help="task to run, e.g. pizza or add(A,tomato)")
+    parser.add_argument(
+        "--fault",
+        action="append",
+        default=[],
+        metavar="FAULT",
+        help='inject a fault, e.g. "arm_disabled(left, 4)" (repeatable; docs/faults.md)',
+    )
     parser.add_argument("--scene", help="scene file (default: FILE's .scene.toml)")
     parser.add_argument("--trace", metavar="FILE.jsonl", help="write a JSON Lines trace")
     parser.add_argument(
@@ -78,6 +85,8 @@ def scene_path_for(schema_file: Path, scene: str | None) -> Path:
 def run(args: argparse.Namespace) -> int:
     from sas.executive import CycleReport, Executive, ExecutiveConfig, run_until_done
     from sas.executive.timeline import Timeline
+    from sas.faults import FaultInjector, parse_fault
+    from sas.faults.supervisor import run_supervised
     from sas.ltm import LTM
     from sas.sim.video import video_recording
     from sas.trace import TraceWriter, trace_header
@@ -94,8 +103,13 @@ def run(args: argparse.Namespace) -> int:
     arms = _arms(args.arms, ltm.arms)
     scene_file = scene_path_for(schema_file, args.scene)
     scene = load_scene(scene_file)
+    faults = [parse_fault(text) for text in args.fault]
     world = make_world(args.world, WorldRequest(ltm, scene, args.seed, arms))
-    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), args.task)
+    if faults:  # the rest of the task goes on past a failed part, re-targeting reaches
+        world = FaultInjector(world, faults)
+        run_until_done = run_supervised
+    config = ExecutiveConfig(arms=arms, keep_going=bool(faults))
+    executive = Executive(ltm, world, config, args.task)
     timeline = Timeline()
     start_positions = dict(world.positions())
     dt_s = None if args.world == "symbolic" else executive.config.period_s

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
+from sas.executive.run import RunResult, RunStatus
 from sas.faults.recovery import Retargeter
 from sas.language.printer import condition_str
 from sas.wm.alive import RunOutcome
@@ -176,3 +177,23 @@ def _hung(executive: Executive, time_s: float, why: str, retargeter: Retargeter)
     return SupervisedRun(
         Verdict.HUNG, executive.cycles, time_s, (why,), _recoveries(executive, retargeter, [])
     )
+
+
+def run_supervised(
+    executive: Executive,
+    dt_s: float | None = None,
+    max_cycles: int = 1_000_000,
+    on_report: Callable[[CycleReport], None] | None = None,
+    idle_limit_s: float = 5.0,
+) -> RunResult:
+    """:func:`supervise` with the signature and result of
+    :func:`~sas.executive.run.run_until_done`, for ``sas run --fault``: a hung run is a
+    CYCLE_LIMIT, the reasons are joined into one."""
+    watchdog = Watchdog(max_cycles=max_cycles, idle_limit_s=idle_limit_s)
+    run = supervise(executive, dt_s, watchdog, on_report)
+    status = {
+        Verdict.DONE: RunStatus.DONE,
+        Verdict.FAILED: RunStatus.FAILED,
+        Verdict.HUNG: RunStatus.CYCLE_LIMIT,
+    }[run.verdict]
+    return RunResult(status, run.cycles, run.time_s, "; ".join(run.reasons))
