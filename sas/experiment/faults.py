@@ -65,6 +65,10 @@ SUBJECTS = ("tomato", "oil", "cheese", "basil")
 #: Actions that reach for an object from afar: the symbolic take, a learned far-object action.
 REACHES = ("take", "foa")
 
+#: Least distance (m) between a moved object's new spot and the other objects: a hand's width,
+#: so that the reach that follows the move does not knock another bottle over.
+MOVE_CLEARANCE_M = 0.15
+
 
 class FaultOutcome(enum.Enum):
     """How a trial under a fault ended (the columns of the table)."""
@@ -197,20 +201,23 @@ def _free_spot(
     positions_m: Mapping[str, tuple[float, float, float]],
     rng: np.random.Generator,
 ) -> tuple[float, float, float]:
-    """A point on the table in one of ``subject``'s areas, ``separation_m`` from the other
-    objects (metres; the last of 200 draws if none is that free)."""
+    """A point on the table in one of ``subject``'s areas, at least :data:`MOVE_CLEARANCE_M`
+    from the other objects if one of 200 draws is, else the draw farthest from them (m)."""
     areas = scene.objects[subject].areas
-    others = [np.array(p[:2]) for n, p in positions_m.items() if n != subject]
-    spot = (0.0, 0.0, scene.table_height_m)
+    others = [
+        np.array(p[:2]) for n, p in positions_m.items() if n != subject and n in scene.objects
+    ]
+    best, best_gap = (0.0, 0.0, scene.table_height_m), -1.0
     for _ in range(200):
         area = scene.areas[areas[int(rng.integers(len(areas)))]]
         x = float(rng.uniform(area.min_m[0], area.max_m[0]))
         y = float(rng.uniform(area.min_m[1], area.max_m[1]))
-        spot = (x, y, scene.table_height_m)
-        gap = scene.separation_m + 0.02
-        if all(np.linalg.norm(np.array((x, y)) - o) >= gap for o in others):
+        gap = min((float(np.linalg.norm(np.array((x, y)) - o)) for o in others), default=np.inf)
+        if gap > best_gap:
+            best, best_gap = (x, y, scene.table_height_m), gap
+        if gap >= MOVE_CLEARANCE_M:
             break
-    return spot
+    return best
 
 
 def _step_s(world_name: str) -> float | None:

@@ -22,8 +22,10 @@ from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 from sas.executive.run import RunResult, RunStatus
 from sas.faults.recovery import Retargeter
+from sas.language.ast import And, Condition
 from sas.language.printer import condition_str
 from sas.wm.alive import RunOutcome
+from sas.wm.conditions import holds
 from sas.wm.node import NodeKind, NodeState
 
 
@@ -160,7 +162,20 @@ def stall_reasons(executive: Executive, waits: Mapping[int, str]) -> tuple[str, 
             reasons.append(f"{node.task} waits for {condition_str(node.releaser)}")
         elif node.state is NodeState.ENABLED and node.kind is NodeKind.BEHAVIOUR:
             reasons.append(waits.get(node.id, f"{node.task} is enabled but cannot start"))
+        elif node.kind is NodeKind.TASK and node.expanded and not node.children:
+            unmet = _unmet(node.postcondition, executive)
+            reasons.append(f"{node.task}: every part is done but not {unmet}")
     return tuple(failures + reasons) or ("no behaviour can start and nothing failed",)
+
+
+def _unmet(condition: Condition | None, executive: Executive) -> str:
+    """The conjuncts of ``condition`` that do not hold now, as text."""
+    if condition is None:
+        return "its postcondition"
+    parts = condition.operands if isinstance(condition, And) else (condition,)
+    alive = executive.alive
+    false = [p for p in parts if not holds(p, alive.facts, alive.retired)]
+    return " & ".join(condition_str(p) for p in false) or condition_str(condition)
 
 
 def _recoveries(

@@ -63,7 +63,7 @@ def test_each_fault_is_recovered_or_reported_with_a_reason(kind: FaultKind) -> N
 
 
 def test_faults_are_placed_inside_the_behaviour_they_are_meant_to_hit() -> None:
-    nominal = nominal_run(PIZZA, SCENE, 3, "symbolic")
+    nominal = nominal_run(PIZZA, SCENE, 3, "symbolic")  # basil's new area is crowded
     moved = plan_fault(FaultKind.OBJECT_MOVED, 3, SCENE, nominal)
     assert isinstance(moved, ObjectMoved)
     assert any(
