@@ -3,13 +3,18 @@
     sas teach --task pizza --arm left --demo demo.mvnx --events demo.events.jsonl \\
               [--scene demo.scene.json] [--ltm ltm/pizza.schema] --out learned.schema
     sas teach --synthetic [--seed N] [--arms both|left|right] [--out learned.schema]
+              [--ltm my.schema --task T --script "take tomato, pour on pizza, put it back"]
+              [--script-left STEPS] [--script-right STEPS] [--scene my.scene.json]
 
 A session streams the demonstration through retargeting (Eq. 1), the arm manager's online
 segmentation, the learning of each segment and the attentional binding of segments to the task's
 subtasks, with a progress bar, then writes the learned LTM (``.schema`` + ``.primitives.npz``)
 and prints a summary per subtask. ``--synthetic`` teaches each arm in its own session (both by
-default) and merges them into one learned LTM. ``--ltm`` may be a learned LTM: teaching then
-extends it (another arm, another topping) and keeps what it had.
+default) and merges them into one learned LTM; ``--script`` (or ``--script-left``,
+``--script-right``) says what it demonstrates (:mod:`sas.teaching.script`) and ``--scene`` where
+the objects are, so that a task of one's own can be taught (default: the whole pizza).
+``--ltm`` may be a learned LTM: teaching then extends it (another arm, another topping) and keeps
+what it had.
 """
 
 from __future__ import annotations
@@ -34,7 +39,10 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--demo", metavar="FILE.mvnx", help="Xsens MVNX recording")
     parser.add_argument("--events", metavar="FILE", help="the teacher's commands (JSON Lines)")
     parser.add_argument(
-        "--scene", metavar="FILE.json", help="object positions during the demonstration"
+        "--scene",
+        metavar="FILE.json",
+        help="object positions during the demonstration (with --synthetic: where the teacher "
+        "finds the objects of its script; default: the pizza bottles on the arm's side)",
     )
     parser.add_argument(
         "--ltm",
@@ -51,6 +59,19 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--arms", default="both", help="arms the synthetic teacher demonstrates: both, left, right"
     )
+    parser.add_argument(
+        "--script",
+        metavar="STEPS",
+        help="what the synthetic teacher demonstrates with every arm, e.g. 'take tomato, pour "
+        "on pizza, put it back, take cheese, pour on pizza, put it back' (default: the whole "
+        "pizza)",
+    )
+    for arm in ("left", "right"):
+        parser.add_argument(
+            f"--script-{arm}",
+            metavar="STEPS",
+            help=f"what the synthetic teacher demonstrates with the {arm} arm (overrides --script)",
+        )
     parser.add_argument(
         "--keep-demos", metavar="DIR", help="keep the synthetic MVNX/events/scene files in DIR"
     )
@@ -103,6 +124,8 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--arm goes with --demo; the synthetic teacher takes --arms")
         outcomes = _synthetic(args, base, task, segmentation, console)
     else:
+        if _scripts_given(args):
+            raise InputError("--script demonstrates with the synthetic teacher: add --synthetic")
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
         outcomes = [_recorded(args, base, task, segmentation, console)]
@@ -195,9 +218,21 @@ def _recorded(
     )
 
 
+def _scripts_given(args: argparse.Namespace) -> bool:
+    return any(v is not None for v in (args.script, args.script_left, args.script_right))
+
+
+def _script_of(args: argparse.Namespace, arm: str) -> str | None:
+    """The script the synthetic teacher demonstrates with ``arm``; None: the whole pizza."""
+    own: str | None = getattr(args, f"script_{arm}", None)
+    return own if own is not None else args.script
+
+
 def _synthetic(
     args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
 ) -> list[Any]:
+    from sas.teaching.scene import read_scene
+    from sas.teaching.script import parse_script, pizza_script
     from sas.teaching.synthetic import teach_synthetic
 
     arms = list(base.arms) if args.arms == "both" else [args.arms]
@@ -206,11 +241,27 @@ def _synthetic(
             raise InputError(f"unknown arm {arm!r} (arms: both, {', '.join(base.arms)})")
     if args.seed < 0:
         raise InputError(f"--seed must not be negative, not {args.seed}")
+    for arm in ("left", "right"):
+        if getattr(args, f"script_{arm}") is not None and arm not in arms:
+            raise InputError(f"--script-{arm} given but the teacher demonstrates {args.arms}")
+    scripts = {arm: _script_of(args, arm) for arm in arms}
+    for script in scripts.values():  # bad steps and unknown objects before any demonstration
+        named = [step.object for step in parse_script(script or pizza_script()) if step.object]
+        unknown = sorted({name for name in named if name not in base.objects})
+        if unknown:
+            raise InputError(
+                f"the {'script' if script else 'default script (the whole pizza)'} names "
+                f"{', '.join(unknown)}, not an object of the LTM (objects: "
+                f"{', '.join(base.objects)}): give --script with the steps of {args.task}"
+            )
+    scene = read_scene(args.scene) if args.scene else None
     outcomes = []
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
         for k, arm in enumerate(arms):
-            demo = teach_synthetic(arm, folder, seed=args.seed + k)
+            demo = teach_synthetic(
+                arm, folder, seed=args.seed + k, script=scripts[arm], scene=scene
+            )
             label = f"teaching {arm} (synthetic teacher, seed {args.seed + k})"
             outcomes.append(
                 _teach(
