@@ -96,9 +96,15 @@ class PrimitiveMotion(Behaviour):
     def initialise(self, time_s: float) -> None:
         arm = self.spec.arm
         hand_m, hand_rotation = self.plant.commanded_hand_pose(arm)
+        origin = self._origin()
+        heading = (
+            None
+            if self.spec.target is None
+            else self.plant.approach_heading(arm, self.spec.target, origin)
+        )
         self.frame = segment_frame(
-            self._origin(),
-            self.plant.shoulder_m(arm),
+            origin,
+            heading,
             self.position.start,
             self.position.goal,
             self.orientation,

@@ -11,7 +11,10 @@ where the object is now needs two things:
   stood, as the symbolic world's ``moves_to = "origin"``).
 * **The frame turns with the approach.** Bottles are symmetric about their axis, so the only
   meaningful yaw of their frame is the direction the arm comes from. The segment frame's x axis
-  is the horizontal direction from the arm's shoulder to the object; at teaching it is recovered
+  is the horizontal direction the arm approaches the object from now (the plant chooses it: the
+  direction from the arm's shoulder, turned if need be so that the hand's corridor keeps clear of
+  the bottles around, see :meth:`sas.execution.plant.Plant.approach_heading`); at teaching it
+  is recovered
   from the demonstration itself, as the heading of the hand's approach axis (x) at the end of the
   segment nearest its target (where the hand faced the object). ``R = Rz(Δψ)`` with
   ``Δψ = ψ_now - ψ_taught`` turns positions and orientations about the vertical through the
@@ -106,15 +109,15 @@ class SegmentFrame:
 
 def segment_frame(
     origin_m: FloatArray,
-    shoulder_m: FloatArray,
+    heading_now_rad: float | None,
     start_local_m: FloatArray,
     goal_local_m: FloatArray,
     orientation: EulerDMP,
 ) -> SegmentFrame:
-    """The frame of a segment about to run at an object now at ``origin_m`` (3,) for an arm
-    whose shoulder is at ``shoulder_m`` (3,): Δψ = ψ_now - ψ_taught (0 if either is undefined)."""
+    """The frame of a segment about to run at an object now at ``origin_m`` (3,), approached
+    now along the horizontal heading ``heading_now_rad``: Δψ = ψ_now - ψ_taught (0 if either
+    is undefined)."""
     origin = np.asarray(origin_m, dtype=np.float64)
-    now = heading_rad(origin - np.asarray(shoulder_m, dtype=np.float64))
     taught = taught_heading_rad(start_local_m, goal_local_m, orientation)
-    yaw = 0.0 if now is None or taught is None else wrap_rad(now - taught)
+    yaw = 0.0 if heading_now_rad is None or taught is None else wrap_rad(heading_now_rad - taught)
     return SegmentFrame(origin.copy(), yaw)

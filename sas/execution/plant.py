@@ -45,8 +45,9 @@ class Plant(Protocol):
         """Where ``name`` stood when it was last taken (its place at the start if never), (3,)."""
         ...
 
-    def shoulder_m(self, arm: str) -> FloatArray:
-        """Position (3,) of the arm's shoulder (its first joint) at the home posture."""
+    def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:
+        """Horizontal heading (rad) along which ``arm`` approaches ``target`` standing at
+        ``origin_m`` (3,) now; ``None`` if it has none (the target is straight above the arm)."""
         ...
 
     def surroundings(self, arm: str) -> Surroundings:

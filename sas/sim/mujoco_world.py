@@ -37,6 +37,7 @@ import numpy as np
 from sas.errors import InputError
 from sas.execution.behaviours import HandCommand, MotionSettings, PrimitiveMotion, Refusal
 from sas.execution.clearance import Carried, Surroundings
+from sas.execution.frames import heading_rad
 from sas.language.ast import PrimitiveKind
 from sas.ltm import LTM
 from sas.primitives import DMP, EulerDMP, LinearDS
@@ -44,6 +45,7 @@ from sas.primitives.base import FloatArray
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.robot.controller import ControllerSettings, WholeBodyController
 from sas.sim.contacts import ArmContactMonitor
+from sas.sim.grasping import clear_approach
 from sas.sim.kitchen import KitchenSim
 from sas.sim.layout import (
     BOTTLE_HEIGHT_M,
@@ -73,10 +75,11 @@ class MujocoWorldSettings:
     ``control_period_s`` (0.01 s: the suit's 100 Hz) is the behaviours' and the IK's period;
     the physics steps at the model's 2 ms under it. An arm that does not take part in the run
     rests with its hand at ``rest_m`` (y mirrored to its side: beside the body, below the
-    shoulder, off the table), out of the working arm's way. The controller's ramp limits are
-    raised above the teacher's hand speeds (the primitives are smooth: the ramp only guards
-    against jumps), and one DLS iteration per control step is enough to track targets that move
-    at most a centimetre a step (two give the same runs to the centisecond, 20 % slower).
+    shoulder, off the table), out of the working arm's way (held there in the world: resting in
+    the torso's frame instead makes the IK lose both arms on far reaches). The controller's
+    ramp limits are raised above the teacher's hand speeds (the primitives are smooth: the ramp
+    only guards against jumps), and one DLS iteration per control step is enough to track
+    targets that move at most a centimetre a step (two give the same runs, 20 % slower).
     """
 
     control_period_s: float = 0.01
@@ -243,8 +246,22 @@ class MujocoWorld:
             )
         return self._taken_from[name].copy()
 
-    def shoulder_m(self, arm: str) -> FloatArray:
-        return self._shoulders[arm].copy()
+    def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:
+        """From the arm's shoulder to the target; for a bottle, the side-grasp approach whose
+        corridor is clearest of the other standing bottles (:func:`sas.sim.grasping.
+        clear_approach`, turned by at most 60 degrees), so the palm does not come down on a
+        neighbour taught farther away than it stands now."""
+        shoulder = self._shoulders[arm]
+        if target not in BOTTLES:
+            return heading_rad(np.asarray(origin_m) - shoulder)
+        others = [
+            self.object_position(b) for b in BOTTLES if b != target and self.holder(b) is None
+        ]
+        try:
+            direction = clear_approach(shoulder, origin_m, others)
+        except InputError:
+            return None
+        return heading_rad(direction)
 
     def surroundings(self, arm: str) -> Surroundings:
         positions = self.kitchen.positions()
@@ -325,7 +342,8 @@ class MujocoWorld:
         return arm
 
     def _rest(self, arm: str) -> None:
-        """Send the idle ``arm``'s hand to its resting place beside the body."""
+        """Send the idle ``arm``'s hand to its resting place beside the body (see the
+        settings); the controller holds it there in the world, whatever the torso does."""
         x, y, z = self.settings.rest_m
         side = 1.0 if self._shoulders[arm][1] >= 0.0 else -1.0
         _, rotation = self.commanded_hand_pose(arm)

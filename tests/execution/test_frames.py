@@ -58,15 +58,14 @@ def test_wrap_stays_in_minus_pi_to_pi(angle: float) -> None:
 
 
 def test_the_yaw_is_the_change_of_approach_heading() -> None:
-    """Taught facing +45 deg (a bottle on the left of the left shoulder); found straight ahead
-    of the shoulder: the frame turns by -45 deg, so the offsets and the hand turn with it."""
+    """Taught facing +45 deg (a bottle on the left of the left shoulder); approached straight
+    ahead now: the frame turns by -45 deg, so the offsets and the hand turn with it."""
     orientation = _orientation(math.radians(45.0))
     start, goal = np.array([-0.1, -0.1, 0.1]), np.array([-0.02, 0.0, 0.1])
     assert math.isclose(
         taught_heading_rad(start, goal, orientation) or 0.0, math.radians(45.0), abs_tol=1e-6
     )
-    shoulder = np.array([0.0, 0.1, 1.05])
-    frame = segment_frame(np.array([0.5, 0.1, 0.84]), shoulder, start, goal, orientation)
+    frame = segment_frame(np.array([0.5, 0.1, 0.84]), 0.0, start, goal, orientation)
     assert math.isclose(frame.yaw_rad, math.radians(-45.0), abs_tol=1e-6)
     taught_hand = rotation_about_z(math.radians(45.0))
     assert math.isclose(
@@ -78,5 +77,8 @@ def test_no_heading_for_a_vertical_direction() -> None:
     assert heading_rad(np.array([0.0, 0.0, 1.0])) is None
     up = np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])  # approach axis up
     orientation = EulerDMP.fit_rotations(np.linspace(0, 1, 20), np.repeat(up[None], 20, axis=0))
-    frame = segment_frame(np.ones(3), np.zeros(3), np.ones(3), np.zeros(3), orientation)
+    frame = segment_frame(np.ones(3), 0.7, np.ones(3), np.zeros(3), orientation)
     assert frame.yaw_rad == 0.0
+    assert (
+        segment_frame(np.ones(3), None, np.ones(3), np.zeros(3), _orientation(0.3)).yaw_rad == 0.0
+    )
