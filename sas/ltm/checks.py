@@ -15,10 +15,15 @@ Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact sour
   in a subtask must be declared or be a word some head uses (``take`` in ``subtask(A,take,O)``);
 * unreachable postcondition (warning) - a postcondition atom that no leaf below the schema makes
   true (a leaf's postcondition is what it makes true; a primitive's effect is in the scene file,
-  so a subtree with a primitive is assumed able to make anything true).
+  so a subtree with a primitive is assumed able to make anything true);
+* releaser nothing makes true (warning) - a releaser atom whose shape (variables as wildcards)
+  matches no atom of any postcondition in the LTM and none of :data:`WORLD_FACT_SHAPES`: a typo
+  such as ``A.cup.takn`` would otherwise leave its subtask waiting for ever.
 
 All checks are linear in the size of the files (each body item is unified only with the heads of
-its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATOMS` shapes).
+its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATOMS` shapes;
+releaser atoms are looked up in a hash index of the postcondition shapes, see
+:class:`ShapeIndex`).
 """
 
 from __future__ import annotations
@@ -53,6 +58,20 @@ MAX_TRACKED_ATOMS = 64
 
 #: An atom with its variables generalised away: ``A.O.taken`` -> ``(None, None, "taken")``.
 AtomShape = tuple[str | None, ...]
+
+#: Facts the shipped worlds report by themselves, whatever the LTM's postconditions say (the
+#: symbolic world's default behaviours in :mod:`sas.world.scene`, the MuJoCo kitchen's physics):
+#: ``A.hand.free`` (holds at the start), ``A.O.taken`` and ``O.used``. A releaser may wait for
+#: them even when no postcondition mentions them.
+WORLD_FACT_SHAPES: tuple[AtomShape, ...] = (
+    (None, "hand", "free"),
+    (None, None, "taken"),
+    (None, "used"),
+)
+
+#: Atoms of at most this many parts are indexed by every subset of their parts (2**n keys);
+#: longer ones, which the language allows but no task uses, are compared one by one.
+MAX_INDEXED_PARTS = 6
 
 
 def check(loaded: LoadedFiles) -> tuple[LTM | None, list[Diagnostic]]:
@@ -169,6 +188,7 @@ class _Checker:
             self._check_primitive(primitive)
         post_order = self._check_cycles()
         self._check_postconditions(post_order)
+        self._check_releasers()
         return self.found
 
     # -------------------------------------------------------------------- declarations
@@ -378,6 +398,66 @@ class _Checker:
                         f"postcondition {condition_str(atom)} of {term_str(schema.head)}: "
                         "no descendant can make it true",
                     )
+
+    # ---------------------------------------------------------------------- releasers
+    def _check_releasers(self) -> None:
+        """Warn about releaser atoms that no postcondition (nor the world) can make true."""
+        made = ShapeIndex(WORLD_FACT_SHAPES)
+        for schema in self.ltm.schemas:
+            for node in _conditions(schema.postcondition):
+                if isinstance(node, Atom):
+                    made.add(_shape(node))
+        known: dict[AtomShape, bool] = {}
+        for schema in self.ltm.schemas:
+            for item in schema.body:
+                for node in _conditions(item.releaser):
+                    if not isinstance(node, Atom):
+                        continue
+                    shape = _shape(node)
+                    if shape not in known:
+                        known[shape] = made.matches(shape)
+                    if not known[shape]:
+                        self.warning(
+                            node,
+                            f"nothing makes '{condition_str(node)}' true: no postcondition in "
+                            "the LTM mentions it (a typo?)",
+                        )
+
+
+class ShapeIndex:
+    """Atom shapes, answering "does any stored shape match this one?" (a ``None`` part matches
+    anything, on either side) in time independent of how many are stored.
+
+    A stored shape ``p`` of ``n`` parts is filed under ``(n, Q, p restricted to Q)`` for every
+    subset ``Q`` of its positions; a query ``s`` matches when, on the positions ``Q`` where ``s``
+    is a constant, some ``p`` holds there ``s``'s constant or ``None``: one of ``2**|Q|`` keys.
+    """
+
+    def __init__(self, shapes: tuple[AtomShape, ...] = ()) -> None:
+        self._keys: set[tuple[int, int, AtomShape]] = set()
+        self._long: dict[int, set[AtomShape]] = {}
+        for shape in shapes:
+            self.add(shape)
+
+    def add(self, shape: AtomShape) -> None:
+        n = len(shape)
+        if n > MAX_INDEXED_PARTS:
+            self._long.setdefault(n, set()).add(shape)
+            return
+        for mask in range(1 << n):
+            self._keys.add((n, mask, tuple(shape[i] for i in range(n) if mask >> i & 1)))
+
+    def matches(self, shape: AtomShape) -> bool:
+        n = len(shape)
+        if n > MAX_INDEXED_PARTS:
+            return any(_shapes_match(shape, p) for p in self._long.get(n, ()))
+        positions = [i for i in range(n) if shape[i] is not None]
+        mask = sum(1 << i for i in positions)
+        for wild in range(1 << len(positions)):
+            key = tuple(None if wild >> k & 1 else shape[i] for k, i in enumerate(positions))
+            if (n, mask, key) in self._keys:
+                return True
+        return False
 
 
 def _unreachable(condition: Condition, shapes: set[AtomShape]) -> list[Atom]:

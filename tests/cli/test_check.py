@@ -48,3 +48,26 @@ def test_no_file_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as caught:
         main(["check"])
     assert caught.value.code == 2
+
+
+def test_a_releaser_typo_is_a_located_warning_and_exits_0(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = write(
+        tmp_path,
+        "cup.schema",
+        "arms left, right.\nobjects cup.\n"
+        "schema(serve, <\n"
+        "    (subtask(A,take,cup), A.hand.free),\n"
+        "    (subtask(A,pour,cup), A.cup.takn)\n"
+        ">, cup.used).\n"
+        "schema(subtask(A,take,O), <>, A.O.taken).\n"
+        "schema(subtask(A,pour,O), <>, O.used).\n",
+    )
+    assert main(["check", path]) == 0
+    out = capsys.readouterr().out
+    assert (
+        f"{path}:5:27: warning: nothing makes 'A.cup.takn' true: no postcondition in the LTM "
+        "mentions it (a typo?)"
+    ) in out
+    assert "1 file(s) checked: 0 error(s), 1 warning(s)" in out

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sas.ltm import LTM, SchemaCheckError
-from sas.ltm.checks import check
+from sas.ltm.checks import WORLD_FACT_SHAPES, AtomShape, ShapeIndex, check
 from sas.ltm.diagnostics import Diagnostic, Severity
 from sas.ltm.loader import load_text
 from sas.resources import shipped_ltm
@@ -57,11 +59,11 @@ def test_arity_mismatch() -> None:
 @pytest.mark.parametrize(
     ("body", "line", "column", "name"),
     [
-        ("schema(a(X), <(b(X), Y.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "Y"),
+        ("schema(a(X), <(b(X), Y.hand.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "Y"),
         ("schema(a(X), <(b(X), true)>, Z.ok).\nschema(b(X), <>, X.ok).\n", 3, 30, "Z"),
         ("schema(a(X), <>, true, uses(W)).\n", 3, 29, "W"),
         ('primitive(p(A), foa, A, B, "r").\n', 3, 25, "B"),
-        ("schema(a(X), <(b(X), _.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "_"),
+        ("schema(a(X), <(b(X), _.hand.free)>, true).\nschema(b(X), <>, true).\n", 3, 22, "_"),
     ],
 )
 def test_unbound_variable(body: str, line: int, column: int, name: str) -> None:
@@ -167,6 +169,67 @@ def test_a_subtree_with_a_primitive_may_make_anything_true() -> None:
         findings('schema(a, <(s, true)>, pizza.ready).\nprimitive(s, foa, left, pizza, "r").\n')
         == []
     )
+
+
+def test_a_releaser_atom_no_postcondition_mentions_is_a_warning_at_the_atom() -> None:
+    diagnostic = only(
+        "schema(a, <(b(left), true), (b(right), left.tomato.takn)>, true).\n"
+        "schema(b(A), <>, A.tomato.taken).\n"
+    )
+    assert located(diagnostic) == ("warning", 3, 40)
+    assert diagnostic.message == (
+        "nothing makes 'left.tomato.takn' true: no postcondition in the LTM mentions it (a typo?)"
+    )
+
+
+@pytest.mark.parametrize(
+    "releaser",
+    [
+        "left.tomato.taken",  # a postcondition A.O.taken: its variables match anything
+        "A.pizza.ready",  # ... and so do the releaser's own variables
+        "!left.pizza.ready",  # negated atoms are looked up alike
+        "right.hand.free",  # a world fact that holds at the start: no postcondition needed
+        "pizza.used",
+    ],
+)
+def test_a_releaser_atom_some_postcondition_or_the_world_makes_true_is_fine(
+    releaser: str,
+) -> None:
+    body = (
+        f"schema(a, <(b(left), true), (b(A), {releaser})>, true).\n"
+        "schema(b(A), <>, A.pizza.ready & A.tomato.taken).\n"
+    )
+    assert findings(body) == []
+
+
+def test_a_negated_releaser_typo_is_found_too() -> None:
+    diagnostic = only("schema(a, <(b, !tomato.usde)>, true).\nschema(b, <>, true).\n")
+    assert located(diagnostic) == ("warning", 3, 17)
+
+
+_PARTS = st.one_of(st.none(), st.sampled_from(["left", "tomato", "taken", "used"]))
+_SHAPES = st.integers(1, 4).flatmap(lambda n: st.tuples(*[_PARTS] * n))
+
+
+@settings(max_examples=300)
+@given(stored=st.lists(_SHAPES, max_size=12), query=_SHAPES)
+def test_the_shape_index_answers_like_comparing_one_by_one(
+    stored: list[AtomShape], query: AtomShape
+) -> None:
+    def matches(shape: AtomShape) -> bool:
+        return len(shape) == len(query) and all(
+            a is None or b is None or a == b for a, b in zip(shape, query, strict=True)
+        )
+
+    assert ShapeIndex(tuple(stored)).matches(query) == any(matches(s) for s in stored)
+
+
+def test_long_atoms_fall_back_to_comparing_one_by_one() -> None:
+    long = tuple(f"p{i}" for i in range(9))
+    index = ShapeIndex((long,))
+    assert index.matches((None, *long[1:]))
+    assert not index.matches((*long[:-1], "other"))
+    assert ShapeIndex(WORLD_FACT_SHAPES).matches(("left", "cup", "taken"))
 
 
 def test_load_raises_with_all_diagnostics_and_keeps_warnings_on_success() -> None:
