@@ -111,6 +111,7 @@ class FaultInjector:
         self.inner.start(behaviour)
 
     def stop(self, arm: str) -> None:
+        self._unread.discard(arm)
         self._failed.pop(arm, None)
         self._stale.pop(arm, None)
         self._running.pop(arm, None)
@@ -179,7 +180,8 @@ class FaultInjector:
     def _advance_to_event(self) -> None:
         inner_next = getattr(self.inner, "next_event_s", None)
         inner_time = inner_next() if callable(inner_next) else None
-        if self._unread:
+        if self._unread:  # one cycle for the executive to read the failures, then on
+            self._unread.clear()
             return
         fault_times = self._fault_times()
         if fault_times and inner_time is not None and fault_times[0] < inner_time:
