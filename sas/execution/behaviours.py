@@ -45,7 +45,8 @@ from sas.world.protocol import BehaviourSpec, BehaviourStatus
 class MotionSettings:
     """Convergence, tracking and timing limits of :class:`PrimitiveMotion` and
     :class:`HandCommand` (metres, seconds, radians); ``settle_horizon_s`` is how long past the
-    demonstrated duration a primitive is generated (its approach to the goal)."""
+    demonstrated duration a primitive is generated (its approach to the goal); ``max_arch_m``
+    bounds a clearance arch's lift and lowering."""
 
     goal_tolerance_m: float = 0.003
     hand_tolerance_m: float = 0.01
@@ -56,6 +57,7 @@ class MotionSettings:
     timeout_margin_s: float = 3.0
     settle_s: float = 0.25
     settle_horizon_s: float = 1.0
+    max_arch_m: float = 0.30
 
 
 class PrimitiveMotion(Behaviour):
@@ -128,6 +130,7 @@ class PrimitiveMotion(Behaviour):
                 yaw @ self._rotations,
                 self.plant.surroundings(arm),
                 self.plant.carried(arm),
+                max_height_m=self.settings.max_arch_m,
             )
         self.arch = Arch(start, goal.copy(), lift, lower)
         self._shaped_m = self.arch.apply_all(self._positions_m)
