@@ -27,6 +27,13 @@ FRAME_RATE_HZ = 100.0
 #: How far a carried bottle reaches below the hand holding it at its centre (m).
 CARRIED_HALF_HEIGHT_M = 0.09
 _Z = np.array([0.0, 0.0, 1.0])
+#: The pre-grasp point: this far back along the hand's approach axis and this high above the
+#: bottle's centre (m).
+PRE_GRASP_BACK_OFF_M = 0.02
+PRE_GRASP_HEIGHT_M = 0.15
+#: How far the teacher's pre-grasp and grasp points stray along the fingers' closing direction
+#: (m): a millimetre or two, so the descent passes the bottle's axis within that.
+GRASP_CLOSING_JITTER_M = 0.0015
 
 #: Bottle centres of a one-arm pizza session on the left side (x, y), 2 x 2 on the table.
 _LEFT_BOTTLES_XY = {
@@ -172,6 +179,15 @@ class _Planner:
     def jitter(self, scale_m: float) -> FloatArray:
         return self.rng.uniform(-scale_m, scale_m, size=3)
 
+    def jitter_in_hand(
+        self, rotation: FloatArray, along_m: float, closing_m: float, height_m: float
+    ) -> FloatArray:
+        """A random offset (3,) in the hand frame ``rotation``: up to ``along_m`` along the
+        approach axis (x), ``closing_m`` along the fingers' closing direction (y) and
+        ``height_m`` along z, expressed in the robot base frame."""
+        scales = np.array([along_m, closing_m, height_m])
+        return rotation @ self.rng.uniform(-scales, scales)
+
     def heading(self, target: FloatArray, spread_rad: float = 0.08) -> FloatArray:
         shoulder_y = self.sign * 0.11
         yaw = math.atan2(float(target[1]) - shoulder_y, float(target[0]))
@@ -184,9 +200,19 @@ class _Planner:
         grasp_rotation = self.heading(centre)
         self.command(CommandKind.CUE, obj)
         self.hold(self.duration(0.5))
-        above = centre + np.array([-0.02, 0.0, 0.15]) + self.jitter(0.01)
+        # A person lines the open hand up with the bottle before going in: the pre-grasp point
+        # lies back along the hand's approach axis, and both it and the grasp point stray only
+        # millimetres across it (the open fingers clear a bottle by 12 mm a side), while the
+        # distance and height vary by a centimetre.
+        back_off = grasp_rotation @ np.array([-PRE_GRASP_BACK_OFF_M, 0.0, PRE_GRASP_HEIGHT_M])
+        above = (
+            centre
+            + back_off
+            + self.jitter_in_hand(grasp_rotation, 0.01, GRASP_CLOSING_JITTER_M, 0.01)
+        )
         self.move(above, grasp_rotation, self.duration(1.2), keep_out={obj})
-        self.move(centre + self.jitter(0.004), grasp_rotation, self.duration(0.75), keep_out={obj})
+        at = centre + self.jitter_in_hand(grasp_rotation, 0.004, GRASP_CLOSING_JITTER_M, 0.004)
+        self.move(at, grasp_rotation, self.duration(0.75), keep_out={obj})
         self.hold(self.duration(0.35))
         self.command(CommandKind.CLOSE)
         self.held = obj
