@@ -31,7 +31,7 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
     except OSError as error:
         raise InputError(f"cannot write {target}: {error.strerror}") from error
     try:
-        os.chmod(tmp_name, _mode_for(target))
+        os.chmod(tmp_name, plain_file_mode(target))
         encoding = None if "b" in mode else "utf-8"
         with os.fdopen(fd, mode, encoding=encoding) as handle:
             yield handle
@@ -47,7 +47,7 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
         raise
 
 
-def _mode_for(target: Path) -> int:
+def plain_file_mode(target: Path) -> int:
     """The permissions a plain ``open(target, "w")`` would give: the old file's, else umask's."""
     try:
         return target.stat().st_mode & 0o7777

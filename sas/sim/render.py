@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from sas.errors import InputError
-from sas.io.atomic import write_atomic
+from sas.io.atomic import plain_file_mode, write_atomic
 
 #: Video formats :class:`VideoWriter` can write, by file suffix.
 VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -86,6 +86,7 @@ class VideoWriter(contextlib.AbstractContextManager["VideoWriter"]):
             prefix=f".{self.path.stem}.", suffix=self.path.suffix, dir=folder
         )
         os.close(handle)
+        os.chmod(name, plain_file_mode(self.path))
         self._tmp_path = Path(name)
         if self.path.suffix.lower() == ".gif":
             self._writer = imageio.get_writer(name, mode="I", duration=1000.0 / self.fps, loop=0)

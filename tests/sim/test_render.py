@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from sas.errors import InputError
+from sas.io.atomic import plain_file_mode
 from sas.sim.kitchen import KitchenSim
 from sas.sim.render import VideoWriter, open_viewer, write_png
 
@@ -56,6 +57,7 @@ def test_video_is_written_with_all_frames(kitchen: KitchenSim, tmp_path: Path, s
     assert video.frames_written == 5
     assert len(iio.imread(path, index=None)) == 5
     assert [p.name for p in tmp_path.iterdir()] == [path.name]
+    assert path.stat().st_mode & 0o777 == plain_file_mode(tmp_path / "never-written")
 
 
 def test_failed_video_leaves_no_file(kitchen: KitchenSim, tmp_path: Path) -> None:
