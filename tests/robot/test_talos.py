@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from sim.scripted_pour import pick_and_pour
+from tests.sim.scripted_pour import pick_and_pour
 
 from sas.robot.controller import WholeBodyController
 from sas.robot.description import ARM_DOF, RobotDescription
