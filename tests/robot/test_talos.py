@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from tests.sim.scripted_pour import pick_and_pour
 
 from sas.robot.controller import WholeBodyController
 from sas.robot.description import ARM_DOF, RobotDescription
@@ -20,6 +19,7 @@ from sas.robot.model import JointMap, RobotModel, joint_order_mismatches
 from sas.robot.talos import TalosNotInstalledError, convert_talos, talos
 from sas.sim.kitchen import KitchenSim
 from sas.sim.layout import BOTTLES
+from tests.sim.scripted_pour import pick_and_pour
 
 
 @pytest.fixture(scope="module")
