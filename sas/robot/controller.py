@@ -58,7 +58,11 @@ class ControllerSettings:
     A goal whose ramp is done but whose error has not shrunk for ``stall_updates`` updates
     (the local IK step is stuck, e.g. at a joint limit) is re-planned: a full IK solve (with
     restarts) from the current command, then a joint-space move to that solution at
-    ``max_joint_speed_rad_s``; a goal the solve cannot reach is not re-planned again.
+    ``max_joint_speed_rad_s``; a goal the solve cannot reach is not re-planned again. Only a
+    goal that stays put can stall: a goal sent anew every period (a primitive being played)
+    is being tracked, and its lag of a few degrees is no stall. Re-planning it would move the
+    joints straight to a solution found elsewhere (another posture) while the goal runs on,
+    which swings both hands 10-30 cm off their path.
     """
 
     control_period_s: float = 0.01
@@ -92,6 +96,7 @@ class WholeBodyController:
         self._stalled = 0
         self._last_error = np.inf
         self._unplannable: tuple[float, ...] | None = None
+        self._watched: tuple[float, ...] | None = None
         timestep = float(sim.model.opt.timestep)
         self.substeps = max(1, round(self.settings.control_period_s / timestep))
 
@@ -168,7 +173,9 @@ class WholeBodyController:
         error = sum(e.position_m + 0.1 * e.orientation_rad for e in report.errors.values())
         progressing = error < self._last_error - 1e-5
         self._last_error = error
-        if report.converged or not ramps_done or progressing:
+        goal = self._goal_key()
+        moved, self._watched = goal != self._watched, goal
+        if report.converged or not ramps_done or progressing or moved:
             self._stalled = 0
             return
         self._stalled += 1

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from sas.errors import InputError
@@ -111,3 +114,51 @@ def test_a_stalled_goal_is_replanned_and_reached() -> None:
         _run(kitchen, controller, 4.0)
         outcomes[stall_updates] = controller.update().converged
     assert outcomes == {10**9: False, 20: True}
+
+
+#: A carry of the right hand like the one of single-arm scene 17 (learned LTM of teacher seed 2):
+#: (time s, position m, rotation vector rad) of the goal, played every control period.
+_CARRY_KEYS = (
+    (0.0, (0.462, -0.073, 0.833), (-1.93, -0.145, 0.12)),  # at the bottle, side grasp
+    (3.0, (0.462, -0.073, 1.013), (-0.25, 0.68, 0.86)),  # lifted and turned
+    (5.1, (0.393, 0.298, 1.071), (-0.04, 0.126, 0.584)),  # across the chest
+    (6.6, (0.393, 0.298, 0.837), (-0.02, 0.08, 0.66)),  # lowered on the far side
+)
+
+
+def _carry_goal(time_s: float) -> tuple[np.ndarray, np.ndarray]:
+    """Goal of the carry at ``time_s``: minimum-jerk between the keys, rotations on geodesics."""
+    for (t0, p0, r0), (t1, p1, r1) in itertools.pairwise(_CARRY_KEYS):
+        if time_s <= t1:
+            s = float(np.clip((time_s - t0) / (t1 - t0), 0.0, 1.0))
+            s = s**3 * (10.0 - 15.0 * s + 6.0 * s**2)
+            start, end = pin.exp3(np.array(r0)), pin.exp3(np.array(r1))
+            position = np.array(p0) + s * (np.array(p1) - np.array(p0))
+            return position, start @ pin.exp3(s * pin.log3(start.T @ end))
+    _, position, rotation = _CARRY_KEYS[-1]
+    return np.array(position), pin.exp3(np.array(rotation))
+
+
+def test_a_goal_moving_every_period_is_tracked_not_replanned() -> None:
+    """The carry's goal lags by a few degrees while it moves: that is no stall. Re-planning it
+    (a joint-space move to a solution of a goal already left behind) took the hand 23 cm off
+    its path for 1.7 s, the loss behind the single-arm "cannot follow" failures."""
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    controller.set_target("right", *_carry_goal(0.0))
+    _run(kitchen, controller, 3.0)
+    period = controller.settings.control_period_s
+    errors_m = []
+    for step in range(round(7.5 / period)):
+        position, rotation = _carry_goal(step * period)
+        controller.set_target("right", position, rotation)
+        controller.update()
+        kitchen.step(controller.substeps)
+        errors_m.append(float(np.linalg.norm(kitchen.hand_pose("right").position_m - position)))
+    off_path = np.array(errors_m) > 0.04  # the behaviours' tracking limit
+    longest_s, run = 0.0, 0
+    for off in off_path:
+        run = run + 1 if off else 0
+        longest_s = max(longest_s, run * period)
+    assert longest_s < 0.5, f"{longest_s:.2f} s more than 4 cm off, worst {max(errors_m):.3f} m"
+    assert errors_m[-1] < 5e-3
