@@ -34,11 +34,7 @@ from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import write_png
 from sas.sim.video import subtask_of
-from sas.teaching.events import read_events
-from sas.teaching.learned_ltm import write_learned_ltm
-from sas.teaching.mvnx import read_mvnx
-from sas.teaching.pipeline import teach_arm
-from sas.teaching.synthetic import teach_synthetic
+from sas.teaching.synthetic_ltm import teach_synthetic_ltm
 from sas.trace import TraceWriter, load_trace, trace_header
 from sas.viz.figure_io import new_figure, save_figure
 from sas.viz.gantt import draw_gantt
@@ -202,20 +198,7 @@ def live_view(path: Path, folder: Path) -> None:
 
 
 def learned_pizza(folder: Path) -> LTM:
-    teachings = []
-    for seed, arm in enumerate(PIZZA.arms):
-        demo = teach_synthetic(arm, folder, seed=seed)
-        outcome = teach_arm(
-            PIZZA,
-            parse_task("pizza"),
-            arm,
-            read_mvnx(demo.mvnx_path),
-            read_events(demo.events_path, PIZZA.arms),
-            demo.scene,
-        )
-        teachings.append(outcome.teaching)
-    write_learned_ltm(folder / "learned.schema", PIZZA, teachings)
-    return LTM.load(folder / "learned.schema")
+    return LTM.load(teach_synthetic_ltm(PIZZA, parse_task("pizza"), PIZZA.arms, folder))
 
 
 def subtask(task: str | None) -> str | None:

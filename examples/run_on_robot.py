@@ -31,11 +31,7 @@ from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import VideoWriter
 from sas.sim.video import subtask_of
-from sas.teaching.events import read_events
-from sas.teaching.learned_ltm import write_learned_ltm
-from sas.teaching.mvnx import read_mvnx
-from sas.teaching.pipeline import teach_arm
-from sas.teaching.synthetic import teach_synthetic
+from sas.teaching.synthetic_ltm import teach_synthetic_ltm
 from sas.trace import TraceWriter, trace_header
 from sas.viz.overlay import caption_lines, overlay_text
 from sas.world.factory import WorldRequest, make_world
@@ -46,20 +42,7 @@ def learned_pizza(folder: Path, arms: tuple[str, ...], script: str | None = None
     """Teach the pizza to ``arms`` from the synthetic teacher demonstrating ``script`` (default:
     every topping); the learned LTM, loaded."""
     base = LTM.load(shipped_ltm("pizza.schema"))
-    teachings = []
-    for seed, arm in enumerate(arms):
-        demo = teach_synthetic(arm, folder, seed=seed, script=script)
-        outcome = teach_arm(
-            base,
-            parse_task("pizza"),
-            arm,
-            read_mvnx(demo.mvnx_path),
-            read_events(demo.events_path, base.arms),
-            demo.scene,
-        )
-        teachings.append(outcome.teaching)
-    write_learned_ltm(folder / "learned.schema", base, teachings)
-    return LTM.load(folder / "learned.schema")
+    return LTM.load(teach_synthetic_ltm(base, parse_task("pizza"), arms, folder, script=script))
 
 
 def subtask(task: str | None) -> str | None:

@@ -15,23 +15,14 @@ from sas.language.parser import parse_task
 from sas.ltm import LTM
 from sas.resources import shipped_ltm
 from sas.sim.layout import AREAS, draw_object_positions
-from sas.teaching.events import read_events
-from sas.teaching.learned_ltm import write_learned_ltm
-from sas.teaching.mvnx import read_mvnx
-from sas.teaching.pipeline import teach_arm
-from sas.teaching.synthetic import teach_synthetic
+from sas.teaching.synthetic_ltm import teach_synthetic_ltm
 
 
 def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed: int = 0) -> Path:
     """Teach ``topping`` to ``arm`` into ``folder/learned.schema``; returns its path."""
     base = LTM.load(shipped_ltm("pizza.schema"))
     script = f"take {topping}, pour on pizza, put it back"
-    demo = teach_synthetic(arm, folder, seed=seed, script=script)
-    capture = read_mvnx(demo.mvnx_path)
-    commands = read_events(demo.events_path, base.arms)
-    outcome = teach_arm(base, parse_task("pizza"), arm, capture, commands, demo.scene)
-    schema = folder / "learned.schema"
-    write_learned_ltm(schema, base, [outcome.teaching])
+    schema = teach_synthetic_ltm(base, parse_task("pizza"), [arm], folder, seed=seed, script=script)
     shutil.copyfile(shipped_ltm("pizza.scene.toml"), folder / "learned.scene.toml")
     return schema
 
