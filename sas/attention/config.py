@@ -25,6 +25,10 @@ class AttentionConfig:
       task string (``"add(left,tomato)"``, which wins over the functor).
     - ``engaged_gain`` (1.5): a task whose subtree has started is more task-relevant; its
       magnitude is multiplied by this until it retires.
+    - ``awaited_gain`` (2.0): a step that ``a`` of its sibling steps wait on in a row (the
+      tomato, before the cheese and then the basil: ``a = 2``) has its magnitude multiplied by
+      ``awaited_gain ** a``, so that what others wait on goes first (:mod:`sas.wm.awaited`);
+      1 turns the cue off.
     - ``root_magnitude`` (1.0): μ of ``alive``.
     """
 
@@ -34,6 +38,7 @@ class AttentionConfig:
     running_factor: float = 0.5
     weights: tuple[tuple[str, float], ...] = ()
     engaged_gain: float = 1.5
+    awaited_gain: float = 2.0
     root_magnitude: float = 1.0
 
     def __post_init__(self) -> None:
@@ -43,8 +48,8 @@ class AttentionConfig:
             raise ValueError("periods must satisfy 0 < period_min_s <= period_max_s")
         if self.running_factor <= 0:
             raise ValueError(f"running_factor must be positive, not {self.running_factor}")
-        if self.engaged_gain <= 0 or self.root_magnitude <= 0:
-            raise ValueError("engaged_gain and root_magnitude must be positive")
+        if self.engaged_gain <= 0 or self.root_magnitude <= 0 or self.awaited_gain <= 0:
+            raise ValueError("engaged_gain, awaited_gain and root_magnitude must be positive")
         for key, weight in self.weights:
             if weight <= 0:
                 raise ValueError(f"weight of {key} must be positive, not {weight}")
@@ -63,6 +68,7 @@ class AttentionConfig:
             "running_factor": self.running_factor,
             "weights": [[k, w] for k, w in self.weights],
             "engaged_gain": self.engaged_gain,
+            "awaited_gain": self.awaited_gain,
             "root_magnitude": self.root_magnitude,
         }
 

@@ -50,6 +50,7 @@ from sas.language.ast import Compound, Condition, Const, Term, TrueCond, Var
 from sas.language.printer import condition_str
 from sas.ltm import LTM, Method, substitute, term_str
 from sas.ltm.unify import variables
+from sas.wm.awaited import Step, awaited_depths
 from sas.wm.conditions import atoms, holds, reads_done
 from sas.wm.node import NodeKind, NodeState, WMNode
 from sas.wm.table import NONE
@@ -229,7 +230,7 @@ class Alive:
                 self._evaluate(node)
 
     def refresh_magnitudes(self) -> None:
-        """μ(n) = μ(parent) · w(schema) · c(n) · gain(engaged), top-down over the whole WM."""
+        """μ(n) = μ(parent) · w(schema) · c(n) · a(n) · gain(engaged), top-down over the WM."""
         if not self.magnitudes_stale:
             return
         wm = self.wm
@@ -243,6 +244,7 @@ class Alive:
                     wm[node.parent].magnitude,
                     node.weight,
                     node.cue,
+                    node.awaited,
                     node.engaged,
                     self.attention,
                 )
@@ -443,8 +445,18 @@ class Alive:
                 self._make(node.id, term, method, TrueCond(), node.id)
             return
         method = self._methods.get(node.id)
-        for item in method.body if method is not None else ():
-            self._allocate(node.id, item.task, item.releaser)
+        body = method.body if method is not None else ()
+        steps = [
+            Step(
+                item.task,
+                item.releaser,
+                tuple(m.postcondition for _, m in self._instances(item.task) if m is not None),
+            )
+            for item in body
+        ]
+        for item, depth in zip(body, awaited_depths(steps), strict=True):
+            child = self.wm[self._allocate(node.id, item.task, item.releaser)]
+            child.awaited = depth
 
     # ------------------------------------------------------------- retirement and failure
 

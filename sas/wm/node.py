@@ -69,6 +69,7 @@ class WMNode:
     expanded: bool = False
     weight: float = 1.0
     cue: float = 1.0
+    awaited: int = 0
     magnitude: float = 1.0
     depth: int = 0
     attempts: int = 0

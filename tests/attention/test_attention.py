@@ -46,16 +46,25 @@ def test_running_shortens_the_period(sigma: float) -> None:
     assert running < waiting
 
 
-@given(positive, positive, st.floats(1.01, 10.0), st.booleans())
-def test_magnitude_grows_with_parent_weight_cue_and_engagement(
-    parent: float, weight: float, factor: float, engaged: bool
+@given(positive, positive, st.floats(1.01, 10.0), st.integers(0, 3), st.booleans())
+def test_magnitude_grows_with_parent_weight_cue_awaited_depth_and_engagement(
+    parent: float, weight: float, factor: float, depth: int, engaged: bool
 ) -> None:
-    base = magnitude(parent, weight, 1.0, engaged, CONFIG)
-    assert magnitude(parent * factor, weight, 1.0, engaged, CONFIG) > base
-    assert magnitude(parent, weight * factor, 1.0, engaged, CONFIG) > base
-    assert magnitude(parent, weight, factor, engaged, CONFIG) > base
-    assert magnitude(parent, weight, 1.0, True, CONFIG) > magnitude(
-        parent, weight, 1.0, False, CONFIG
+    base = magnitude(parent, weight, 1.0, depth, engaged, CONFIG)
+    assert magnitude(parent * factor, weight, 1.0, depth, engaged, CONFIG) > base
+    assert magnitude(parent, weight * factor, 1.0, depth, engaged, CONFIG) > base
+    assert magnitude(parent, weight, factor, depth, engaged, CONFIG) > base
+    assert magnitude(parent, weight, 1.0, depth + 1, engaged, CONFIG) > base
+    assert magnitude(parent, weight, 1.0, depth, True, CONFIG) > magnitude(
+        parent, weight, 1.0, depth, False, CONFIG
+    )
+
+
+@given(positive, st.integers(0, 3))
+def test_an_awaited_gain_of_one_turns_the_awaited_cue_off(parent: float, depth: int) -> None:
+    off = AttentionConfig(awaited_gain=1.0)
+    assert magnitude(parent, 1.0, 1.0, depth, False, off) == magnitude(
+        parent, 1.0, 1.0, 0, False, off
     )
 
 

@@ -7,6 +7,7 @@ import functools
 import numpy as np
 import pytest
 
+from sas.attention import AttentionConfig
 from sas.errors import InputError
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.executive.report import CycleReport
@@ -16,6 +17,7 @@ from sas.testing import check_cycle
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
+TOPPINGS = ("tomato", "oil", "cheese", "basil")
 LTM_PIZZA = LTM.load(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
@@ -59,11 +61,12 @@ def test_two_arms_are_faster_than_one_on_average() -> None:
     assert dual < 0.9 * single
 
 
-def test_the_first_winner_is_the_most_accessible_take() -> None:
+def test_without_the_awaited_cue_the_first_winner_is_the_most_accessible_take() -> None:
+    plain = ExecutiveConfig(attention=AttentionConfig(awaited_gain=1.0))
     for seed in range(10):
         world = SymbolicWorld(SCENE, seed)
         positions = world.positions()
-        ex = Executive(LTM_PIZZA, world)
+        ex = Executive(LTM_PIZZA, world, plain)
         report = ex.cycle()
         bottles = ("tomato", "oil")
         distances = {
@@ -75,6 +78,17 @@ def test_the_first_winner_is_the_most_accessible_take() -> None:
         assert first.won
         spec = next(s for s in report.started if s.node_id == first.node_id)
         assert (spec.arm, spec.subject) == min(distances, key=lambda k: distances[k])
+
+
+def test_what_the_cheese_and_the_basil_wait_on_is_taken_first() -> None:
+    """The tomato (the cheese, then the basil, wait on it) weighs more than the oil (only the
+    basil waits on it): however near the oil is, the first take is the tomato's."""
+    for seed in range(10):
+        ex = Executive(LTM_PIZZA, SymbolicWorld(SCENE, seed), ExecutiveConfig(arms=("left",)))
+        report = ex.cycle()
+        assert [s.task for s in report.started] == ["subtask(left,take,tomato)"]
+        depths = {o: ex.wm[ex.wm.find(f"add(left,{o})")[0]].awaited for o in TOPPINGS}
+        assert depths == {"tomato": 2, "oil": 1, "cheese": 1, "basil": 0}
 
 
 def test_a_cue_raises_a_task_over_a_closer_one() -> None:

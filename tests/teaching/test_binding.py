@@ -102,13 +102,12 @@ def test_a_verbal_cue_raises_the_magnitude_of_what_it_names() -> None:
     binder.on_cue(Command(0.0, CommandKind.CUE, None, "cheese"), world)  # allocates the WM
     before_oil = _magnitude(binder, "add(left,oil)")
     before_tomato = _magnitude(binder, "add(left,tomato)")
+    before_take_oil = _magnitude(binder, "subtask(left,take,oil)")
     binder.on_cue(Command(0.1, CommandKind.POINT, "left", "oil"), world)
     assert _magnitude(binder, "add(left,oil)") == pytest.approx(2 * before_oil)
     assert _magnitude(binder, "add(left,tomato)") == pytest.approx(before_tomato)
     # The children inherit it through the top-down magnitude.
-    assert _magnitude(binder, "subtask(left,take,oil)") == pytest.approx(
-        2 * _magnitude(binder, "subtask(left,take,tomato)")
-    )
+    assert _magnitude(binder, "subtask(left,take,oil)") == pytest.approx(2 * before_take_oil)
 
 
 def test_cue_decides_between_two_equally_near_objects() -> None:
