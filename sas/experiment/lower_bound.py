@@ -7,12 +7,20 @@ No schedule of a task can beat either of two limits (the paper's dual-arm discus
   take and pour, then the cheese's take and pour come one after the other whatever the number of
   arms. The chain is the heaviest path, in measured durations, through the graph whose edges go
   from a subtask to every subtask whose releaser (or an ancestor's) reads a fact the first one's
-  postcondition makes true, ending at a subtask that makes part of the root's postcondition
-  true. Facts true at the start (``left.hand.free``) are no dependency: they only come back
-  once an arm is free again, which is the arms' capacity, not the task's order.
+  postcondition makes true. Every subtask that ran is work of this run, so a path may end at
+  any of them (the last bottle's put-back, which the pizza's postcondition needs, ends it).
 * **the total time a shared object must be held.** Behaviours holding the same object are
   mutually exclusive (contention), so the time they hold it adds up; with the pizza in every pour
   this is the pizza's total hold time. The bound takes the object held longest.
+
+A fact true at the start that a subtask reads and another makes is a *capacity*, handed on from
+one of the root's steps (a *job*: ``add(left,tomato)``) to the next: ``left.hand.free`` is read
+by every take of the left arm and made again by its put-back, so the left arm's jobs come one
+after another, in some order. Each order adds edges from the job's subtasks that make the fact
+to the next job's subtasks that read it; the chain is the heaviest path of the order with the
+lightest one (orders whose edges close a cycle cannot happen and are skipped). Up to
+``MAX_ORDERS`` orders are tried; with more, capacities are left out (a weaker bound, still a
+bound).
 
 The *unit* of the chain is the subtask a learned segment belongs to (its WM parent); a leaf that
 is not a learned segment is its own unit. A unit's duration is the sum of the durations of its
@@ -21,8 +29,14 @@ behaviours as they ran (waiting between them is the schedule's, not the task's).
 
 from __future__ import annotations
 
+import graphlib
+import itertools
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+
+#: At most this many orders of the jobs sharing a capacity are tried (4 jobs of one arm: 24).
+MAX_ORDERS = 5040
 
 
 @dataclass(frozen=True)
@@ -78,25 +92,23 @@ def lower_bound(
     for span in spans:
         unit = _unit(nodes, span)
         durations[unit] = durations.get(unit, 0.0) + (span.end_s - span.start_s)
-    needs = {unit: _needs(nodes, unit) - initial_facts for unit in durations}
-    makes = {unit: nodes[unit].makes for unit in durations}
-    goal = nodes[root_id].makes
-    finish: dict[int, tuple[float, tuple[int, ...]]] = {}
-
-    def heaviest(unit: int, visiting: frozenset[int]) -> tuple[float, tuple[int, ...]]:
-        if unit in finish:
-            return finish[unit]
-        before = [
-            heaviest(other, visiting | {unit})
-            for other in durations
-            if other != unit and other not in visiting and makes[other] & needs[unit]
-        ]
-        weight, path = max(before, default=(0.0, ()))
-        finish[unit] = (weight + durations[unit], (*path, unit))
-        return finish[unit]
-
-    ends = [heaviest(unit, frozenset()) for unit in durations if makes[unit] & goal]
-    chain_s, chain = max(ends, default=(0.0, ()))
+    units = sorted(durations)
+    needs = {unit: _needs(nodes, unit) for unit in units}
+    makes = {unit: nodes[unit].makes for unit in units}
+    after = {
+        unit: {
+            other
+            for other in units
+            if other != unit and makes[other] & (needs[unit] - initial_facts)
+        }
+        for unit in units
+    }
+    best: tuple[float, tuple[int, ...]] | None = None
+    for extra in _capacity_orders(nodes, units, needs, makes, root_id, initial_facts):
+        path = _heaviest_path(units, durations, after, extra)
+        if path is not None and (best is None or path[0] < best[0]):
+            best = path
+    chain_s, chain = best if best is not None else (0.0, ())
     held: dict[str, float] = {}
     for span in spans:
         for name in span.objects:
@@ -108,6 +120,83 @@ def lower_bound(
         held[held_object] if held_object is not None else 0.0,
         held_object,
     )
+
+
+Edges = dict[int, set[int]]
+
+
+def _capacity_orders(
+    nodes: Mapping[int, TaskNode],
+    units: Sequence[int],
+    needs: Mapping[int, frozenset[str]],
+    makes: Mapping[int, frozenset[str]],
+    root_id: int,
+    initial_facts: frozenset[str],
+) -> list[Edges]:
+    """Extra edges for every order of the jobs sharing each capacity (module docstring)."""
+    capacities: list[list[tuple[list[int], list[int]]]] = []
+    for fact in sorted(initial_facts):
+        jobs: dict[int, tuple[list[int], list[int]]] = {}
+        for unit in units:
+            readers, givers = jobs.setdefault(_job(nodes, unit, root_id), ([], []))
+            if fact in needs[unit]:
+                readers.append(unit)
+            if fact in makes[unit]:
+                givers.append(unit)
+        sharing = [job for job in jobs.values() if job[0]]
+        if len(sharing) > 1 and any(givers for _, givers in sharing):
+            capacities.append(sharing)
+    if math.prod(math.factorial(len(jobs)) for jobs in capacities) > MAX_ORDERS:
+        return [{}]
+    orders: list[Edges] = []
+    for choice in itertools.product(*(itertools.permutations(jobs) for jobs in capacities)):
+        extra: Edges = {}
+        for order in choice:
+            for (_, givers), (readers, _) in itertools.pairwise(order):
+                for reader in readers:
+                    extra.setdefault(reader, set()).update(givers)
+        orders.append(extra)
+    return orders
+
+
+def _heaviest_path(
+    units: Sequence[int], durations: Mapping[int, float], after: Edges, extra: Edges
+) -> tuple[float, tuple[int, ...]] | None:
+    """The heaviest path through the units (ending anywhere), or None if an order's ``extra``
+    edges close a cycle (the order cannot happen). A cycle of facts alone (steps waiting on
+    each other) is cut where it closes."""
+    edges = {unit: after[unit] | extra.get(unit, set()) for unit in units}
+    if extra and _acyclic(after) and not _acyclic(edges):
+        return None
+    finish: dict[int, tuple[float, tuple[int, ...]]] = {}
+
+    def heaviest(unit: int, visiting: frozenset[int]) -> tuple[float, tuple[int, ...]]:
+        if unit in finish:
+            return finish[unit]
+        before = [heaviest(o, visiting | {unit}) for o in sorted(edges[unit]) if o not in visiting]
+        weight, path = max(before, default=(0.0, ()))
+        finish[unit] = (weight + durations[unit], (*path, unit))
+        return finish[unit]
+
+    return max((heaviest(unit, frozenset()) for unit in units), default=(0.0, ()))
+
+
+def _acyclic(edges: Edges) -> bool:
+    try:
+        tuple(graphlib.TopologicalSorter(edges).static_order())
+    except graphlib.CycleError:
+        return False
+    return True
+
+
+def _job(nodes: Mapping[int, TaskNode], unit: int, root_id: int) -> int:
+    """The root's step above ``unit`` (the unit itself if it is one)."""
+    current = unit
+    while nodes[current].parent not in (None, root_id) and nodes[current].parent in nodes:
+        parent = nodes[current].parent
+        assert parent is not None
+        current = parent
+    return current
 
 
 def _unit(nodes: Mapping[int, TaskNode], span: Span) -> int:

@@ -196,7 +196,8 @@ class _Recorder:
 
     def _close(self, node_id: int, end_s: float, status: str) -> None:
         arm, task, start_s, segment, objects = self.running.pop(node_id)
-        self.spans.append(Span(node_id, task, start_s, end_s, segment, objects))
+        if status != "failure":  # a failed attempt is no work the task needed
+            self.spans.append(Span(node_id, task, start_s, end_s, segment, objects))
         node = self.nodes.get(node_id)
         parent = self.nodes.get(node.parent) if node is not None and node.parent else None
         subtask = parent.task if segment and parent is not None else task
