@@ -13,14 +13,21 @@ No schedule of a task can beat either of two limits (the paper's dual-arm discus
   mutually exclusive (contention), so the time they hold it adds up; with the pizza in every pour
   this is the pizza's total hold time. The bound takes the object held longest.
 
-A fact true at the start that a subtask reads and another makes is a *capacity*, handed on from
-one of the root's steps (a *job*: ``add(left,tomato)``) to the next: ``left.hand.free`` is read
-by every take of the left arm and made again by its put-back, so the left arm's jobs come one
-after another, in some order. Each order adds edges from the job's subtasks that make the fact
-to the next job's subtasks that read it; the chain is the heaviest path of the order with the
-lightest one (orders whose edges close a cycle cannot happen and are skipped). Up to
-``MAX_ORDERS`` orders are tried; with more, capacities are left out (a weaker bound, still a
-bound).
+Two kinds of sharing order the jobs (the root's steps, ``add(left,tomato)``) further, in
+some order that the schedule picks:
+
+* a fact true at the start that a subtask reads and another makes is a *capacity* handed on
+  from job to job: ``left.hand.free`` is read by every take of the left arm and made again by
+  its put-back, so the left arm's jobs come one after another;
+* an object held by the subtasks of several jobs (the pizza, by every pour) is held by one job
+  at a time, so those subtasks come one after another too.
+
+Each order adds edges from a job's subtasks that give the capacity back (the put-back; for an
+object: its holders) to the next job's subtasks that take it (the take; its holders). Every
+schedule follows one order of each, so it takes at least the heaviest path of that order: the
+chain is that of the order with the lightest one (orders whose edges close a cycle cannot
+happen and are skipped). With more than ``MAX_ORDERS`` orders the objects, then the
+capacities, are left out (a weaker bound, still a bound).
 
 The *unit* of the chain is the subtask a learned segment belongs to (its WM parent); a leaf that
 is not a learned segment is its own unit. A unit's duration is the sum of the durations of its
@@ -33,9 +40,10 @@ import graphlib
 import itertools
 import math
 from collections.abc import Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
-#: At most this many orders of the jobs sharing a capacity are tried (4 jobs of one arm: 24).
+#: At most this many orders are tried (one arm doing the pizza's 4 jobs: 4! hands x 4! pizza).
 MAX_ORDERS = 5040
 
 
@@ -104,7 +112,11 @@ def lower_bound(
         for unit in units
     }
     best: tuple[float, tuple[int, ...]] | None = None
-    for extra in _capacity_orders(nodes, units, needs, makes, root_id, initial_facts):
+    holders = {
+        unit: frozenset(o for sp in spans if _unit(nodes, sp) == unit for o in sp.objects)
+        for unit in units
+    }
+    for extra in _orders(nodes, units, needs, makes, holders, root_id, initial_facts):
         path = _heaviest_path(units, durations, after, extra)
         if path is not None and (best is None or path[0] < best[0]):
             best = path
@@ -125,38 +137,71 @@ def lower_bound(
 Edges = dict[int, set[int]]
 
 
-def _capacity_orders(
+#: One job's part in a sharing: the subtasks that take it and those that give it back.
+Part = tuple[list[int], list[int]]
+
+
+def _orders(
     nodes: Mapping[int, TaskNode],
     units: Sequence[int],
     needs: Mapping[int, frozenset[str]],
     makes: Mapping[int, frozenset[str]],
+    holders: Mapping[int, frozenset[str]],
     root_id: int,
     initial_facts: frozenset[str],
 ) -> list[Edges]:
-    """Extra edges for every order of the jobs sharing each capacity (module docstring)."""
-    capacities: list[list[tuple[list[int], list[int]]]] = []
+    """Extra edges for every order of the jobs in each sharing (module docstring)."""
+    capacities: list[list[Part]] = []
     for fact in sorted(initial_facts):
-        jobs: dict[int, tuple[list[int], list[int]]] = {}
-        for unit in units:
-            readers, givers = jobs.setdefault(_job(nodes, unit, root_id), ([], []))
-            if fact in needs[unit]:
-                readers.append(unit)
-            if fact in makes[unit]:
-                givers.append(unit)
-        sharing = [job for job in jobs.values() if job[0]]
-        if len(sharing) > 1 and any(givers for _, givers in sharing):
-            capacities.append(sharing)
-    if math.prod(math.factorial(len(jobs)) for jobs in capacities) > MAX_ORDERS:
-        return [{}]
+        parts = _parts(
+            nodes,
+            units,
+            root_id,
+            {u for u in units if fact in needs[u]},
+            {u for u in units if fact in makes[u]},
+        )
+        if len(parts) > 1 and any(givers for _, givers in parts):
+            capacities.append(parts)
+    objects: list[list[Part]] = []
+    for name in sorted({o for unit in units for o in holders[unit]}):
+        parts = _parts(
+            nodes, units, root_id, held := {u for u in units if name in holders[u]}, held
+        )
+        if len(parts) > 1:
+            objects.append(parts)
+    sharings = capacities + objects
+    for fewer in (capacities, []):
+        if math.prod(math.factorial(len(parts)) for parts in sharings) <= MAX_ORDERS:
+            break
+        sharings = fewer
     orders: list[Edges] = []
-    for choice in itertools.product(*(itertools.permutations(jobs) for jobs in capacities)):
+    for choice in itertools.product(*(itertools.permutations(parts) for parts in sharings)):
         extra: Edges = {}
         for order in choice:
-            for (_, givers), (readers, _) in itertools.pairwise(order):
-                for reader in readers:
-                    extra.setdefault(reader, set()).update(givers)
+            for (_, givers), (takers, _) in itertools.pairwise(order):
+                for taker in takers:
+                    extra.setdefault(taker, set()).update(givers)
         orders.append(extra)
     return orders
+
+
+def _parts(
+    nodes: Mapping[int, TaskNode],
+    units: Sequence[int],
+    root_id: int,
+    takers_of: AbstractSet[int],
+    givers_of: AbstractSet[int],
+) -> list[Part]:
+    """Per job, its units that take and that give back one shared thing; jobs without a taker
+    do not share it."""
+    parts: dict[int, Part] = {}
+    for unit in units:
+        takers, givers = parts.setdefault(_job(nodes, unit, root_id), ([], []))
+        if unit in takers_of:
+            takers.append(unit)
+        if unit in givers_of:
+            givers.append(unit)
+    return [part for part in parts.values() if part[0]]
 
 
 def _heaviest_path(

@@ -133,3 +133,25 @@ def test_one_arm_and_a_waiting_arm_bound_by_the_better_schedule(durations: list[
     a_first = max(left, d[11] + d[12] + d[30])
     b_first = max(left, d[21] + d[22] + d[23] + d[11] + d[12] + d[30])
     assert abs(bound.bound_s - min(a_first, b_first)) < 1e-9
+
+
+def test_an_object_held_by_several_jobs_orders_its_holders() -> None:
+    """Two arms, no fact shared, both pour over the pizza: one pour waits for the other.
+    a first: 1 + 5 + 2 = 8 s; b first: 4 + 2 + 5 = 11 s; the hold alone is 7 s."""
+    f = frozenset
+    nodes = {0: TaskNode(0, "root", None, f(), f({"a.used", "b.used"}))}
+    for base, job, arm in ((10, "a", "left"), (20, "b", "right")):
+        nodes[base] = TaskNode(base, f"add({job})", 0, f(), f({f"{job}.used"}))
+        nodes[base + 1] = TaskNode(base + 1, f"take({job})", base, f(), f({f"{arm}.{job}.taken"}))
+        nodes[base + 2] = TaskNode(
+            base + 2, f"pour({job})", base, f({f"{arm}.{job}.taken"}), f({f"{job}.used"})
+        )
+    spans = [
+        Span(11, "take", 0.0, 1.0, False, ("a",)),
+        Span(12, "pour", 1.0, 6.0, False, ("pizza",)),
+        Span(21, "take", 0.0, 4.0, False, ("b",)),
+        Span(22, "pour", 6.0, 8.0, False, ("pizza",)),
+    ]
+    bound = lower_bound(nodes, spans, 0, frozenset())
+    assert bound.chain == ("take(a)", "pour(a)", "pour(b)")
+    assert bound.bound_s == 8.0 and bound.hold_s == 7.0
