@@ -6,7 +6,11 @@
   re-targeted to where the target is now, its origin following the target every control
   period), adds a FOA's clearance arch (:mod:`sas.execution.clearance`) and sends the hand pose
   to the whole-body IK every control period. Both primitives start from the hand's pose at rest
-  and run toward the taught local goal; since the frame, not the goal, follows the object, the
+  and run toward the taught local goal (the orientation as taught, with the hand's offset from
+  the taught start taken off along its shortest rotation: :func:`orientation_path`); a segment
+  that enters the shared area's space (the pizza or a bottle beside it) starts moving only
+  when the plant lets it (:mod:`sas.execution.shared_area`), its clock stopped until then.
+  Since the frame, not the goal, follows the object, the
   local motion never changes once started, so it is generated once at the start by
   ``rollout`` at the control period (the same samples as stepping online, tested in
   :mod:`sas.primitives`; a vectorised DMP rollout costs less than a hundred steps) over the
@@ -34,9 +38,11 @@ import numpy as np
 from sas.execution.clearance import Arch, arch
 from sas.execution.frames import SegmentFrame, segment_frame
 from sas.execution.plant import Plant
+from sas.execution.withdrawal import minimum_jerk
 from sas.language.ast import PrimitiveKind
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import FloatArray
+from sas.primitives.rotations import matrix_from_rotation_vector, rotation_vector_from_matrix
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
@@ -85,6 +91,8 @@ class PrimitiveMotion(Behaviour):
         self._target_m = np.zeros(3)
         self._target_rotation = np.eye(3)
         self._lagging_s = 0.0
+        self._entered = False
+        self.waiting_for: str | None = None
 
     @property
     def duration_s(self) -> float:
@@ -116,11 +124,12 @@ class PrimitiveMotion(Behaviour):
         goal = self.position.goal
         horizon = self.duration_s + self.settings.settle_horizon_s
         self._positions_m = self.position.rollout(start, goal, period, horizon_s=horizon).positions
-        angles = self.orientation.to_angles(self.frame.rotation_to_taught(hand_rotation))
-        self._rotations = self.orientation.to_rotations(
-            self.orientation.rollout(
-                angles, self.orientation.goal, period, duration_s=self.duration_s, horizon_s=horizon
-            ).positions
+        self._rotations = orientation_path(
+            self.orientation,
+            self.frame.rotation_to_taught(hand_rotation),
+            self.duration_s,
+            period,
+            horizon,
         )
         lift, lower = 0.0, 0.0
         if self.spec.kind is PrimitiveKind.FOA:
@@ -135,10 +144,18 @@ class PrimitiveMotion(Behaviour):
         self.arch = Arch(start, goal.copy(), lift, lower)
         self._shaped_m = self.arch.apply_all(self._positions_m)
         self._step = 0
+        self._entered = False
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
         period = self.plant.control_period_s
+        if self._step == 0 and not self._entered:
+            self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
+            if self.waiting_for is not None:
+                self.frame = self.frame.moved_to(self._origin())
+                self._send()
+                return BehaviourStatus.RUNNING
+            self._entered = True
         measured_m = self.plant.measured_hand_position(self.spec.arm)
         error_m = float(np.linalg.norm(measured_m - self._target_m))
         self._lagging_s = (
@@ -276,3 +293,35 @@ def _angle_between(first: FloatArray, second: FloatArray) -> float:
     """Angle (rad) of the rotation taking ``first`` (3, 3) to ``second`` (3, 3)."""
     cosine = (float(np.trace(first.T @ second)) - 1.0) / 2.0
     return float(np.arccos(np.clip(cosine, -1.0, 1.0)))
+
+
+def orientation_path(
+    orientation: EulerDMP,
+    start: FloatArray,
+    duration_s: float,
+    period_s: float,
+    horizon_s: float,
+) -> FloatArray:
+    """Hand rotations (taught frame), shape (n, 3, 3), one per ``period_s`` up to
+    ``horizon_s``, of ``orientation`` run from the hand's rotation ``start`` (3, 3): the taught
+    orientation motion ``R_k`` (the primitive from its own start to its goal) with the hand's
+    offset from the taught start, ``Δ = R_start R_0ᵀ``, taken off along its shortest rotation as
+    the segment runs: ``exp((1 − s(t/T)) log Δ) R_k``, ``s`` the minimum-jerk profile over the
+    demonstrated duration ``T`` (``duration_s``). Rolling the Euler angles out from the hand's
+    own start instead bends the path through all three angles at once: a hand that grasped a
+    bottle from a turned heading tipped over on its way to the pizza, the wrist ran into its
+    limits and the IK swung the elbow over the other arm's side (arm-against-arm contacts)."""
+    taught = orientation.to_rotations(
+        orientation.rollout(
+            orientation.start,
+            orientation.goal,
+            period_s,
+            duration_s=duration_s,
+            horizon_s=horizon_s,
+        ).positions
+    )
+    offset = rotation_vector_from_matrix(np.asarray(start, dtype=np.float64) @ taught[0].T)
+    progress = np.arange(len(taught), dtype=np.float64) * (period_s / max(duration_s, period_s))
+    remaining = 1.0 - minimum_jerk(progress)
+    shaped: FloatArray = matrix_from_rotation_vector(remaining[:, None] * offset) @ taught
+    return shaped

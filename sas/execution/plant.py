@@ -7,10 +7,13 @@ Positions are metres in the robot base frame, rotations (3, 3) hand-to-base.
 
 from __future__ import annotations
 
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from sas.execution.clearance import Carried, Surroundings
 from sas.primitives.base import FloatArray
+
+if TYPE_CHECKING:
+    from sas.world.behaviour import Behaviour
 
 
 class Plant(Protocol):
@@ -73,4 +76,10 @@ class Plant(Protocol):
 
     def held(self, arm: str) -> str | None:
         """What ``arm``'s hand holds, read from the physics (``None`` if free)."""
+        ...
+
+    def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
+        """The arm whose body keeps ``behaviour``, about to start its motion towards
+        ``target_m`` (3,), out of the shared area now; ``None`` if it may go
+        (:mod:`sas.execution.shared_area`)."""
         ...

@@ -42,6 +42,7 @@ class ArmContactMonitor:
             raise ValueError(f"contacts are counted between two arms, not {len(arm_roots)}")
         first, second = (subtree_bodies(model, root) for root in arm_roots.values())
         self.arms = tuple(arm_roots)
+        self.bodies = dict(zip(self.arms, (first, second), strict=True))
         self._geoms_a = np.flatnonzero(np.isin(model.geom_bodyid, first))
         self._geoms_b = np.flatnonzero(np.isin(model.geom_bodyid, second))
         model.geom_contype[self._geoms_a] |= ARM_CONTACT_BIT
@@ -73,3 +74,24 @@ class ArmContactMonitor:
                 self.episodes += 1
         self._touching = count > 0
         return count
+
+
+def link_points(
+    model: mujoco.MjModel, data: mujoco.MjData, bodies: tuple[int, ...], spacing_m: float = 0.05
+) -> np.ndarray:
+    """Points (n, 3) m along the links of ``bodies`` (an arm's subtree, root first) now: each
+    body's origin and points every ``spacing_m`` on the segment to its parent's origin (the
+    links are capsules between the joint origins), so a forearm counts along its length."""
+    origins = data.xpos[list(bodies)]
+    found = [origins]
+    index = {body: k for k, body in enumerate(bodies)}
+    for k, body in enumerate(bodies):
+        parent = int(model.body_parentid[body])
+        if parent not in index:
+            continue
+        start, end = origins[index[parent]], origins[k]
+        count = int(np.ceil(float(np.linalg.norm(end - start)) / spacing_m))
+        if count > 1:
+            fractions = np.arange(1, count) / count
+            found.append(start + fractions[:, None] * (end - start))
+    return np.concatenate(found)

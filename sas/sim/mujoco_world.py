@@ -29,6 +29,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it pi
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -38,13 +39,15 @@ from sas.errors import InputError
 from sas.execution.behaviours import HandCommand, MotionSettings, PrimitiveMotion, Refusal
 from sas.execution.clearance import Carried, Surroundings
 from sas.execution.frames import heading_rad
+from sas.execution.shared_area import SharedArea, Spot
+from sas.execution.withdrawal import Withdrawals
 from sas.language.ast import PrimitiveKind
 from sas.ltm import LTM
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import FloatArray
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.robot.controller import ControllerSettings, WholeBodyController
-from sas.sim.contacts import ArmContactMonitor
+from sas.sim.contacts import ArmContactMonitor, link_points
 from sas.sim.grasping import clear_approach
 from sas.sim.kitchen import KitchenSim
 from sas.sim.layout import (
@@ -140,6 +143,13 @@ class MujocoWorld:
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in BOTTLES}
         self._behaviours: dict[str, Behaviour] = {}
+        self.withdrawals = Withdrawals(self, work_areas.homes if work_areas is not None else {})
+        self.shared_area = SharedArea(
+            self._shared_spots(),
+            self._arms,
+            lambda arm: link_points(kitchen.model, kitchen.data, self.contacts.bodies[arm]),
+            lambda arm: self.running_task(arm) is not None,
+        )
         for arm in robot_arms:
             if arm not in self._arms:
                 self._rest(arm)
@@ -286,6 +296,9 @@ class MujocoWorld:
             BOTTLE_RADIUS_M,
         )
 
+    def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
+        return self.shared_area.blocker(behaviour, target_m)
+
     def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
         self.controller.set_target(arm, position_m, rotation)
 
@@ -349,7 +362,18 @@ class MujocoWorld:
         _, rotation = self.commanded_hand_pose(arm)
         self.controller.set_target(arm, np.array([x, side * abs(y), z]), rotation)
 
+    def _shared_spots(self) -> list[Spot]:
+        """The objects standing in a shared work area now, each with its footprint radius."""
+        shared = self.work_areas.shared() if self.work_areas is not None else ()
+        return [
+            Spot(name, partial(self.object_position, name), radius)
+            for name, radius in ((PIZZA, PIZZA_RADIUS_M), *((b, BOTTLE_RADIUS_M) for b in BOTTLES))
+            if any(area.contains(self.object_position(name)) for area in shared)
+        ]
+
     def _control_step(self) -> None:
+        for arm in self._arms:
+            self.withdrawals.step(arm, self.running_task(arm) is None)
         self.controller.update()
         self.kitchen.step(self.controller.substeps)
         self.contacts.update(self.kitchen.data)

@@ -14,6 +14,7 @@ import pytest
 
 from sas.execution.behaviours import PrimitiveMotion
 from sas.execution.frames import rotation_about_z
+from sas.execution.withdrawal import Withdrawals
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.timeline import Timeline
 from sas.language.ast import Const, PrimitiveKind, TrueCond
@@ -162,6 +163,7 @@ def test_a_leaf_without_learned_primitives_is_refused_with_a_reason(learned: LTM
 
 def test_arm_against_arm_contacts_are_counted(learned: LTM) -> None:
     world = _world(learned, 0, arms=None)
+    world.withdrawals = Withdrawals(world, {})  # the idle arms are driven by hand here
     meeting = np.array([0.42, 0.0, 1.05])
     left_rotation = world.commanded_hand_pose("left")[1]
     right_rotation = world.commanded_hand_pose("right")[1]

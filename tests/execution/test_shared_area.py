@@ -1,0 +1,120 @@
+"""The space over the shared object as a resource of the arms' bodies: who may enter, who waits."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sas.execution.shared_area import SharedArea, Spot
+from sas.language.ast import TrueCond
+from sas.world.behaviour import Behaviour
+from sas.world.protocol import BehaviourSpec, BehaviourStatus
+
+PIZZA_M = np.array([0.45, 0.10, 0.755])
+NEXT_TO_PIZZA_M = np.array([0.50, 0.27, 0.84])  # a bottle at the inner edge of the left area
+FAR_M = np.array([0.45, -0.40, 0.84])  # a bottle at the outer edge of the right area
+AWAY_M = np.array([[0.10, 0.40, 0.90]])  # links beside the body, off the table
+
+
+class _Segment(Behaviour):
+    """A behaviour that only has a status (the shared area reads nothing else)."""
+
+    def initialise(self, time_s: float) -> None:
+        """Nothing to prepare."""
+
+    def update(self, time_s: float) -> BehaviourStatus:
+        return BehaviourStatus.RUNNING
+
+    def terminate(self, status: BehaviourStatus) -> None:
+        """Nothing to release."""
+
+
+def _segment(arm: str, running: bool = True) -> _Segment:
+    spec = BehaviourSpec(1, f"segment({arm})", arm, (), None, "foa", None, None, TrueCond())
+    segment = _Segment(spec)
+    segment.status = BehaviourStatus.RUNNING if running else BehaviourStatus.SUCCESS
+    return segment
+
+
+class _Arms:
+    """Where each arm's links are, and whether a behaviour runs on it (set by the test)."""
+
+    def __init__(self) -> None:
+        self.points = {"left": AWAY_M, "right": AWAY_M}
+        self.busy = {"left": False, "right": False}
+
+    def area(self) -> SharedArea:
+        spot = Spot("pizza", lambda: PIZZA_M, 0.12)
+        return SharedArea(
+            [spot], ("left", "right"), lambda arm: self.points[arm], lambda arm: self.busy[arm]
+        )
+
+
+def test_a_segment_to_the_pizza_waits_while_the_other_arm_idles_over_it() -> None:
+    arms = _Arms()
+    area = arms.area()
+    arms.points["left"] = np.array([[0.40, 0.14, 0.80], [0.52, 0.15, 0.84]])  # forearm over it
+    assert area.occupied_by("left") and not area.occupied_by("right")
+    assert area.blocker(_segment("right"), PIZZA_M) == "left"
+    arms.points["left"] = AWAY_M  # it withdrew
+    assert area.blocker(_segment("right"), PIZZA_M) is None
+    assert area.holder() == "right"
+
+
+def test_an_arm_leaving_the_pizza_does_not_hold_the_incoming_one() -> None:
+    arms = _Arms()
+    area = arms.area()
+    arms.points["left"] = np.array([[0.45, 0.12, 1.0]])
+    arms.busy["left"] = True  # carrying its bottle back to a far place: a segment that leaves
+    assert area.blocker(_segment("right"), PIZZA_M) is None
+
+
+def test_a_bottle_next_to_the_pizza_is_not_worked_while_the_other_arm_pours() -> None:
+    arms = _Arms()
+    area = arms.area()
+    pour = _segment("right")
+    assert area.blocker(pour, PIZZA_M) is None
+    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M) == "right"
+    assert area.blocker(_segment("left"), FAR_M) is None  # far from the pizza: never waits
+    pour.status = BehaviourStatus.SUCCESS  # the pour is done, and its arm is away
+    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M) is None
+
+
+def test_a_holder_goes_on_and_an_area_without_spots_never_blocks() -> None:
+    arms = _Arms()
+    area = arms.area()
+    first = _segment("left")
+    assert area.blocker(first, NEXT_TO_PIZZA_M) is None
+    assert area.blocker(_segment("left"), PIZZA_M) is None  # its next segment
+    empty = SharedArea([], ("left", "right"), lambda arm: AWAY_M, lambda arm: False)
+    assert empty.blocker(_segment("right"), PIZZA_M) is None
+
+
+near_targets = st.tuples(st.floats(0.30, 0.60), st.floats(-0.45, 0.45)).map(
+    lambda xy: np.array([xy[0], xy[1], 0.84])
+)
+steps = st.lists(
+    st.tuples(st.sampled_from(["left", "right"]), near_targets, st.booleans()), max_size=30
+)
+
+
+@settings(max_examples=200)
+@given(steps)
+def test_two_arms_never_both_go_into_the_pizzas_space(asks: list) -> None:
+    """Segments ask in any order, some end between asks: whenever one of each arm is running
+    after being let go towards the pizza's space, that never happens for both at once."""
+    arms = _Arms()
+    area = arms.area()
+    entered: dict[str, _Segment] = {}
+    for arm, target, end_other in asks:
+        other = "right" if arm == "left" else "left"
+        if end_other and other in entered:
+            entered.pop(other).status = BehaviourStatus.SUCCESS
+        segment = _segment(arm)
+        if area.blocker(segment, target) is None and area.enters(target):
+            if arm in entered:
+                entered[arm].status = BehaviourStatus.SUCCESS
+            entered[arm] = segment
+        running = [a for a, s in entered.items() if s.status is BehaviourStatus.RUNNING]
+        assert len(running) <= 1
