@@ -10,9 +10,19 @@ together instead of two controllers fighting over the torso joints):
 
 over the coordinates of the torso and of the active arms (an arm without a target keeps its
 joints); J+ is the undamped pseudo-inverse, so the projector is exact. Without the clamp
-inside the loop a joint stuck at a limit leaves a steady error of centimetres. The secondary
-tasks are torso bounds, shoulder posture and the elbow sphere; they are not guaranteed, so the
-report lists their violations at the result. An unreachable target ends after
+inside the loop a joint stuck at a limit leaves a steady error of centimetres. The clamp alone
+is not enough either: it takes away the part of ``dq`` that the limited joint was to give and
+the hand falls behind, so a joint that ``dq`` carries past a limit is *saturated* (as in
+saturation in the null space, Flacco et al. 2012): it goes to the limit, its column leaves
+``J`` (and the projector), its motion ``J_s dq_s`` is taken off ``e``, and ``dq`` is solved again
+over the other joints. The secondary tasks are torso bounds, shoulder posture and the elbow
+sphere (the paper's), and joint range (arm joints kept ``margin`` off their limits, which keeps
+the elbow bent, away from the stretched-arm singularity). The two without violations (shoulder
+posture, joint range) are preferences: they act in the null space of the hands *and* of the
+torso joints that the bounds task is pulling back, so that a preference never pushes the torso
+out of its bounds (summed with the bounds task, the joint range left the torso pitch out by
+0.01 rad at converged solutions near the chest). The tasks are not guaranteed, so the report
+lists their violations at the result. An unreachable target ends after
 ``max_iterations`` with ``converged = False`` (or :class:`UnreachableTargetError` from
 :meth:`WholeBodyIK.solve_or_raise`), never a hang.
 """
@@ -31,6 +41,7 @@ from sas.robot.kinematics import KinematicState
 from sas.robot.model import FloatArray, IntArray, RobotModel, norm
 from sas.robot.tasks.base import NullSpaceTask, TaskViolation
 from sas.robot.tasks.elbow_sphere import ElbowSphereTask
+from sas.robot.tasks.joint_range import JointRangeTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
 from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 
@@ -131,13 +142,28 @@ class WholeBodyIK:
             )
         )
         sphere = description.elbow_sphere
-        self.tasks: tuple[NullSpaceTask, ...] = (
-            TorsoBoundsTask(
-                bounds_rad=tuple(
-                    (joint, robot.q_index(joint), bound)
-                    for joint, bound in description.torso_bounds_rad.items()
+        self.torso_bounds = TorsoBoundsTask(
+            bounds_rad=tuple(
+                (joint, robot.q_index(joint), bound)
+                for joint, bound in description.torso_bounds_rad.items()
+            )
+        )
+        self.joint_range = JointRangeTask(
+            limits_rad=tuple(
+                (
+                    arm.name,
+                    robot.q_index(joint),
+                    float(robot.lower_rad[robot.q_index(joint)]),
+                    float(robot.upper_rad[robot.q_index(joint)]),
                 )
-            ),
+                for arm in description.arms
+                for joint in arm.joints
+            )
+        )
+        #: Tasks without violations: postures the hands and the constraints may override.
+        self.preferences: tuple[NullSpaceTask, ...] = (self.shoulder_posture, self.joint_range)
+        self.tasks: tuple[NullSpaceTask, ...] = (
+            self.torso_bounds,
             self.shoulder_posture,
             ElbowSphereTask(
                 elbow_frames=tuple(
@@ -147,6 +173,7 @@ class WholeBodyIK:
                 center_offset_m=sphere.center_offset_m,
                 radius_m=sphere.radius_m,
             ),
+            self.joint_range,
         )
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
         self._restart_low = robot.lower_rad.copy()
@@ -168,13 +195,60 @@ class WholeBodyIK:
         return self._active_cache[arms]
 
     def step(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> FloatArray:
-        """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched)."""
+        """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched).
+
+        A joint the step would carry past a limit is saturated (see the module docstring): it
+        moves to the limit, the hands' error left by that is taken off the error, and the
+        step is solved again over the other joints, until no more joints saturate.
+        """
         arms = self._known_arms(targets)
         if not arms:
             return q.copy()
         active, columns = self._active(arms)
         state = KinematicState(self.robot, q, active, columns)
         jacobian, error = self._stacked_task(state, targets, arms)
+        velocities = [(task, task.velocity(state, arms)) for task in self.tasks]
+        zero = np.zeros(len(active))
+        preferred = [v for task, v in velocities if any(task is p for p in self.preferences)]
+        preferences = sum(preferred, zero)
+        constraints = sum((v for _, v in velocities), zero) - preferences
+        # torso joints that the bounds task pulls back inside: the preferences keep off them
+        locked = np.flatnonzero(velocities[self.tasks.index(self.torso_bounds)][1])
+        q_active = q[active]
+        low, high = self.robot.lower_rad[active], self.robot.upper_rad[active]
+        saturated = np.zeros(len(active), dtype=bool)
+        saturated_step = np.zeros(len(active))
+        while True:
+            free = ~saturated
+            step = self._dls_step(
+                jacobian * free,
+                error - jacobian @ saturated_step,
+                constraints * free,
+                preferences * free,
+                _identity(len(active))[locked] * free,
+            )
+            step = np.where(saturated, saturated_step, step)
+            reached = np.clip(q_active + step, low, high)
+            beyond = free & (reached != q_active + step)
+            if not beyond.any():
+                break
+            saturated |= beyond
+            saturated_step = np.where(saturated, reached - q_active, 0.0)
+        q_next = q.copy()
+        q_next[active] = reached
+        return q_next
+
+    def _dls_step(
+        self,
+        jacobian: FloatArray,
+        error: FloatArray,
+        constraints: FloatArray,
+        preferences: FloatArray,
+        locked: FloatArray,
+    ) -> FloatArray:
+        """``J# e + N1 v_c + N2 v_p`` for a stacked ``jacobian`` (m, n), ``error`` (m,), the
+        constraint tasks' velocity ``v_c`` and the preferences' ``v_p`` (n,): ``N1`` projects
+        onto the null space of ``J``, ``N2`` onto that of ``J`` and the ``locked`` rows (k, n)."""
         gram = jacobian @ jacobian.T
         identity = _identity(len(error))
         # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
@@ -187,14 +261,17 @@ class WholeBodyIK:
         pseudo_inverse, exact_inverse = (
             m.T for m in np.linalg.solve(systems, np.stack([jacobian, jacobian]))
         )
-        secondary = sum((task.velocity(state, arms) for task in self.tasks), np.zeros(len(active)))
-        null_projector = _identity(len(active)) - exact_inverse @ jacobian
-        step = pseudo_inverse @ error + null_projector @ secondary
-        q_next = q.copy()
-        q_next[active] = np.clip(
-            q[active] + step, self.robot.lower_rad[active], self.robot.upper_rad[active]
-        )
-        return q_next
+        size = len(constraints)
+        first = _identity(size) - exact_inverse @ jacobian
+        step = pseudo_inverse @ error + first @ (constraints + preferences)
+        if len(locked) and preferences.any():
+            both = np.vstack([jacobian, locked])
+            inverse = np.linalg.solve(
+                both @ both.T + _PROJECTOR_DAMPING**2 * _identity(len(both)), both
+            ).T
+            second = _identity(size) - inverse @ both
+            step += (second - first) @ preferences
+        return np.asarray(step)
 
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""

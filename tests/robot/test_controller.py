@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import itertools
 
+import mujoco
 import numpy as np
 import pinocchio as pin
 import pytest
 
 from sas.errors import InputError
 from sas.robot.controller import ControllerSettings, WholeBodyController
-from sas.sim.grasping import rotation_about_x, side_grasp_rotation
+from sas.robot.model import JointMap, RobotModel
+from sas.sim.grasping import side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
 
 
@@ -102,15 +104,28 @@ def test_bad_targets_are_refused(position: np.ndarray, rotation: np.ndarray | No
         controller.set_target("left", position, rotation)
 
 
+#: Single-arm seed 51 (right arm alone, learned LTM of teacher seed 2): the pose (Pinocchio q)
+#: the right arm was trapped in after carrying its hand from the far right to the oil bottle at
+#: the far left, wrist roll, wrist pitch and torso pitch at their limits, 15 cm short of the goal.
+_TRAPPED_Q = (
+    1.032, 0.800, 0.000, 0.550, -0.495, 1.167, -0.067, -2.600, 1.067, -0.169, -0.085, 0.000,
+    0.000, -1.564, -0.373, -0.421, -2.342, 2.415, 1.500, -2.800, 0.000, 0.000,
+)  # fmt: skip
+_TRAPPED_GOAL = ((0.51, 0.369, 0.941), (0.0, 0.0, 1.551))  # position m, rotation vector rad
+
+
 def test_a_stalled_goal_is_replanned_and_reached() -> None:
-    """Close to the chest, turned 2 rad about the approach: one-step tracking stalls there."""
-    position = np.array([0.3217, 0.0, 1.036])
-    rotation = side_grasp_rotation(np.array([0.3217, -0.1081, 0.0])) @ rotation_about_x(-2.0)
+    """From a posture with joints at their limits no local step reaches the goal (the hand
+    stays 15 cm off); the re-plan (a full solve, then a joint-space move) gets there."""
+    position, rotation_vector = (np.array(v) for v in _TRAPPED_GOAL)
     outcomes = {}
     for stall_updates in (10**9, 20):  # never re-plan, then the default
         kitchen = KitchenSim.build(seed=0)
+        robot = RobotModel(kitchen.robot)
+        JointMap.build(robot, kitchen.model).set_qpos(kitchen.data, np.array(_TRAPPED_Q))
+        mujoco.mj_forward(kitchen.model, kitchen.data)
         controller = WholeBodyController(kitchen, ControllerSettings(stall_updates=stall_updates))
-        controller.set_target("left", position, rotation)
+        controller.set_target("right", position, pin.exp3(rotation_vector))
         _run(kitchen, controller, 4.0)
         outcomes[stall_updates] = controller.update().converged
     assert outcomes == {10**9: False, 20: True}

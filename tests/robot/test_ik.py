@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import itertools
 import time
 
 import numpy as np
+import pinocchio as pin
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -13,6 +15,7 @@ from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, UnreachableTargetError, WholeBodyIK
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel
+from sas.robot.tasks.joint_range import JointRangeTask
 from sas.sim.grasping import side_grasp_rotation
 from sas.sim.layout import AREAS, BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 
@@ -124,3 +127,116 @@ def test_elbow_inside_the_sphere_is_reported_and_pushed_out(
     after = sphere.violations(KinematicState(robot, q_next, state.active), ("left",))
     depth_after = after[0].amount if after else 0.0
     assert depth_after < violations[0].amount
+
+
+@pytest.mark.parametrize("joint", ["right_elbow", "right_wrist_roll"])
+def test_a_joint_at_its_limit_leaves_its_motion_to_the_other_joints(
+    ik: WholeBodyIK, robot: RobotModel, description: RobotDescription, joint: str
+) -> None:
+    """A joint at its upper limit, the hand's target where 0.05 rad more of that joint would
+    take it: the joint stays at the limit and one step takes the hand most of the way there
+    (a plain clamp of the step leaves 40-60 % of the error: the DLS gives the motion mostly to
+    the joint that produces it most directly)."""
+    q = robot.home_q()
+    index = robot.q_index(joint)
+    q[index] = robot.upper_rad[index]
+    hand = description.arm("right").hand_body
+    position, rotation = robot.frame_pose(q, hand)
+    state = KinematicState(robot, q, ik.active_indices(("right",)))
+    column = state.column(index)
+    assert column is not None
+    motion = 0.05 * state.jacobian(robot.frame_id(hand))[:, column]
+    target = {"right": HandTarget(position + motion[:3], pin.exp3(motion[3:]) @ rotation)}
+    before = ik.report(q, target, 0).errors["right"]
+    q_next = ik.step(q, target)
+    after = ik.report(q_next, target, 0).errors["right"]
+    assert q_next[index] <= robot.upper_rad[index]
+    assert after.position_m < 0.25 * before.position_m
+    assert after.orientation_rad < 0.25 * before.orientation_rad
+
+
+#: Seed 29 of the learned pizza task, right arm alone, before the fix: the pose (Pinocchio q)
+#: when the right hand took up the basil at the far left, and its goal every 0.1 s of the pour
+#: that followed (position m, rotation vector rad): lift 30 cm with the bottle tilting, then
+#: carry it over the pizza. Tracked with one DLS step per 10 ms, the elbow ran into its
+#: stretched limit (0 rad), the wrist and the torso pitch into theirs, and the hand fell 40 cm
+#: behind while the arm swung through the body.
+BASIL_START_Q = (
+    0.981, 0.257, 0.000, 0.550, -0.298, 0.247, 0.230, -2.054, 0.567, 0.397, -0.940, 0.000,
+    0.000, -0.755, -0.359, -0.128, -1.291, -0.275, 0.293, 1.024, 0.000, 0.000,
+)  # fmt: skip
+BASIL_POUR_GOALS = (
+    ((0.507, 0.355, 0.839), (0.03, 0.032, 1.788)),
+    ((0.507, 0.355, 0.84), (0.161, 0.171, 1.797)),
+    ((0.507, 0.355, 0.841), (0.403, 0.429, 1.795)),
+    ((0.507, 0.355, 0.849), (0.731, 0.776, 1.755)),
+    ((0.507, 0.355, 0.868), (1.109, 1.174, 1.659)),
+    ((0.507, 0.355, 0.907), (1.502, 1.587, 1.501)),
+    ((0.507, 0.355, 0.968), (1.885, 1.985, 1.29)),
+    ((0.507, 0.355, 1.046), (-1.889, -1.981, -0.875)),
+    ((0.507, 0.355, 1.117), (-1.697, -1.771, -0.506)),
+    ((0.507, 0.354, 1.139), (-1.489, -1.547, -0.252)),
+    ((0.503, 0.327, 1.125), (-1.289, -1.334, -0.081)),
+    ((0.496, 0.267, 1.094), (-1.11, -1.145, 0.041)),
+    ((0.486, 0.184, 1.051), (-0.956, -0.985, 0.136)),
+    ((0.475, 0.091, 1.004), (-0.825, -0.849, 0.219)),
+    ((0.465, 0.005, 0.96), (-0.713, -0.734, 0.293)),
+    ((0.457, -0.06, 0.926), (-0.614, -0.634, 0.359)),
+    ((0.453, -0.095, 0.909), (-0.528, -0.545, 0.411)),
+    ((0.452, -0.098, 0.904), (-0.452, -0.467, 0.446)),
+    ((0.452, -0.098, 0.891), (-0.383, -0.396, 0.461)),
+    ((0.452, -0.098, 0.876), (-0.327, -0.335, 0.457)),
+)
+
+
+def test_the_hand_follows_the_lift_and_carry_that_lost_it(
+    ik: WholeBodyIK, robot: RobotModel, description: RobotDescription
+) -> None:
+    """The goals of :data:`BASIL_POUR_GOALS`, interpolated every 10 ms (rotation along the
+    geodesic), one DLS step each as the controller does, the left hand held where it rests:
+    the right hand stays within 2 cm of its goal all the way (it fell 66 cm behind)."""
+    q = np.array(BASIL_START_Q)
+    right, left = (description.arm(a).hand_body for a in ("right", "left"))
+    hold = HandTarget(*robot.frame_pose(q, left))
+    goals = [(np.array(p), pin.exp3(np.array(r))) for p, r in BASIL_POUR_GOALS]
+    worst_m = 0.0
+    for (p0, r0), (p1, r1) in itertools.pairwise(goals):
+        turn = pin.log3(r0.T @ r1)
+        for s in np.linspace(0.1, 1.0, 10):
+            goal = HandTarget(p0 + s * (p1 - p0), r0 @ pin.exp3(s * turn))
+            q = ik.step(q, {"right": goal, "left": hold})
+            worst_m = max(
+                worst_m, float(np.linalg.norm(robot.frame_pose(q, right)[0] - goal.position_m))
+            )
+    assert worst_m < 0.02
+    assert np.linalg.norm(robot.frame_pose(q, left)[0] - hold.position_m) < 0.01
+
+
+@settings(max_examples=200)
+@given(
+    joint=st.sampled_from(["left_elbow", "right_elbow", "left_wrist_pitch", "right_shoulder_yaw"]),
+    fraction=st.floats(0.0, 1.0),
+)
+def test_joint_range_task_pulls_only_joints_near_a_limit_and_inward(
+    ik: WholeBodyIK, robot: RobotModel, joint: str, fraction: float
+) -> None:
+    """Anywhere in a joint's range the task's velocity points inward, is zero farther than the
+    margin from both limits, and is only given to the arms that have a target."""
+    task = next(t for t in ik.tasks if isinstance(t, JointRangeTask))
+    index = robot.q_index(joint)
+    low, high = robot.lower_rad[index], robot.upper_rad[index]
+    q = robot.home_q()
+    q[index] = low + fraction * (high - low)
+    arm = joint.split("_")[0]
+    state = KinematicState(robot, q, ik.active_indices((arm,)))
+    column = state.column(index)
+    assert column is not None
+    velocity = task.velocity(state, (arm,))[column]
+    inside = low + task.margin_rad <= q[index] <= high - task.margin_rad
+    if inside:
+        assert velocity == 0.0
+    else:
+        assert velocity * ((low + high) / 2 - q[index]) > 0.0
+    other = "left" if arm == "right" else "right"
+    assert not np.any(task.velocity(state, (other,)))
+    assert task.violations(state, (arm,)) == ()
