@@ -79,7 +79,9 @@ class MujocoWorldSettings:
     the physics steps at the model's 2 ms under it. An arm that does not take part in the run
     rests with its hand at ``rest_m`` (y mirrored to its side: beside the body, below the
     shoulder, off the table), out of the working arm's way (held there in the world: resting in
-    the torso's frame instead makes the IK lose both arms on far reaches). The controller's
+    the torso's frame instead makes the IK lose both arms on far reaches). The hand rests at
+    table height: 10 cm higher, the working forearm touched its fingers when it reached over
+    it for a bottle at the far side (single-arm seed 59). The controller's
     ramp limits are raised above the teacher's hand speeds (the primitives are smooth: the ramp
     only guards against jumps), and one DLS iteration per control step is enough to track
     targets that move at most a centimetre a step (two give the same runs, 20 % slower).
@@ -87,7 +89,7 @@ class MujocoWorldSettings:
 
     control_period_s: float = 0.01
     position_tolerance_m: float = 1e-3
-    rest_m: tuple[float, float, float] = (0.10, 0.40, 0.90)
+    rest_m: tuple[float, float, float] = (0.10, 0.40, 0.80)
     motion: MotionSettings = field(default_factory=MotionSettings)
     controller: ControllerSettings = field(
         default_factory=lambda: ControllerSettings(
