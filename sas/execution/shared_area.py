@@ -39,11 +39,14 @@ from sas.world.protocol import BehaviourStatus
 
 @dataclass(frozen=True)
 class SharedAreaSettings:
-    """``body_margin_m``: how close (m) to a spot's disc a link counts as over it;
-    ``near_margin_m``: how close to it a segment's target must be for the segment to enter."""
+    """``body_margin_m``: how close (m) to a spot's disc a link counts as over it (a link's
+    radius); ``near_margin_m``: how close to it a segment's target must be for the segment to
+    enter (a bottle whose rim is 5 cm from the pizza's: nearer ones are worked with the
+    forearm over the pizza; 0.10 m made pours wait for bottles that were no danger, +2.3 % of
+    the dual-arm time against +1.2 %, with no contact either way over dual seeds 0-39)."""
 
     body_margin_m: float = 0.04
-    near_margin_m: float = 0.10
+    near_margin_m: float = 0.08
 
 
 @dataclass(frozen=True)
