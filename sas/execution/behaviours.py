@@ -93,6 +93,7 @@ class PrimitiveMotion(Behaviour):
         self._lagging_s = 0.0
         self._entered = False
         self.waiting_for: str | None = None
+        self.waited_s = 0.0  # how long it waited at its start for the shared area (not motion)
 
     @property
     def duration_s(self) -> float:
@@ -145,6 +146,7 @@ class PrimitiveMotion(Behaviour):
         self._shaped_m = self.arch.apply_all(self._positions_m)
         self._step = 0
         self._entered = False
+        self.waited_s = 0.0
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
@@ -152,6 +154,7 @@ class PrimitiveMotion(Behaviour):
         if self._step == 0 and not self._entered:
             self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
             if self.waiting_for is not None:
+                self.waited_s += period
                 self.frame = self.frame.moved_to(self._origin())
                 self._send()
                 return BehaviourStatus.RUNNING
