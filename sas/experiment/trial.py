@@ -147,19 +147,27 @@ class TrialResult:
 
 @dataclass
 class _Recorder:
-    """Gathers, cycle by cycle, the WM nodes, the behaviours as they ran and their objects."""
+    """Gathers, cycle by cycle, the WM nodes, the behaviours as they ran and their objects.
+
+    A MuJoCo segment may wait at its start for the space over the pizza
+    (:mod:`sas.execution.shared_area`) while the executive counts it as running; that wait
+    (``waited_s`` of the world's behaviour) is the schedule's, so the bound's span leaves it out.
+    """
 
     executive: Any
+    world: Any = None
     nodes: dict[int, TaskNode] = field(default_factory=dict)
     running: dict[int, tuple[str, str, float, bool, tuple[str, ...]]] = field(default_factory=dict)
     spans: list[Span] = field(default_factory=list)
     intervals: list[Interval] = field(default_factory=list)
+    waited: dict[int, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         for record in self.executive.wm.records():
             self._keep(record.id)
 
     def add(self, report: CycleReport) -> None:
+        self._note_waits()
         for allocation in report.allocated:
             self._keep(allocation.node_id)
         for ended in (*report.ended, *report.stopped):
@@ -179,6 +187,15 @@ class _Recorder:
         for node_id in list(self.running):
             self._close(node_id, time_s, "running")
 
+    def _note_waits(self) -> None:
+        behaviour_of = getattr(self.world, "behaviour", None)
+        if behaviour_of is None:
+            return
+        for node_id, (arm, *_) in self.running.items():
+            behaviour = behaviour_of(arm)
+            if behaviour is not None and behaviour.spec.node_id == node_id:
+                self.waited[node_id] = float(getattr(behaviour, "waited_s", 0.0))
+
     def _keep(self, node_id: int) -> None:
         from sas.wm.conditions import atoms
 
@@ -196,8 +213,9 @@ class _Recorder:
 
     def _close(self, node_id: int, end_s: float, status: str) -> None:
         arm, task, start_s, segment, objects = self.running.pop(node_id)
+        waited_s = min(self.waited.pop(node_id, 0.0), end_s - start_s)
         if status != "failure":  # a failed attempt is no work the task needed
-            self.spans.append(Span(node_id, task, start_s, end_s, segment, objects))
+            self.spans.append(Span(node_id, task, start_s + waited_s, end_s, segment, objects))
         node = self.nodes.get(node_id)
         parent = self.nodes.get(node.parent) if node is not None and node.parent else None
         subtask = parent.task if segment and parent is not None else task
@@ -243,7 +261,7 @@ def run_trial(
     world = make_world(config.world, WorldRequest(ltm, scene, seed, arms))
     initial = world.facts()
     executive = Executive(ltm, world, ExecutiveConfig(arms=arms), config.task)
-    recorder = _Recorder(executive)
+    recorder = _Recorder(executive, world)
     symbolic = config.world == "symbolic"
     dt_s = None if symbolic else executive.config.period_s
     cycles = 1_000_000 if symbolic else int(config.max_time_s / executive.config.period_s) + 1
