@@ -8,8 +8,8 @@
   to the whole-body IK every control period. Both primitives start from the hand's pose at rest
   and run toward the taught local goal (the orientation as taught, with the hand's offset from
   the taught start taken off along its shortest rotation: :func:`orientation_path`); a segment
-  that enters the shared area's space (the pizza or a bottle beside it) starts moving only
-  when the plant lets it (:mod:`sas.execution.shared_area`), its clock stopped until then.
+  that enters the shared area's space (the pizza or a bottle beside it) moves on only while
+  the plant lets it (:mod:`sas.execution.shared_area`), its clock stopped meanwhile.
   Since the frame, not the goal, follows the object, the
   local motion never changes once started, so it is generated once at the start by
   ``rollout`` at the control period (the same samples as stepping online, tested in
@@ -91,9 +91,8 @@ class PrimitiveMotion(Behaviour):
         self._target_m = np.zeros(3)
         self._target_rotation = np.eye(3)
         self._lagging_s = 0.0
-        self._entered = False
         self.waiting_for: str | None = None
-        self.waited_s = 0.0  # how long it waited at its start for the shared area (not motion)
+        self.waited_s = 0.0  # how long it waited for the shared area (not motion)
 
     @property
     def duration_s(self) -> float:
@@ -145,20 +144,17 @@ class PrimitiveMotion(Behaviour):
         self.arch = Arch(start, goal.copy(), lift, lower)
         self._shaped_m = self.arch.apply_all(self._positions_m)
         self._step = 0
-        self._entered = False
         self.waited_s = 0.0
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
         period = self.plant.control_period_s
-        if self._step == 0 and not self._entered:
-            self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
-            if self.waiting_for is not None:
-                self.waited_s += period
-                self.frame = self.frame.moved_to(self._origin())
-                self._send()
-                return BehaviourStatus.RUNNING
-            self._entered = True
+        self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
+        if self.waiting_for is not None:
+            self.waited_s += period
+            self.frame = self.frame.moved_to(self._origin())
+            self._send()
+            return BehaviourStatus.RUNNING
         measured_m = self.plant.measured_hand_position(self.spec.arm)
         error_m = float(np.linalg.norm(measured_m - self._target_m))
         self._lagging_s = (

@@ -79,7 +79,7 @@ class Plant(Protocol):
         ...
 
     def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
-        """The arm whose body keeps ``behaviour``, about to start its motion towards
-        ``target_m`` (3,), out of the shared area now; ``None`` if it may go
-        (:mod:`sas.execution.shared_area`)."""
+        """The arm that keeps ``behaviour``, moving towards ``target_m`` (3,), out of the
+        shared area now; ``None`` if it may move on (:mod:`sas.execution.shared_area`). Asked
+        every control period, the segment's clock stopped while it waits."""
         ...

@@ -13,16 +13,23 @@ arms' bodies as well:
   lies over the disc grown by ``body_margin_m`` (a link's radius and a little), at any height;
 * a segment whose target stands within ``near_margin_m`` of a spot's disc (the pizza itself, or
   a bottle next to it) *enters* the spot and *holds* it while it runs; it starts moving only
-  when no other arm holds the spot and no other arm idles over it (an arm running a segment
-  towards anywhere else is leaving: it is out of the way before the entering hand gets there,
-  a segment being at least a second long);
-* two entries asked for in the same control period: the first gets the spot, the second waits;
-  an arm already holding never waits; an idle arm leaves on its own
-  (:mod:`sas.execution.withdrawal`), and a waiting segment holds nothing, so two arms never
-  wait for each other.
+  when no other arm holds the spot. Two entries asked for in the same control period: the
+  first gets the spot, the second waits; an arm already holding never waits at its start;
+* a holder moves on until its hand comes within ``arrival_margin_m`` of the spot's disc; it
+  pauses there while the arm that held the spot before it still has its body over it (an arm
+  carrying its bottle back from the pizza leaves with its hand first, and its upper arm trails
+  over the pizza for a second or two, where the incoming hand met it), or while an idle arm
+  is over it (it withdraws: :mod:`sas.execution.withdrawal`). Pausing on arrival rather than
+  waiting at the start lets the approach overlap the other arm's leaving. An arm working
+  elsewhere with its forearm near the spot (a bottle just outside ``near_margin_m``) is not
+  waited for: it is not over the pizza's middle, where the pour goes;
+* an arm that does not move by itself any more is not waited for: an idle arm back at its home
+  (:mod:`sas.execution.withdrawal`; a pizza near the robot's shoulder lies under the home
+  posture's wrist, 20 cm below it) cannot go further, and an arm whose own segment waits for
+  the spot stays put, so two arms never wait for each other.
 
-Waiting happens at the segment's start, with the segment's clock stopped, so the learned motion
-itself is unchanged; only the moment it starts moves.
+A segment waits with its clock stopped, so the learned motion itself is unchanged; only when it
+progresses moves.
 """
 
 from __future__ import annotations
@@ -43,10 +50,15 @@ class SharedAreaSettings:
     radius); ``near_margin_m``: how close to it a segment's target must be for the segment to
     enter (a bottle whose rim is 5 cm from the pizza's: nearer ones are worked with the
     forearm over the pizza; 0.10 m made pours wait for bottles that were no danger, +2.3 % of
-    the dual-arm time against +1.2 %, with no contact either way over dual seeds 0-39)."""
+    the dual-arm time against +1.2 %, with no contact either way over dual seeds 0-39);
+    ``arrival_margin_m``: how close to it the hand of a holder comes before it pauses for an
+    arm over it (dual seeds 0, 1, 5, 60: 0.10 m, the bottle's reach ahead of the hand, cost
+    9.2 % of dual-arm time over the lower bound, 0 m 7.3 %, both without contacts; -0.03 m
+    let seed 60's pour touch the leaving upper arm)."""
 
     body_margin_m: float = 0.04
     near_margin_m: float = 0.08
+    arrival_margin_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -69,22 +81,29 @@ class Spot:
 class SharedArea:
     """The ``spots`` of the shared area contended by the bodies of ``arms`` (module
     docstring); ``link_points(arm)`` gives the points (n, 3) m of an arm's links now,
-    ``running(arm)`` whether a behaviour runs on it."""
+    ``moving(arm)`` whether the arm moves by itself now or soon (a behaviour runs on it and
+    does not wait for a spot, or it withdraws or is about to) and so may be waited for,
+    ``task(arm)`` the task running on it (``None`` if idle)."""
 
     def __init__(
         self,
         spots: Sequence[Spot],
         arms: Sequence[str],
         link_points: Callable[[str], FloatArray],
-        running: Callable[[str], bool],
+        moving: Callable[[str], bool],
+        task: Callable[[str], str | None],
         settings: SharedAreaSettings | None = None,
     ) -> None:
         self.spots = tuple(spots)
         self.arms = tuple(arms)
         self.link_points = link_points
         self.settings = settings or SharedAreaSettings()
-        self.running = running
+        self.moving = moving
+        self.task = task
         self._holder: Behaviour | None = None
+        self._arrived: Behaviour | None = None
+        #: The arm that held the spots before the holder, and the task it leaves with.
+        self._leaving: tuple[str, str | None] | None = None
 
     def holder(self) -> str | None:
         """The arm running a segment that holds the spots now, if any."""
@@ -102,17 +121,39 @@ class SharedArea:
         """Whether a segment with its target at ``target_m`` (3,) enters a spot."""
         return any(s.within(target_m, self.settings.near_margin_m) for s in self.spots)
 
-    def blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
-        """The arm that keeps ``behaviour`` (target at ``target_m`` (3,)) from starting its
-        motion now, or ``None``: it may start (and holds the spots if it enters)."""
-        if not self.spots or not self.enters(target_m):
+    def blocker(self, behaviour: Behaviour, target_m: FloatArray, hand_m: FloatArray) -> str | None:
+        """The arm that keeps ``behaviour`` (target at ``target_m`` (3,), its hand at ``hand_m``
+        (3,)) from moving on now, or ``None`` (module docstring); asked every control period
+        until the hand has arrived at the spot. A segment let go holds the spots if it enters."""
+        if not self.spots or behaviour is self._arrived or not self.enters(target_m):
             return None
         arm = behaviour.spec.arm
         holder = self.holder()
         if holder is not None and holder != arm:
             return holder
-        for other in self.arms:
-            if other != arm and not self.running(other) and self.occupied_by(other):
-                return other
+        previous = self._holder
+        if previous is not None and previous is not behaviour and previous.spec.arm != arm:
+            self._leaving = (previous.spec.arm, None)
         self._holder = behaviour
+        if not any(s.within(hand_m, self.settings.arrival_margin_m) for s in self.spots):
+            return None
+        for other in self.arms:
+            if other == arm or not self.moving(other) or not self.occupied_by(other):
+                continue
+            if self._is_leaving(other):
+                return other
+        self._leaving = None
+        self._arrived = behaviour
         return None
+
+    def _is_leaving(self, arm: str) -> bool:
+        """Whether ``arm`` over a spot is on its way off it: idle (it withdraws), or running
+        the first task it started after it last held the spot (its carry back)."""
+        task = self.task(arm)
+        if task is None:
+            return True
+        if self._leaving is None or self._leaving[0] != arm:
+            return False
+        if self._leaving[1] is None:
+            self._leaving = (arm, task)
+        return self._leaving[1] == task

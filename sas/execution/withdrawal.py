@@ -95,6 +95,11 @@ class Withdrawals:
         """Whether ``arm`` is on its way home now."""
         return arm in self._paths
 
+    def settled(self, arm: str) -> bool:
+        """Whether idle ``arm`` has nowhere further to go: home (or without one). Meaningful
+        for an idle arm only: a busy arm's withdrawal is forgotten."""
+        return arm not in self._paths and (arm in self._steps or arm not in self.homes)
+
     def step(self, arm: str, idle: bool) -> None:
         """One control period of ``arm``: ``idle`` when no behaviour runs on it. A busy arm
         forgets its withdrawal (the behaviour drives it); an arm idle for ``idle_s`` starts

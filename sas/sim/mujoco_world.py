@@ -150,7 +150,8 @@ class MujocoWorld:
             self._shared_spots(),
             self._arms,
             lambda arm: link_points(kitchen.model, kitchen.data, self.contacts.bodies[arm]),
-            lambda arm: self.running_task(arm) is not None,
+            self._moving,
+            self.running_task,
         )
         for arm in robot_arms:
             if arm not in self._arms:
@@ -299,7 +300,8 @@ class MujocoWorld:
         )
 
     def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
-        return self.shared_area.blocker(behaviour, target_m)
+        hand_m = self.measured_hand_position(behaviour.spec.arm)
+        return self.shared_area.blocker(behaviour, target_m, hand_m)
 
     def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
         self.controller.set_target(arm, position_m, rotation)
@@ -350,6 +352,12 @@ class MujocoWorld:
         if behaviour is None or behaviour.status is not BehaviourStatus.RUNNING:
             return None
         return behaviour.spec.task
+
+    def _moving(self, arm: str) -> bool:
+        """Whether ``arm`` moves by itself now or soon (:class:`SharedArea`'s ``moving``)."""
+        if self.running_task(arm) is not None:
+            return getattr(self._behaviours[arm], "waiting_for", None) is None
+        return not self.withdrawals.settled(arm)
 
     def _arm(self, arm: str) -> str:
         if arm not in self._arms:

@@ -38,57 +38,98 @@ def _segment(arm: str, running: bool = True) -> _Segment:
 
 
 class _Arms:
-    """Where each arm's links are, and whether a behaviour runs on it (set by the test)."""
+    """Where each arm's links are, whether it moves by itself and what it runs (set by the
+    test; an idle arm about to withdraw moves)."""
 
     def __init__(self) -> None:
         self.points = {"left": AWAY_M, "right": AWAY_M}
-        self.busy = {"left": False, "right": False}
+        self.moving = {"left": True, "right": True}
+        self.tasks: dict[str, str | None] = {"left": None, "right": None}
 
     def area(self) -> SharedArea:
         spot = Spot("pizza", lambda: PIZZA_M, 0.12)
         return SharedArea(
-            [spot], ("left", "right"), lambda arm: self.points[arm], lambda arm: self.busy[arm]
+            [spot],
+            ("left", "right"),
+            lambda arm: self.points[arm],
+            lambda arm: self.moving[arm],
+            lambda arm: self.tasks[arm],
         )
 
 
-def test_a_segment_to_the_pizza_waits_while_the_other_arm_idles_over_it() -> None:
+FAR_HAND_M = np.array([0.25, -0.30, 0.95])  # the right hand at home, off the pizza
+
+
+def test_a_pour_pauses_on_arrival_while_the_other_arm_idles_over_the_pizza() -> None:
     arms = _Arms()
     area = arms.area()
+    pour = _segment("right")
     arms.points["left"] = np.array([[0.40, 0.14, 0.80], [0.52, 0.15, 0.84]])  # forearm over it
     assert area.occupied_by("left") and not area.occupied_by("right")
-    assert area.blocker(_segment("right"), PIZZA_M) == "left"
-    arms.points["left"] = AWAY_M  # it withdrew
-    assert area.blocker(_segment("right"), PIZZA_M) is None
+    assert area.blocker(pour, PIZZA_M, FAR_HAND_M) is None  # on its way: moves on
     assert area.holder() == "right"
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) == "left"  # arrived: pauses
+    arms.points["left"] = AWAY_M  # it withdrew
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) is None
+    arms.points["left"] = np.array([[0.45, 0.12, 1.0]])
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) is None  # once in, it stays in
 
 
-def test_an_arm_leaving_the_pizza_does_not_hold_the_incoming_one() -> None:
+def test_the_arm_that_poured_before_is_waited_for_until_it_is_off_the_pizza() -> None:
     arms = _Arms()
     area = arms.area()
+    poured = _segment("left")
+    assert area.blocker(poured, PIZZA_M, PIZZA_M) is None  # the left arm pours
+    poured.status = BehaviourStatus.SUCCESS
+    arms.tasks["left"] = "place(left,tomato)"  # and carries its bottle back, elbow over
     arms.points["left"] = np.array([[0.45, 0.12, 1.0]])
-    arms.busy["left"] = True  # carrying its bottle back to a far place: a segment that leaves
-    assert area.blocker(_segment("right"), PIZZA_M) is None
+    pour = _segment("right")
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) == "left"
+    arms.points["left"] = np.array([[0.45, 0.40, 1.0]])
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) is None
+
+
+def test_an_arm_at_work_elsewhere_or_moving_no_more_is_not_waited_for() -> None:
+    """Its forearm near the pizza's rim while it takes another bottle; idle at home with its
+    wrist over the edge, or waiting for the spot itself: waiting for it would never end."""
+    arms = _Arms()
+    area = arms.area()
+    poured = _segment("left")
+    assert area.blocker(poured, PIZZA_M, PIZZA_M) is None
+    poured.status = BehaviourStatus.SUCCESS
+    arms.tasks["left"] = "place(left,tomato)"
+    arms.points["left"] = np.array([[0.36, 0.20, 0.95]])
+    pour = _segment("right")
+    assert area.occupied_by("left") and area.blocker(pour, PIZZA_M, PIZZA_M) == "left"
+    arms.tasks["left"] = "take(left,oil)"  # the carry back is over: a new task
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) is None
+    second = _segment("right")
+    arms.tasks["left"] = None
+    arms.moving["left"] = False
+    assert area.blocker(second, PIZZA_M, PIZZA_M) is None
 
 
 def test_a_bottle_next_to_the_pizza_is_not_worked_while_the_other_arm_pours() -> None:
     arms = _Arms()
     area = arms.area()
     pour = _segment("right")
-    assert area.blocker(pour, PIZZA_M) is None
-    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M) == "right"
-    assert area.blocker(_segment("left"), FAR_M) is None  # far from the pizza: never waits
+    assert area.blocker(pour, PIZZA_M, PIZZA_M) is None
+    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M, AWAY_M[0]) == "right"
+    assert area.blocker(_segment("left"), FAR_M, AWAY_M[0]) is None  # far: never waits
     pour.status = BehaviourStatus.SUCCESS  # the pour is done, and its arm is away
-    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M) is None
+    assert area.blocker(_segment("left"), NEXT_TO_PIZZA_M, AWAY_M[0]) is None
 
 
 def test_a_holder_goes_on_and_an_area_without_spots_never_blocks() -> None:
     arms = _Arms()
     area = arms.area()
     first = _segment("left")
-    assert area.blocker(first, NEXT_TO_PIZZA_M) is None
-    assert area.blocker(_segment("left"), PIZZA_M) is None  # its next segment
-    empty = SharedArea([], ("left", "right"), lambda arm: AWAY_M, lambda arm: False)
-    assert empty.blocker(_segment("right"), PIZZA_M) is None
+    assert area.blocker(first, NEXT_TO_PIZZA_M, NEXT_TO_PIZZA_M) is None
+    assert area.blocker(_segment("left"), PIZZA_M, NEXT_TO_PIZZA_M) is None  # its next one
+    empty = SharedArea(
+        [], ("left", "right"), lambda arm: AWAY_M, lambda arm: True, lambda arm: None
+    )
+    assert empty.blocker(_segment("right"), PIZZA_M, PIZZA_M) is None
 
 
 near_targets = st.tuples(st.floats(0.30, 0.60), st.floats(-0.45, 0.45)).map(
@@ -112,7 +153,7 @@ def test_two_arms_never_both_go_into_the_pizzas_space(asks: list) -> None:
         if end_other and other in entered:
             entered.pop(other).status = BehaviourStatus.SUCCESS
         segment = _segment(arm)
-        if area.blocker(segment, target) is None and area.enters(target):
+        if area.blocker(segment, target, target) is None and area.enters(target):
             if arm in entered:
                 entered[arm].status = BehaviourStatus.SUCCESS
             entered[arm] = segment
