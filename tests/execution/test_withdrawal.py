@@ -73,12 +73,14 @@ def test_an_idle_arm_waits_a_moment_then_goes_home_once_and_a_behaviour_takes_ov
         withdrawals.step("left", idle=True)
         withdrawals.step("right", idle=True)  # an arm without a home stays put
     assert plant.targets == [] and not withdrawals.withdrawing("left")
+    assert withdrawals.settled("right") and not withdrawals.settled("left")  # about to go
     withdrawals.step("left", idle=True)
-    assert withdrawals.withdrawing("left")
+    assert withdrawals.withdrawing("left") and not withdrawals.settled("left")
     for _ in range(2000):
         withdrawals.step("left", idle=True)
     np.testing.assert_allclose(plant.targets[-1], HOME_M)
     assert plant.held == 1 and not withdrawals.withdrawing("left")
+    assert withdrawals.settled("left")  # home: nowhere further to go
     sent = len(plant.targets)
     withdrawals.step("left", idle=False)  # a behaviour runs: it drives the arm
     withdrawals.step("left", idle=True)
