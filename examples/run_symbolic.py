@@ -4,7 +4,7 @@ The symbolic world jumps from event to event (no physics), so a run takes millis
 to try a task's structure, and in your tests. The script runs the shipped pizza with both arms
 and with one arm (the paper's dual- versus single-arm comparison, Table I, in symbolic time),
 writes a JSON Lines trace, and replays it to the first cycle in which the two arms contended
-for an object, to check what the executive decided there, as a pytest would.
+for the pizza, to check what the executive decided there, as a pytest would.
 
 ``python examples/run_symbolic.py [--seeds N] [--out DIR]``; ``--fast`` runs 3 seeds.
 """
@@ -17,7 +17,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from sas.contention.resources import ResourceKind
+from sas.contention.resources import Resource, ResourceKind
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.ltm import LTM
 from sas.resources import shipped_ltm
@@ -47,19 +47,19 @@ def traced_run(path: Path, seed: int) -> None:
 
 
 def check_first_contention(path: Path) -> None:
-    """Find the first cycle where a behaviour waited for an object, rebuild the WM of that
+    """Find the first cycle where a behaviour waited for the pizza, rebuild the WM of that
     cycle from the trace, and check that the rival holds the object while the loser waits."""
     trace = load_trace(path)
     for report, _ in trace.replay():
         waits = [
             d
             for d in report.decisions
-            if not d.won and d.resource is not None and d.resource.kind is ResourceKind.OBJECT
+            if not d.won and d.resource == Resource(ResourceKind.OBJECT, "pizza")
         ]
         if waits:
             break
     else:
-        print("no behaviour waited for an object in this run")
+        print("no behaviour waited for the pizza in this run")
         return
     loser = waits[0]
     wm = {info.id: info for info in trace.wm_at(report.cycle)}
