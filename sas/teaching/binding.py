@@ -61,12 +61,14 @@ Item = Segment | HandAction
 
 @dataclass(frozen=True)
 class BindingConfig:
-    """The binding's own factors (see the module docstring) and the executive's attention."""
+    """The binding's own factors (see the module docstring) and the executive's attention,
+    without its awaited depth (``awaited_gain = 1``): binding recognises what the teacher did,
+    and which step should go first is the executive's choice (it would tie with a cue)."""
 
     cue_factor: float = 2.0
     lingering_factor: float = 0.2
     waiting_factor: float = 0.1
-    attention: AttentionConfig = field(default_factory=AttentionConfig)
+    attention: AttentionConfig = field(default_factory=lambda: AttentionConfig(awaited_gain=1.0))
 
 
 @dataclass(frozen=True)
