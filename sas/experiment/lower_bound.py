@@ -97,10 +97,14 @@ def lower_bound(
     """The lower bound of one run (see the module docstring). ``nodes`` must hold every node
     the spans and their ancestors name; ``root_id`` is the run's root task node."""
     durations: dict[int, float] = {}
+    holding: dict[int, set[str]] = {}
     for span in spans:
         unit = _unit(nodes, span)
         durations[unit] = durations.get(unit, 0.0) + (span.end_s - span.start_s)
+        holding.setdefault(unit, set()).update(span.objects)
     units = sorted(durations)
+    holders = {unit: frozenset(holding[unit]) for unit in units}
+    jobs = {unit: _job(nodes, unit, root_id) for unit in units}
     needs = {unit: _needs(nodes, unit) for unit in units}
     makes = {unit: nodes[unit].makes for unit in units}
     after = {
@@ -111,13 +115,10 @@ def lower_bound(
         }
         for unit in units
     }
+    facts_acyclic = _acyclic(after)
     best: tuple[float, tuple[int, ...]] | None = None
-    holders = {
-        unit: frozenset(o for sp in spans if _unit(nodes, sp) == unit for o in sp.objects)
-        for unit in units
-    }
-    for extra in _orders(nodes, units, needs, makes, holders, root_id, initial_facts):
-        path = _heaviest_path(units, durations, after, extra)
+    for extra in _orders(units, jobs, needs, makes, holders, initial_facts):
+        path = _heaviest_path(units, durations, after, extra, facts_acyclic)
         if path is not None and (best is None or path[0] < best[0]):
             best = path
     chain_s, chain = best if best is not None else (0.0, ())
@@ -142,21 +143,20 @@ Part = tuple[list[int], list[int]]
 
 
 def _orders(
-    nodes: Mapping[int, TaskNode],
     units: Sequence[int],
+    jobs: Mapping[int, int],
     needs: Mapping[int, frozenset[str]],
     makes: Mapping[int, frozenset[str]],
     holders: Mapping[int, frozenset[str]],
-    root_id: int,
     initial_facts: frozenset[str],
 ) -> list[Edges]:
-    """Extra edges for every order of the jobs in each sharing (module docstring)."""
+    """Extra edges for every order of the jobs (unit -> its job) in each sharing (module
+    docstring)."""
     capacities: list[list[Part]] = []
     for fact in sorted(initial_facts):
         parts = _parts(
-            nodes,
             units,
-            root_id,
+            jobs,
             {u for u in units if fact in needs[u]},
             {u for u in units if fact in makes[u]},
         )
@@ -164,9 +164,7 @@ def _orders(
             capacities.append(parts)
     objects: list[list[Part]] = []
     for name in sorted({o for unit in units for o in holders[unit]}):
-        parts = _parts(
-            nodes, units, root_id, held := {u for u in units if name in holders[u]}, held
-        )
+        parts = _parts(units, jobs, held := {u for u in units if name in holders[u]}, held)
         if len(parts) > 1:
             objects.append(parts)
     sharings = capacities + objects
@@ -186,9 +184,8 @@ def _orders(
 
 
 def _parts(
-    nodes: Mapping[int, TaskNode],
     units: Sequence[int],
-    root_id: int,
+    jobs: Mapping[int, int],
     takers_of: AbstractSet[int],
     givers_of: AbstractSet[int],
 ) -> list[Part]:
@@ -196,7 +193,7 @@ def _parts(
     do not share it."""
     parts: dict[int, Part] = {}
     for unit in units:
-        takers, givers = parts.setdefault(_job(nodes, unit, root_id), ([], []))
+        takers, givers = parts.setdefault(jobs[unit], ([], []))
         if unit in takers_of:
             takers.append(unit)
         if unit in givers_of:
@@ -205,13 +202,17 @@ def _parts(
 
 
 def _heaviest_path(
-    units: Sequence[int], durations: Mapping[int, float], after: Edges, extra: Edges
+    units: Sequence[int],
+    durations: Mapping[int, float],
+    after: Edges,
+    extra: Edges,
+    facts_acyclic: bool,
 ) -> tuple[float, tuple[int, ...]] | None:
     """The heaviest path through the units (ending anywhere), or None if an order's ``extra``
-    edges close a cycle (the order cannot happen). A cycle of facts alone (steps waiting on
-    each other) is cut where it closes."""
+    edges close a cycle (the order cannot happen). A cycle of facts alone (``after``, steps
+    waiting on each other: ``facts_acyclic`` false) is cut where it closes."""
     edges = {unit: after[unit] | extra.get(unit, set()) for unit in units}
-    if extra and _acyclic(after) and not _acyclic(edges):
+    if extra and facts_acyclic and not _acyclic(edges):
         return None
     finish: dict[int, tuple[float, tuple[int, ...]]] = {}
 
