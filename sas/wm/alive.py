@@ -140,7 +140,7 @@ class Alive:
 
     def allocate_root(self, task: Term) -> None:
         """Allocate the root task under ``alive`` (its releaser is ``true``)."""
-        self.root_task = self._allocate(ROOT, task, TrueCond())
+        self.root_task = self._allocate(ROOT, task, TrueCond(), self._instances(task))
 
     def apply_facts(self, added: Iterable[str], removed: Iterable[str]) -> None:
         """Take in changed facts; nodes that read them are re-evaluated by :meth:`settle`."""
@@ -299,8 +299,9 @@ class Alive:
 
     # ----------------------------------------------------------------------- allocation
 
-    def _allocate(self, parent: int, task: Term, releaser: Condition) -> int:
-        candidates = self._instances(task)
+    def _allocate(
+        self, parent: int, task: Term, releaser: Condition, candidates: Candidates
+    ) -> int:
         if len(candidates) == 1:
             term, method = candidates[0]
             return self._make(parent, term, method, releaser, None).id
@@ -446,16 +447,13 @@ class Alive:
             return
         method = self._methods.get(node.id)
         body = method.body if method is not None else ()
+        found = [self._instances(item.task) for item in body]
         steps = [
-            Step(
-                item.task,
-                item.releaser,
-                tuple(m.postcondition for _, m in self._instances(item.task) if m is not None),
-            )
-            for item in body
+            Step(item.task, item.releaser, tuple(m.postcondition for _, m in c if m is not None))
+            for item, c in zip(body, found, strict=True)
         ]
-        for item, depth in zip(body, awaited_depths(steps), strict=True):
-            child = self.wm[self._allocate(node.id, item.task, item.releaser)]
+        for item, candidates, depth in zip(body, found, awaited_depths(steps), strict=True):
+            child = self.wm[self._allocate(node.id, item.task, item.releaser, candidates)]
             child.awaited = depth
 
     # ------------------------------------------------------------- retirement and failure
