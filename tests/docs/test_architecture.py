@@ -14,7 +14,17 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 DOC = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
 PACKAGES = sorted(p.name for p in (ROOT / "sas").iterdir() if (p / "__init__.py").is_file())
-CORE = ("language", "ltm", "wm", "attention", "contention", "executive", "world", "trace")
+CORE = (
+    "language",
+    "ltm",
+    "wm",
+    "attention",
+    "contention",
+    "schedule",
+    "executive",
+    "world",
+    "trace",
+)
 
 
 def table_rows() -> dict[str, str]:
