@@ -17,7 +17,8 @@ moved by more than ``position_tolerance_m`` since it was last reported.
 Objects are placed per seed by :func:`sas.sim.layout.draw_object_positions` inside the scene's
 areas (two bottles per side, pizza in the central area, all reachable by either arm). While
 both arms work, each side area is its own arm's and the central one is shared, as in the paper
-(:mod:`sas.sim.work_areas`); a lone arm works everywhere. Contacts between the two arms are
+(:mod:`sas.sim.work_areas`); a lone arm works everywhere. The world reports which arm may
+work at which object as facts (``right.cheese.workable``). Contacts between the two arms are
 counted every control step (:mod:`sas.sim.contacts`).
 """
 
@@ -63,6 +64,7 @@ from sas.sim.layout import (
 from sas.sim.work_areas import WorkAreas
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
+from sas.world.workable import workable_facts
 
 if TYPE_CHECKING:
     from sas.world.factory import WorldRequest
@@ -175,9 +177,25 @@ class MujocoWorld:
 
     def facts(self) -> frozenset[str]:
         others = [arm for arm in self.kitchen.robot.arm_names if arm not in self._arms]
-        return frozenset(
+        physical = frozenset(
             f for f in self.kitchen.facts() if not any(f.startswith(f"{a}.") for a in others)
         )
+        return physical | self._workable()
+
+    def _workable(self) -> frozenset[str]:
+        """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
+        that some arm does not work in (a held bottle: where it was taken from, where it goes
+        back), so the executive knows which arm can do what before it asks."""
+        if self.work_areas is None:
+            return frozenset()
+        allowed: dict[str, list[str]] = {}
+        for name in self._object_body:
+            held = name in self._taken_from and self.holder(name) is not None
+            where = self._taken_from[name] if held else self.object_position(name)
+            allowed[name] = [
+                arm for arm in self._arms if not self.work_areas.refusal(arm, name, where)
+            ]
+        return workable_facts(allowed, self._arms)
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos

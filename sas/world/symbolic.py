@@ -39,6 +39,7 @@ from sas.errors import InputError
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 from sas.world.scene import ActionEffect, MoveTarget, Scene, draw_positions
+from sas.world.workable import workable_facts
 
 if TYPE_CHECKING:
     from sas.world.factory import WorldRequest
@@ -127,9 +128,11 @@ class SymbolicWorld:
         }
         self._actions: dict[str, TimedAction] = {}
         self._disabled: dict[str, str] = {}
+        self._workable: frozenset[str] = frozenset()
         self._added: set[str] = set(self._facts)
         self._removed: set[str] = set()
         self._moved: set[str] = set(self._positions_m)
+        self._update_workable()
 
     # -------------------------------------------------------------------- World protocol
 
@@ -242,6 +245,7 @@ class SymbolicWorld:
         if self._holder(name) is None:
             self._positions_m[name] = np.asarray(position_m, dtype=float).copy()
             self._moved.add(name)
+            self._update_workable()
 
     def set_fact(self, fact: str, holds: bool) -> None:
         """Make ``fact`` hold or not, as an outside event would (a person using a bottle)."""
@@ -331,6 +335,26 @@ class SymbolicWorld:
             fact = _fill(template, values)
             if fact is not None:
                 self._add(fact)
+        self._update_workable()
+
+    def _update_workable(self) -> None:
+        """Report which arm may work at each object lying in an area some arm does not reach
+        (:mod:`sas.world.workable`); a held object keeps what was told where it was taken."""
+        allowed: dict[str, list[str]] = {}
+        for name in self._origins_m:
+            if self._holder(name) is not None:
+                continue
+            area = self.scene.area_of(self._positions_m[name])
+            allowed[name] = [
+                arm for arm in self._arms if area is None or area in self.scene.arms[arm].reaches
+            ]
+        held = {f for f in self._workable if f.split(".")[1] not in allowed}
+        facts = workable_facts(allowed, self._arms) | held
+        for fact in self._workable - facts:
+            self._remove(fact)
+        for fact in facts - self._workable:
+            self._add(fact)
+        self._workable = facts
 
     def _closing_failure(self, spec: BehaviourSpec) -> str:
         """Why a closing action (a grasp) failed when it ended: the hand already held
