@@ -3,7 +3,8 @@
 With preemption configured, after the winners of a cycle are chosen, each waiting behaviour in
 contention order may take its resources from the running behaviours that hold them if its
 emphasis exceeds each of theirs by ``margin`` (e > margin · e_running), none of its resources
-went to a winner of this cycle, and no other arm's hand holds one of its objects. The
+went to a winner of this cycle, and no other arm's hand holds one of its objects (nor is it
+promised to another arm's job). The
 displaced behaviours stop and compete again. A running behaviour's emphasis already includes the
 shorter period of its state (ε), so only a clearly stronger behaviour (a teacher's cue, say)
 preempts it.
@@ -42,7 +43,7 @@ def preemptions(
         feasible = True
         for resource in candidate.resources:
             holder = taken.get(resource)
-            if resource in claimed or (holder is not None and holder.kind is HoldKind.HAND):
+            if resource in claimed or (holder is not None and holder.kind is not HoldKind.RUNNING):
                 feasible = holder is not None and holder.arm == candidate.arm
                 feasible = feasible and resource not in claimed
             elif holder is not None and holder.node_id is not None:

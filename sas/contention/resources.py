@@ -51,24 +51,29 @@ class Resource:
 
 
 class HoldKind(enum.Enum):
-    """Why a resource is taken: a running behaviour holds it, or an object is in a hand."""
+    """Why a resource is taken: a running behaviour holds it, an object is in a hand, or a shared
+    object is promised to a job (:mod:`sas.executive.lookahead`)."""
 
     RUNNING = "running"
     HAND = "hand"
+    PROMISED = "promised"
 
 
 @dataclass(frozen=True)
 class Holder:
-    """Who holds a resource: a running behaviour (node, task, arm) or a hand.
+    """Who holds a resource: a running behaviour (node, task, arm), a hand, or a job it is
+    promised to (node, task, arm, and ``why``).
 
     An object in a hand (the world reports ``<arm>.<obj>.taken``) is held by that arm for as
     long as it is in the hand: behaviours of the other arm cannot get it, the holding arm's can.
+    So is a promised object.
     """
 
     kind: HoldKind
     arm: str
     node_id: int | None = None
     task: str = ""
+    why: str = ""
 
     def blocks(self, arm: str) -> bool:
         """Whether this hold keeps a behaviour on ``arm`` from the resource."""

@@ -106,6 +106,9 @@ def _wait(candidate: Candidate, resource: Resource, holder: Holder | Candidate) 
     elif holder.kind is HoldKind.HAND:
         reason = f"{me} waits: {resource} is in the {holder.arm} hand"
         rival = None
+    elif holder.kind is HoldKind.PROMISED:
+        reason = f"{me} waits: {resource} promised to {holder} ({holder.why})"
+        rival = holder.node_id
     else:
         reason = f"{me} waits: {resource} held by {holder}"
         rival = holder.node_id

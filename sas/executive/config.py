@@ -26,6 +26,9 @@ class ExecutiveConfig:
       steps made true was lost (a bottle slipped from the hand), before it fails.
     - ``keep_going`` (False): a failed part of the root task does not fail the run; the rest
       goes on where releasers allow (:attr:`sas.wm.alive.Alive.abandoned` lists what failed).
+    - ``look_ahead`` (True): a free shared object that jobs on several arms need next is
+      promised to the one with the shortest estimated rest of the task
+      (:mod:`sas.executive.lookahead`); when False, contention alone decides who gets it.
     """
 
     attention: AttentionConfig = field(default_factory=AttentionConfig)
@@ -36,6 +39,7 @@ class ExecutiveConfig:
     preemption_margin: float = 2.0
     max_restarts: int = 2
     keep_going: bool = False
+    look_ahead: bool = True
 
     def __post_init__(self) -> None:
         if self.rate_hz <= 0:
@@ -63,6 +67,7 @@ class ExecutiveConfig:
             "preemption_margin": self.preemption_margin,
             "max_restarts": self.max_restarts,
             "keep_going": self.keep_going,
+            "look_ahead": self.look_ahead,
         }
 
     @classmethod

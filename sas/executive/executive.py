@@ -11,7 +11,9 @@
 3. attention: μ top-down over the WM, then σ, λ = g(σ, ε) and e = μ/λ for every behaviour at
    once (arrays), whenever anything moved or changed;
 4. contention: winner-takes-all over arms, objects and open alternatives among the enabled
-   behaviours that are not running; winners start on their arms.
+   behaviours that are not running; winners start on their arms. A shared object (the pizza)
+   is promised to one job at a time, by a look-ahead over the rest of the task
+   (:mod:`sas.executive.lookahead`).
 
 A cycle is a function of the WM and what it read, so a trace of the inputs replays it exactly
 (:mod:`sas.trace`). When nothing changed, steps 3 and 4 are skipped: their result could not
@@ -29,10 +31,11 @@ from sas.attention.period import period_s
 from sas.attention.stimulus import distances_m, stimulus
 from sas.contention.decision import Decision, Outcome
 from sas.contention.preemption import Preemption, preemptions
-from sas.contention.resources import Holder, HoldKind, Resource
+from sas.contention.resources import Holder, HoldKind, Resource, ResourceKind
 from sas.contention.winner import Candidate, contend
 from sas.errors import InputError
 from sas.executive.config import ExecutiveConfig
+from sas.executive.lookahead import Promises, shared_objects
 from sas.executive.report import Allocation, CycleInputs, CycleReport, Ended, Retired
 from sas.executive.root import check_task, default_task, parse_task
 from sas.language.ast import Term
@@ -89,6 +92,7 @@ class Executive:
         self._last_wait: dict[int, tuple[object, ...]] = {}
         self._cues: list[tuple[int | str, float]] = []
         self._cycle = 0
+        self.promises = Promises(self.alive, shared_objects(ltm))
         self.alive.allocate_root(root)
 
     # ------------------------------------------------------------------------ public
@@ -273,6 +277,7 @@ class Executive:
         table.blocker[slots[~arm_blocked]] = NONE
         free = slots[~arm_blocked]
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
+        self._look_ahead(candidates)
         outcome = contend(candidates, self._held()) if candidates else []
         waiting: dict[int, tuple[object, ...]] = {}
         started: list[BehaviourSpec] = []
@@ -303,11 +308,29 @@ class Executive:
                 started.append(self._start(preemption.candidate.node_id))
         return decisions, started, stopped
 
+    def _look_ahead(self, candidates: list[Candidate]) -> None:
+        """Promise each free shared object that a candidate asks for, where the look-ahead
+        can tell which job should hold it first (:mod:`sas.executive.lookahead`)."""
+        shared = self.promises.shared
+        wanted = {
+            r.name
+            for c in candidates
+            for r in c.resources
+            if r.kind is ResourceKind.OBJECT and r.name in shared
+        }
+        if not wanted or not self.config.look_ahead:
+            return
+        held = self._held()
+        for obj in sorted(wanted):
+            if Resource.object(obj) not in held:
+                self.promises.look_ahead(obj)
+
     def _start(self, node_id: int) -> BehaviourSpec:
         spec = self.wm[node_id].spec
         assert spec is not None
         self.world.start(spec)
         self._hold(spec.arm, spec.node_id)
+        self.promises.started(spec.node_id, spec.objects)
         self.alive.started(spec.node_id)
         self._last_wait.pop(node_id, None)
         return spec
@@ -381,6 +404,11 @@ class Executive:
             Resource.object(obj): Holder(HoldKind.HAND, arm) for obj, arm in self._in_hand.items()
         }
         held.update(self._held_running)
+        for obj, promise in self.promises.current().items():
+            held.setdefault(
+                Resource.object(obj),
+                Holder(HoldKind.PROMISED, promise.arm, promise.job, promise.task, promise.why),
+            )
         return held
 
     def _hold(self, arm: str, node_id: int) -> None:

@@ -6,7 +6,7 @@ failed assertion) with what went wrong:
 * :func:`check_tree`: the WM is a tree rooted at ``alive`` and its records match the graph;
 * :func:`check_resources`: no arm and no object is held by two behaviours; the executive's
   running behaviours are exactly the WM's holding ones (so deallocation freed what a subtree
-  held);
+  held); no behaviour of another arm holds an object promised to a job;
 * :func:`check_retirements`: every node retired in a cycle had its postcondition true;
 * :func:`check_arms`: a run never starts a behaviour on an arm it was not given.
 
@@ -59,7 +59,8 @@ def check_tree(executive: Executive) -> None:
 
 
 def check_resources(executive: Executive) -> None:
-    """No resource has two holders; running behaviours are exactly the holding WM nodes."""
+    """No resource has two holders; running behaviours are exactly the holding WM nodes; a
+    promised object is held by no other arm."""
     owner: dict[Resource, int] = {}
     holding = set()
     for record in executive.wm.records():
@@ -92,6 +93,12 @@ def check_resources(executive: Executive) -> None:
                 holder is None or holder == record.arm or resource.kind.value != "object",
                 f"#{node_id} on {record.arm} uses {resource.name} in the {holder} hand",
             )
+    for obj, promise in executive.promises.current().items():
+        holder_id = owner.get(Resource.object(obj))
+        _require(
+            holder_id is None or executive.wm[holder_id].arm == promise.arm,
+            f"#{holder_id} holds {obj}, promised to {promise.arm}: {promise.task}",
+        )
 
 
 def check_retirements(executive: Executive, report: CycleReport) -> None:
