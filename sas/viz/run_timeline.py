@@ -129,7 +129,8 @@ class _Builder:
         for node_id in line.get("deallocated", ()):
             self._close_wait(node_id, t)
         for node_id, arm, task in line.get("started", ()):
-            self._close_wait(node_id, t)
+            for waiting in [n for n, w in self.open_waits.items() if w[0] == arm]:
+                self._close_wait(waiting, t)  # a busy arm is not kept waiting
             self.open_bars[node_id] = (arm, task, self.group_of(node_id), self.part_of(node_id), t)
         for decision in line.get("decisions", ()):
             self._decision(decision, t)
@@ -137,9 +138,13 @@ class _Builder:
     def _decision(self, decision: Mapping[str, Any], t: float) -> None:
         node_id = int(decision["node"])
         resource = decision.get("resource")
-        self._close_wait(node_id, t)  # any new decision on the node ends its last wait
         if decision.get("outcome") != "waits" or not resource or resource[0] != "object":
+            self._close_wait(node_id, t)  # any other decision on the node ends its last wait
             return
+        still = self.open_waits.get(node_id)
+        if still is not None and still[2] == resource[1]:
+            return  # the same wait, its object now held or promised by another
+        self._close_wait(node_id, t)
         rival_id = decision.get("rival")
         rival = self.tasks.get(rival_id, "") if rival_id is not None else ""
         self.open_waits[node_id] = (decision["arm"], decision["task"], resource[1], rival, t)

@@ -160,3 +160,46 @@ def test_a_wait_ends_with_the_next_decision_on_its_node() -> None:
     ]
     timeline = timeline_of_lines(("right",), lines)
     assert [(w.resource, w.start_s, w.end_s) for w in timeline.waits] == [("pizza", 0.0, 1.5)]
+
+
+def test_a_wait_for_the_same_object_is_one_wait_whoever_keeps_it() -> None:
+    held = {
+        "node": 2,
+        "task": "b",
+        "arm": "right",
+        "outcome": "waits",
+        "resource": ["object", "pizza"],
+        "rival": 1,
+        "reason": "right: b waits: pizza held by left: a",
+    }
+    promised = {**held, "rival": 7, "reason": "right: b waits: pizza promised to left: job"}
+    lines = [
+        {"type": "cycle", "t": 0.0, "decisions": [held]},
+        {"type": "cycle", "t": 1.0, "decisions": [promised]},
+        {"type": "cycle", "t": 3.0, "started": [[2, "right", "b"]]},
+    ]
+    timeline = timeline_of_lines(("right",), lines)
+    assert [(w.resource, w.start_s, w.end_s) for w in timeline.waits] == [("pizza", 0.0, 3.0)]
+
+
+def test_an_arm_that_starts_something_else_is_no_longer_kept_waiting() -> None:
+    # The right arm's instance of the tomato's take waits for the tomato in the left hand; the
+    # right arm then takes the cheese: from then on it is busy, not waiting.
+    wait = {
+        "node": 2,
+        "task": "take(right,tomato)",
+        "arm": "right",
+        "outcome": "waits",
+        "resource": ["object", "tomato"],
+        "rival": None,
+        "reason": "right: take(right,tomato) waits: tomato is in the left hand",
+    }
+    lines = [
+        {"type": "cycle", "t": 0.0, "decisions": [wait]},
+        {"type": "cycle", "t": 2.0, "started": [[5, "right", "take(right,cheese)"]]},
+        {"type": "cycle", "t": 6.0, "deallocated": [2]},
+    ]
+    timeline = timeline_of_lines(("right",), lines)
+    assert [(w.task, w.start_s, w.end_s) for w in timeline.waits] == [
+        ("take(right,tomato)", 0.0, 2.0)
+    ]
