@@ -13,9 +13,9 @@ it depends on which arm will do the cheese.
 So an object named in a schema's ``uses`` is *promised* to one job (root step instance, such as
 ``add(right,oil)``) at a time, and the other arms' behaviours that need it wait:
 
-* once a behaviour holding it starts, its job keeps the promise until the step that holds it
-  (``subtask(right,pour,oil)``) retires: between the segments of a pour no other arm takes the
-  pizza;
+* once a behaviour holding it starts, its job (if it names its arm) keeps the promise until the
+  step that holds it (``subtask(right,pour,oil)``) retires: between the segments of a pour no
+  other arm takes the pizza;
 * when it is free, promised to nobody, and the jobs that need it next are engaged (started) on
   two or more arms, the look-ahead estimates the rest of the task with each of them first and
   promises it to the one with the shortest rest. On a tie, contention decides as before.
@@ -115,14 +115,15 @@ class Promises:
     def started(self, node_id: int, objects: Iterable[str]) -> None:
         """A behaviour holding ``objects`` started: its job keeps the shared ones until the
         step holding them retires."""
+        promised = self.current()
         for obj in objects:
-            if obj not in self.shared or obj in self._promises:
+            if obj not in self.shared or obj in promised:
                 continue
             found = self._job_and_step(node_id)
-            if found is None:
-                continue
+            arm = self.alive.ltm.arm_of(found[0].term) if found is not None else None
+            if found is None or arm is None:
+                continue  # a promise names the one arm whose behaviours may use the object
             job, step = found
-            arm = self.alive.ltm.arm_of(job.term) or ""
             self._promises[obj] = Promise(
                 obj, job.id, arm, job.task, step.task, f"its {step.task} has started"
             )
@@ -130,8 +131,9 @@ class Promises:
     def look_ahead(self, obj: str) -> Promise | None:
         """Promise free ``obj`` to the engaged job with the shortest rest of the task, if two
         or more arms' jobs need it next and one rest is the shortest (module docstring)."""
-        if obj in self._promises:
-            return self._promises[obj]
+        promised = self.current()
+        if obj in promised:
+            return promised[obj]
         steps = self._steps()
         rivals = [
             job
