@@ -5,6 +5,7 @@ from __future__ import annotations
 import itertools
 import json
 from pathlib import Path
+from typing import Any
 
 import imageio.v3 as iio
 import pytest
@@ -142,17 +143,27 @@ def test_parts_of_one_subtask_are_labelled_once() -> None:
     ]
 
 
-def test_a_wait_ends_with_the_next_decision_on_its_node() -> None:
-    wait_pizza = {
+def waiting(
+    task: str = "b",
+    resource: tuple[str, str] = ("object", "pizza"),
+    rival: int | None = 1,
+    reason: str = "",
+) -> dict[str, Any]:
+    """A trace's waiting decision of node 2 on the right arm."""
+    return {
         "node": 2,
-        "task": "b",
+        "task": task,
         "arm": "right",
         "outcome": "waits",
-        "resource": ["object", "pizza"],
-        "rival": 1,
-        "reason": "",
+        "resource": list(resource),
+        "rival": rival,
+        "reason": reason,
     }
-    wait_arm = {**wait_pizza, "resource": ["arm", "right"]}
+
+
+def test_a_wait_ends_with_the_next_decision_on_its_node() -> None:
+    wait_pizza = waiting()
+    wait_arm = waiting(resource=("arm", "right"))
     lines = [
         {"type": "cycle", "t": 0.0, "decisions": [wait_pizza]},
         {"type": "cycle", "t": 1.5, "decisions": [wait_arm]},
@@ -163,16 +174,8 @@ def test_a_wait_ends_with_the_next_decision_on_its_node() -> None:
 
 
 def test_a_wait_for_the_same_object_is_one_wait_whoever_keeps_it() -> None:
-    held = {
-        "node": 2,
-        "task": "b",
-        "arm": "right",
-        "outcome": "waits",
-        "resource": ["object", "pizza"],
-        "rival": 1,
-        "reason": "right: b waits: pizza held by left: a",
-    }
-    promised = {**held, "rival": 7, "reason": "right: b waits: pizza promised to left: job"}
+    held = waiting(reason="right: b waits: pizza held by left: a")
+    promised = waiting(rival=7, reason="right: b waits: pizza promised to left: job")
     lines = [
         {"type": "cycle", "t": 0.0, "decisions": [held]},
         {"type": "cycle", "t": 1.0, "decisions": [promised]},
@@ -185,15 +188,12 @@ def test_a_wait_for_the_same_object_is_one_wait_whoever_keeps_it() -> None:
 def test_an_arm_that_starts_something_else_is_no_longer_kept_waiting() -> None:
     # The right arm's instance of the tomato's take waits for the tomato in the left hand; the
     # right arm then takes the cheese: from then on it is busy, not waiting.
-    wait = {
-        "node": 2,
-        "task": "take(right,tomato)",
-        "arm": "right",
-        "outcome": "waits",
-        "resource": ["object", "tomato"],
-        "rival": None,
-        "reason": "right: take(right,tomato) waits: tomato is in the left hand",
-    }
+    wait = waiting(
+        "take(right,tomato)",
+        ("object", "tomato"),
+        None,
+        "right: take(right,tomato) waits: tomato is in the left hand",
+    )
     lines = [
         {"type": "cycle", "t": 0.0, "decisions": [wait]},
         {"type": "cycle", "t": 2.0, "started": [[5, "right", "take(right,cheese)"]]},
