@@ -38,12 +38,11 @@ import itertools
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from sas.language.ast import Condition, Const, Term
+from sas.language.ast import Const, Term
 from sas.ltm import LTM, Method, term_str
 from sas.schedule.critical_path import Unit, critical_path
 from sas.wm.alive import Alive
-from sas.wm.awaited import made_true
-from sas.wm.conditions import atoms
+from sas.wm.conditions import atoms, facts_made
 from sas.wm.node import NodeKind, NodeState, WMNode
 from sas.world.workable import workable_arms
 
@@ -269,7 +268,7 @@ class Promises:
                     job_id,
                     self._left(step) if step is not None else 1.0,
                     reads,
-                    _makes(m.postcondition for m in ltm.methods(item.task)),
+                    facts_made(m.postcondition for m in ltm.methods(item.task)),
                     frozenset(ltm.objects_of(item.task)),
                 )
             )
@@ -287,10 +286,6 @@ class Promises:
         children = [self.alive.wm[c] for c in node.children]
         running = any(c.engaged or c.holding for c in children)
         return max(len(children) - 0.5 * running, 0.5) / len(method.body)
-
-
-def _makes(postconditions: Iterable[Condition]) -> frozenset[str]:
-    return frozenset(atom for c in postconditions for atom in made_true(c))
 
 
 def _numbered(jobs: Iterable[_Job]) -> list[Unit]:

@@ -260,11 +260,6 @@ class Alive:
         """The instances of a group that is not expanded yet (empty once it is)."""
         return list(self._alternatives.get(group_id, ()))
 
-    def instances(self, task: Term) -> Candidates:
-        """Every instance of ``task`` the LTM has: one per arm for an unbound arm, one per
-        method; primitives with no method."""
-        return self._instances(task)
-
     def open_choices(self, node_id: int) -> tuple[int, ...]:
         """Groups above ``node_id`` with no committed instance: each is a one-winner choice."""
         return tuple(g for g in self.group_path.get(node_id, ()) if g not in self.committed)

@@ -21,11 +21,11 @@ count each other once).
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from sas.language.ast import And, Atom, Condition, Or, Term
-from sas.wm.conditions import atom_key, atoms
+from sas.language.ast import Condition, Term
+from sas.wm.conditions import atoms, facts_made
 
 
 @dataclass(frozen=True)
@@ -40,7 +40,7 @@ class Step:
 
 def awaited_depths(steps: Sequence[Step]) -> tuple[int, ...]:
     """The awaited depth of every step (see the module docstring), in the order given."""
-    makes = [frozenset(a for c in s.postconditions for a in made_true(c)) for s in steps]
+    makes = [facts_made(s.postconditions) for s in steps]
     reads = [frozenset(atoms(s.releaser)) for s in steps]
     waiters = [
         tuple(j for j in range(len(steps)) if j != i and makes[i] & reads[j])
@@ -66,14 +66,3 @@ def awaited_depths(steps: Sequence[Step]) -> tuple[int, ...]:
         return deepest + 1, cut
 
     return tuple(depth(i, frozenset())[0] for i in range(len(steps)))
-
-
-def made_true(condition: Condition) -> Iterator[str]:
-    """The ground atoms a postcondition makes true: those it asserts, not those it negates."""
-    if isinstance(condition, Atom):
-        key = atom_key(condition)
-        if key is not None:
-            yield key
-    elif isinstance(condition, And | Or):
-        for operand in condition.operands:
-            yield from made_true(operand)

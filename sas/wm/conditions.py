@@ -8,7 +8,7 @@ never holds.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from collections.abc import Set as AbstractSet
 
 from sas.language.ast import And, Atom, Condition, Const, Done, Not, Or, Term, TrueCond
@@ -97,6 +97,22 @@ def atoms(condition: Condition) -> Iterator[str]:
     elif isinstance(condition, And | Or):
         for operand in condition.operands:
             yield from atoms(operand)
+
+
+def made_true(condition: Condition) -> Iterator[str]:
+    """The ground atoms a postcondition makes true: those it asserts, not those it negates."""
+    if isinstance(condition, Atom):
+        key = atom_key(condition)
+        if key is not None:
+            yield key
+    elif isinstance(condition, And | Or):
+        for operand in condition.operands:
+            yield from made_true(operand)
+
+
+def facts_made(postconditions: Iterable[Condition]) -> frozenset[str]:
+    """The ground atoms any of ``postconditions`` makes true (:func:`made_true`)."""
+    return frozenset(atom for condition in postconditions for atom in made_true(condition))
 
 
 def reads_done(condition: Condition) -> bool:

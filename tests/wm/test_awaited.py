@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 
 from sas.language.ast import Condition
 from sas.language.parser import parse_text
-from sas.wm.awaited import Step, awaited_depths, made_true
+from sas.wm.awaited import Step, awaited_depths
+from sas.wm.conditions import made_true
 
 
 def _condition(text: str) -> Condition:
