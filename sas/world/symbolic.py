@@ -302,11 +302,15 @@ class SymbolicWorld:
             if holder is not None and holder != spec.arm:
                 return f"{name} is in the {holder} hand"
         if spec.target is not None and spec.target in self._origins_m:
-            area = self.scene.area_of(self._positions_m[spec.target])
-            reach = self.scene.arms[spec.arm].reaches
-            if self._holder(spec.target) is None and area is not None and area not in reach:
+            area = self._area_out_of_reach(spec.arm, spec.target)
+            if self._holder(spec.target) is None and area is not None:
                 return f"{spec.arm} cannot reach {spec.target} in the {area} area"
         return ""
+
+    def _area_out_of_reach(self, arm: str, name: str) -> str | None:
+        """The area object ``name`` lies in now if ``arm`` does not reach it, else ``None``."""
+        area = self.scene.area_of(self._positions_m[name])
+        return area if area is not None and area not in self.scene.arms[arm].reaches else None
 
     def _apply(self, spec: BehaviourSpec) -> None:
         effect = self._effect(spec.action)
@@ -344,10 +348,7 @@ class SymbolicWorld:
         for name in self._origins_m:
             if self._holder(name) is not None:
                 continue
-            area = self.scene.area_of(self._positions_m[name])
-            allowed[name] = [
-                arm for arm in self._arms if area is None or area in self.scene.arms[arm].reaches
-            ]
+            allowed[name] = [a for a in self._arms if self._area_out_of_reach(a, name) is None]
         held = {f for f in self._workable if f.split(".")[1] not in allowed}
         facts = workable_facts(allowed, self._arms) | held
         for fact in self._workable - facts:
