@@ -160,6 +160,8 @@ class MujocoWorld:
                 self._rest(arm)
         self._observers: list[Observer] = []
         self._reported_facts: frozenset[str] = frozenset()
+        #: The held objects, their places (n, 3) and the workable facts last worked out.
+        self._workable_known: tuple[set[str], FloatArray, frozenset[str]] | None = None
         self._reported_names = (*self._arms, *self._object_body)
         self._reported_bodies = np.array(
             [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
@@ -180,22 +182,31 @@ class MujocoWorld:
         physical = frozenset(
             f for f in self.kitchen.facts() if not any(f.startswith(f"{a}.") for a in others)
         )
-        return physical | self._workable()
+        return physical | self._workable(physical)
 
-    def _workable(self) -> frozenset[str]:
+    def _workable(self, physical: frozenset[str]) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
-        that some arm does not work in (a held bottle: where it was taken from, where it goes
-        back), so the executive knows which arm can do what before it asks."""
+        that some arm does not work in (a held bottle, one ``physical`` says is taken: where it
+        was taken from, where it goes back), so the executive knows which arm can do what
+        before it asks. Asked every control period, it is worked out again only when an object
+        was taken or let go, or moved beyond ``position_tolerance_m``."""
         if self.work_areas is None:
             return frozenset()
-        allowed: dict[str, list[str]] = {}
-        for name in self._object_body:
-            held = name in self._taken_from and self.holder(name) is not None
-            where = self._taken_from[name] if held else self.object_position(name)
-            allowed[name] = [
-                arm for arm in self._arms if not self.work_areas.refusal(arm, name, where)
-            ]
-        return workable_facts(allowed, self._arms)
+        held = {fact.split(".")[1] for fact in physical if fact.endswith(".taken")}
+        places = self.kitchen.data.xpos[list(self._object_body.values())]
+        for k, name in enumerate(self._object_body):
+            if name in held:
+                places[k] = self._taken_from[name]
+        last = self._workable_known
+        tolerance = self.settings.position_tolerance_m
+        if last is None or last[0] != held or float(np.abs(places - last[1]).max()) > tolerance:
+            allowed = {
+                name: [arm for arm in self._arms if not self.work_areas.refusal(arm, name, where)]
+                for name, where in zip(self._object_body, places, strict=True)
+            }
+            last = (held, places, workable_facts(allowed, self._arms))
+            self._workable_known = last
+        return last[2]
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos
