@@ -205,12 +205,8 @@ class Promises:
             if step.state in _ENDED:
                 continue
             needs = frozenset(atoms(step.releaser))
-            if step.kind is not NodeKind.GROUP:
-                steps.append([self._job(step.id, step, step.term, alive.method(step.id), needs)])
-                continue
-            committed = alive.committed.get(step.id)
-            if committed is not None:
-                node = wm[committed]
+            if step.kind is not NodeKind.GROUP or step.id in alive.committed:
+                node = wm[alive.committed.get(step.id, step.id)]
                 steps.append([self._job(node.id, node, node.term, alive.method(node.id), needs)])
                 continue
             options: list[tuple[Term, Method | None, WMNode | None]]
