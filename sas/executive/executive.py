@@ -213,11 +213,16 @@ class Executive:
             reason = world.failure_reason(arm) if status is BehaviourStatus.FAILURE else ""
             statuses.append((arm, status, reason))
             self._release(arm)
-            task = self.wm[node_id].task
-            ended.append(Ended(node_id, task, arm, status, reason))
+            ended.append(Ended(node_id, self.wm[node_id].task, arm, status, reason))
+        # Every ending is read before alive hears of any: one arm's failure may fail a task
+        # whose subtree holds the other arm's behaviour, which ended in the same cycle.
+        for end in ended:
+            if end.node_id not in self.wm:
+                continue  # dropped with the subtree of an ending before it
+            status, reason = end.status, end.reason
             if status is BehaviourStatus.IDLE:
                 status, reason = BehaviourStatus.FAILURE, "the world stopped the behaviour"
-            self.alive.ended(node_id, status, reason)
+            self.alive.ended(end.node_id, status, reason)
         inputs = CycleInputs(time_s, added, removed, positions, tuple(statuses), cues)
         return inputs, ended
 

@@ -4,8 +4,8 @@ Needs Hypothesis (``pip install 'sas[test]'``). See :mod:`sas.testing.strategies
 :mod:`sas.testing.invariants`.
 """
 
-from sas.testing.events import DisableArm, MoveObject, WorldEvent, apply_event
-from sas.testing.generated import GeneratedTask, StepPlan, TaskPlan, build_task
+from sas.testing.events import DisableArm, FailBehaviour, MoveObject, WorldEvent, apply_event
+from sas.testing.generated import GeneratedTask, ReachPlan, StepPlan, TaskPlan, build_task
 from sas.testing.invariants import (
     InvariantViolation,
     check_arms,
@@ -15,13 +15,21 @@ from sas.testing.invariants import (
     check_tree,
     run_checked,
 )
-from sas.testing.strategies import arm_choices, generated_tasks, task_plans, world_events
+from sas.testing.strategies import (
+    arm_choices,
+    generated_tasks,
+    reach_plans,
+    task_plans,
+    world_events,
+)
 
 __all__ = [
     "DisableArm",
+    "FailBehaviour",
     "GeneratedTask",
     "InvariantViolation",
     "MoveObject",
+    "ReachPlan",
     "StepPlan",
     "TaskPlan",
     "WorldEvent",
@@ -34,6 +42,7 @@ __all__ = [
     "check_retirements",
     "check_tree",
     "generated_tasks",
+    "reach_plans",
     "run_checked",
     "task_plans",
     "world_events",

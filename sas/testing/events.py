@@ -26,12 +26,23 @@ class DisableArm:
     arm: str
 
 
-WorldEvent = MoveObject | DisableArm
+@dataclass(frozen=True)
+class FailBehaviour:
+    """At ``time_s``, the behaviour running on ``arm`` (if any) fails, mid-task (a slip, a
+    lost grip); the arm works on."""
+
+    time_s: float
+    arm: str
+
+
+WorldEvent = MoveObject | DisableArm | FailBehaviour
 
 
 def apply_event(world: SymbolicWorld, event: WorldEvent) -> None:
     """Make ``event`` happen in ``world`` now."""
     if isinstance(event, MoveObject):
         world.move_object(event.name, np.array(event.position_m))
-    else:
+    elif isinstance(event, DisableArm):
         world.disable_arm(event.arm, f"{event.arm} arm disabled at {event.time_s:.2f} s")
+    else:
+        world.fail_behaviour(event.arm, f"{event.arm} slipped at {event.time_s:.2f} s")

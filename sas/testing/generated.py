@@ -15,6 +15,11 @@
   postcondition ``cP.placed``), as a topping of the pizza does: the object in the hand is then a
   resource of that arm. No other part uses ``cP``, so no two hands ever wait for each other.
   (An arm that breaks down holding ``cP`` strands it: use carrying only without arm faults.)
+
+With a :class:`ReachPlan` the table is divided into three areas (``west`` on the left arm's
+side, ``middle``, ``east``), each object lies in one of them and each arm reaches only some:
+such a task may be impossible (an object no arm reaches, a part whose objects no single arm
+reaches), and then the run must end FAILED or STUCK with its reasons, never crash or hang.
 """
 
 from __future__ import annotations
@@ -36,16 +41,31 @@ class StepPlan:
     duration_s: float
 
 
+AREAS = ("west", "middle", "east")
+
+
+@dataclass(frozen=True)
+class ReachPlan:
+    """Partial reach: the area (index into :data:`AREAS`) of each object, in the order the
+    LTM declares them (``o0``, ``o1``, ..., then the carried ``cP``; missing ones lie in the
+    middle), and the areas each arm of :data:`ARMS` reaches."""
+
+    areas: tuple[int, ...]
+    reaches: tuple[tuple[int, ...], tuple[int, ...]]
+
+
 @dataclass(frozen=True)
 class TaskPlan:
     """A task: its objects (count), its parts (tuples of step indices), its steps, the steps
-    each part waits for, and which parts carry their own object (empty: none)."""
+    each part waits for, which parts carry their own object (empty: none) and, optionally,
+    which arm reaches which object (None: every arm reaches everything)."""
 
     objects: int
     parts: tuple[tuple[int, ...], ...]
     steps: tuple[StepPlan, ...]
     part_after: tuple[tuple[int, ...], ...]
     carried: tuple[bool, ...] = ()
+    reach: ReachPlan | None = None
 
     def carries(self, part: int) -> bool:
         """Whether part ``part`` carries its object ``c<part>``."""
@@ -127,13 +147,26 @@ def build_task(plan: TaskPlan) -> GeneratedTask:
 
 
 def _scene(plan: TaskPlan, names: list[str]) -> Scene:
-    table = Area("table", (0.35, -0.45), (0.55, 0.45))
     free = ("{A}.hand.free",)
-    arms = {
-        "left": ArmSpec("left", (0.25, 0.30, 0.95), ("table",), free),
-        "right": ArmSpec("right", (0.25, -0.30, 0.95), ("table",), free),
-    }
-    objects = {name: ObjectSpec(name, ("table",)) for name in names}
+    homes = {"left": (0.25, 0.30, 0.95), "right": (0.25, -0.30, 0.95)}
+    if plan.reach is None:
+        areas = {"table": Area("table", (0.35, -0.45), (0.55, 0.45))}
+        placed = dict.fromkeys(names, "table")
+        reaches: dict[str, tuple[str, ...]] = {arm: ("table",) for arm in ARMS}
+    else:
+        areas = {
+            "west": Area("west", (0.35, 0.20), (0.55, 0.45)),
+            "middle": Area("middle", (0.35, -0.12), (0.55, 0.12)),
+            "east": Area("east", (0.35, -0.45), (0.55, -0.20)),
+        }
+        sides = plan.reach.areas
+        placed = {n: AREAS[sides[i] if i < len(sides) else 1] for i, n in enumerate(names)}
+        reaches = {
+            arm: tuple(AREAS[a] for a in sorted(set(chosen)))
+            for arm, chosen in zip(ARMS, plan.reach.reaches, strict=True)
+        }
+    arms = {arm: ArmSpec(arm, homes[arm], reaches[arm], free) for arm in ARMS}
+    objects = {name: ObjectSpec(name, (placed[name],)) for name in names}
     actions = {
         f"s{s}": ActionEffect(f"s{s}", step.duration_s, adds=(f"{{O}}.s{s}",))
         for s, step in enumerate(plan.steps)
@@ -142,4 +175,4 @@ def _scene(plan: TaskPlan, names: list[str]) -> Scene:
     actions["place"] = ActionEffect(
         "place", 0.5, MoveTarget.ORIGIN, ("{O}.placed", *free), ("{A}.{O}.taken",)
     )
-    return Scene({"table": table}, arms, objects, actions, separation_m=0.0, source="<generated>")
+    return Scene(areas, arms, objects, actions, separation_m=0.0, source="<generated>")

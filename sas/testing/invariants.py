@@ -133,14 +133,17 @@ def run_checked(
     events: Sequence[WorldEvent] = (),
     max_cycles: int = 10_000,
     on_report: Callable[[CycleReport], None] | None = None,
+    keep_going: bool = False,
 ) -> RunResult:
     """Run ``task`` in its symbolic world, checking every invariant after every cycle.
 
-    ``events`` (sorted by time) happen when world time first reaches their ``time_s``.
+    ``events`` (sorted by time) happen when world time first reaches their ``time_s``;
+    ``keep_going``: a failed part of the task does not end the run (``ExecutiveConfig``).
     """
     ltm = LTM.from_text(task.ltm_text, "<generated>")
     world = SymbolicWorld(task.scene, seed)
-    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), task.task)
+    config = ExecutiveConfig(arms=arms, keep_going=keep_going)
+    executive = Executive(ltm, world, config, task.task)
     pending = list(events)
 
     def observe(report: CycleReport) -> None:

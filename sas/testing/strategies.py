@@ -1,8 +1,10 @@
 """Hypothesis strategies for property-testing task hierarchies and executives.
 
 * :func:`task_plans` / :func:`generated_tasks`: random well-formed, solvable task hierarchies
-  (arms, objects, releasers including ``done(...)`` chains, postconditions, shared objects);
-* :func:`world_events`: random streams of world events (objects moved, an arm disabled) to
+  (arms, objects, releasers including ``done(...)`` chains, postconditions, shared objects),
+  or with ``partial_reach`` a table divided among arms that reach only part of it;
+* :func:`world_events`: random streams of world events (objects moved, an arm disabled, a
+  behaviour failing mid-task) to
   inject into a :class:`~sas.world.symbolic.SymbolicWorld` while it runs
   (:func:`sas.testing.events.apply_event`).
 
@@ -18,8 +20,16 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from sas.testing.events import DisableArm, MoveObject, WorldEvent
-from sas.testing.generated import ARMS, GeneratedTask, StepPlan, TaskPlan, build_task
+from sas.testing.events import DisableArm, FailBehaviour, MoveObject, WorldEvent
+from sas.testing.generated import (
+    AREAS,
+    ARMS,
+    GeneratedTask,
+    ReachPlan,
+    StepPlan,
+    TaskPlan,
+    build_task,
+)
 
 
 @st.composite
@@ -29,9 +39,11 @@ def task_plans(
     max_steps: int = 8,
     max_parts: int = 3,
     allow_carry: bool = True,
+    partial_reach: bool = False,
 ) -> TaskPlan:
     """A random :class:`TaskPlan` (solvable by construction; with ``allow_carry`` some parts
-    carry an object in the hand)."""
+    carry an object in the hand; with ``partial_reach`` each arm reaches only some areas, so
+    the task may be impossible)."""
     objects = draw(st.integers(1, max_objects))
     count = draw(st.integers(1, max_steps))
     parts_count = draw(st.integers(1, min(max_parts, count)))
@@ -69,14 +81,31 @@ def task_plans(
         )
         part_after.append(tuple(sorted(chosen)))
     carried = tuple(draw(st.booleans()) if allow_carry else False for _ in parts)
-    return TaskPlan(objects, parts, tuple(steps), tuple(part_after), carried)
+    reach = draw(reach_plans(objects + sum(carried))) if partial_reach else None
+    return TaskPlan(objects, parts, tuple(steps), tuple(part_after), carried, reach)
+
+
+def reach_plans(objects: int) -> st.SearchStrategy[ReachPlan]:
+    """Each of ``objects`` objects in one area, each arm reaching any subset of the areas."""
+    area = st.integers(0, len(AREAS) - 1)
+    reaches = st.lists(area, unique=True, max_size=len(AREAS)).map(lambda a: tuple(sorted(a)))
+    return st.builds(
+        ReachPlan,
+        st.lists(area, min_size=objects, max_size=objects).map(tuple),
+        st.tuples(reaches, reaches),
+    )
 
 
 def generated_tasks(
-    max_objects: int = 4, max_steps: int = 8, max_parts: int = 3, allow_carry: bool = True
+    max_objects: int = 4,
+    max_steps: int = 8,
+    max_parts: int = 3,
+    allow_carry: bool = True,
+    partial_reach: bool = False,
 ) -> st.SearchStrategy[GeneratedTask]:
     """Random :class:`GeneratedTask`: LTM text, root task ``job`` and a scene that runs it."""
-    return task_plans(max_objects, max_steps, max_parts, allow_carry).map(build_task)
+    plans = task_plans(max_objects, max_steps, max_parts, allow_carry, partial_reach)
+    return plans.map(build_task)
 
 
 def arm_choices() -> st.SearchStrategy[tuple[str, ...]]:
@@ -91,8 +120,10 @@ def world_events(
     arms: tuple[str, ...] = ARMS,
     max_events: int = 4,
     allow_disable: bool = True,
+    allow_slips: bool = False,
 ) -> tuple[WorldEvent, ...]:
-    """A time-sorted stream of events: objects moved on the table, at most one arm disabled."""
+    """A time-sorted stream of events: objects moved on the table, at most one arm disabled,
+    and with ``allow_slips`` up to two behaviours failing mid-task on arms that work on."""
     events: list[WorldEvent] = []
     for _ in range(draw(st.integers(0, max_events))):
         time_s = draw(st.floats(0.0, 20.0, allow_nan=False))
@@ -103,4 +134,8 @@ def world_events(
         events.append(
             DisableArm(draw(st.floats(0.0, 20.0, allow_nan=False)), draw(st.sampled_from(arms)))
         )
+    if allow_slips:
+        for _ in range(draw(st.integers(0, 2))):
+            time_s = draw(st.floats(0.0, 20.0, allow_nan=False))
+            events.append(FailBehaviour(time_s, draw(st.sampled_from(arms))))
     return tuple(sorted(events, key=lambda e: e.time_s))

@@ -238,6 +238,12 @@ class SymbolicWorld:
         if action is not None:
             action.fail(reason)
 
+    def fail_behaviour(self, arm: str, reason: str) -> None:
+        """Fail the behaviour running on ``arm`` now, if one runs; later ones run as usual."""
+        action = self._actions.get(self._arm(arm))
+        if action is not None:
+            action.fail(reason)
+
     def move_object(self, name: str, position_m: np.ndarray) -> None:
         """Put object ``name`` at ``position_m`` (metres, shape (3,)) unless a hand holds it."""
         if name not in self._origins_m:

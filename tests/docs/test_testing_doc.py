@@ -46,8 +46,13 @@ def test_generated_task_property() -> None:
     settings(max_examples=30)(namespace["test_generated_tasks_finish"])()
 
 
+def test_partial_reach_property() -> None:
+    namespace = run_block(python_blocks()[2])
+    settings(max_examples=30)(namespace["test_partial_reach_never_crashes"])()
+
+
 def test_assert_at_a_moment(folder: Path) -> None:
     pizza = str(shipped_ltm("pizza.schema"))
     assert main(["run", pizza, "--seed", "2", "--trace", "robot.jsonl", "--quiet"]) == 0
-    namespace = run_block(python_blocks()[2])
+    namespace = run_block(python_blocks()[3])
     assert len(namespace["wm"]) >= 1 and namespace["loser"].task.startswith("subtask(")

@@ -8,8 +8,13 @@ from hypothesis import strategies as st
 from sas.executive import RunStatus
 from sas.executive.report import CycleReport
 from sas.testing import (
+    FailBehaviour,
     GeneratedTask,
+    ReachPlan,
+    StepPlan,
+    TaskPlan,
     arm_choices,
+    build_task,
     generated_tasks,
     run_checked,
     world_events,
@@ -47,6 +52,47 @@ def test_single_arm_runs_survive_moved_objects(
 ) -> None:
     events = data.draw(world_events(task.plan.objects, arms, allow_disable=False))
     assert run_checked(task, seed, arms, events).status is RunStatus.DONE
+
+
+@given(st.data(), generated_tasks(partial_reach=True), seeds, arm_choices(), st.booleans())
+def test_partial_reach_and_slips_end_failed_or_stuck_with_reasons_never_crash(
+    data: st.DataObject,
+    task: GeneratedTask,
+    seed: int,
+    arms: tuple[str, ...],
+    keep_going: bool,
+) -> None:
+    events = data.draw(world_events(task.plan.objects, arms, allow_slips=True))
+    result = run_checked(task, seed, arms, events, keep_going=keep_going)
+    assert result.status in (RunStatus.DONE, RunStatus.FAILED, RunStatus.STUCK), result
+    assert result.status is RunStatus.DONE or result.reason, result
+
+
+def test_both_arms_failing_in_one_cycle_ends_the_run_with_the_unreachable_object() -> None:
+    """Both arms fail in one cycle, and the first failure fails the task whose subtree holds
+    the other arm's behaviour (a KeyError in the executive before; shrunk by Hypothesis)."""
+    steps = tuple(StepPlan(0, None, (), False, 0.0) for _ in range(5))
+    reach = ReachPlan((0, 0), ((), ()))  # no arm reaches anything
+    plan = TaskPlan(1, ((0, 1, 2, 3), (4,)), steps, ((), ()), (False, True), reach)
+    result = run_checked(build_task(plan), 0)
+    assert result.status is RunStatus.FAILED
+    assert "cannot reach" in result.reason and "in the west area" in result.reason, result
+
+
+def test_a_slip_mid_task_hands_the_part_to_the_other_arm() -> None:
+    steps = (StepPlan(0, None, (), False, 2.0),)
+    task = build_task(TaskPlan(1, ((0,),), steps, ((),)))
+    failed: list[str] = []
+    started: list[str] = []
+
+    def keep(report: CycleReport) -> None:
+        failed.extend(reason for _, _, reason in report.failed)
+        started.extend(spec.arm for spec in report.started)
+
+    result = run_checked(task, 0, events=(FailBehaviour(0.0, "right"),), on_report=keep)
+    assert result.status is RunStatus.DONE, result
+    assert any("right slipped at" in reason for reason in failed), failed
+    assert started == ["right", "left"]
 
 
 @settings(max_examples=200)

@@ -79,7 +79,7 @@ def test_the_header_carries_everything_replay_needs(tmp_path: Path) -> None:
 
 
 @settings(max_examples=50)
-@given(generated_tasks(), st.integers(0, 1000))
+@given(generated_tasks() | generated_tasks(partial_reach=True), st.integers(0, 1000))
 def test_generated_runs_replay_exactly(task: GeneratedTask, seed: int) -> None:
     import tempfile
 
