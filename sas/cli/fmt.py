@@ -2,15 +2,18 @@
 
 Comments are kept; the rewrite is atomic and idempotent, and is refused if the canonical text
 would not parse back to the same statements (a safety net against printer bugs). With
-``--check`` nothing is written: exit status 1 lists the files that are not canonical.
+``--check`` nothing is written: exit status 1 lists the files that are not canonical. A file
+that cannot be read (missing, a folder, not UTF-8) is reported and the others are formatted;
+the exit status is then 2. A symbolic link is kept: the file it leads to is formatted.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
-from sas.errors import SasError
+from sas.errors import InputError, SasError
 from sas.io.atomic import write_atomic
 from sas.language.errors import SchemaSyntaxError
 from sas.language.printer import format_file
@@ -44,8 +47,14 @@ def run(args: argparse.Namespace) -> int:
     from sas.language.parser import read_source
 
     status = 0
+    unreadable = False
     for file in args.files:
-        text = read_source(file)
+        try:
+            text = read_source(file)
+        except InputError as error:
+            print(f"sas fmt: error: {error}", file=sys.stderr)
+            unreadable = True
+            continue
         try:
             formatted = canonical_text(text, file)
         except SchemaSyntaxError as error:
@@ -60,4 +69,4 @@ def run(args: argparse.Namespace) -> int:
         else:
             write_atomic(file, formatted)
             print(f"{file}: formatted")
-    return status
+    return 2 if unreadable else status

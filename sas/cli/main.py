@@ -7,15 +7,20 @@ Pinocchio) inside their handlers so that ``sas --help`` and ``sas check`` stay f
 
 Exit statuses: 0 success, 1 diagnostics found (``sas check``), 2 bad input or usage. A
 :class:`~sas.errors.SasError`, or an :class:`OSError` (the file system refused a read or a write),
-is printed as one message without a traceback unless ``--debug``.
+is printed as one message without a traceback unless ``--debug``. Ctrl-C exits 130 and SIGTERM
+143, both after the writes in progress cleaned up (no temporary file is left beside a target).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import signal
 import sys
-from collections.abc import Sequence
+import threading
+from collections.abc import Iterator, Sequence
+from types import FrameType
 
 from sas.errors import SasError
 
@@ -48,12 +53,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled like Ctrl-C: writes in progress clean up, a trace keeps its cycles."""
+
+
+def _terminate(signum: int, frame: FrameType | None) -> None:
+    raise Terminated
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """Turn SIGTERM into :class:`Terminated` while a command runs (main thread only: Python
+    delivers signals there), restoring the previous handler after."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``sas`` command and return its exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        status: int = args.handler(args)
+        with _sigterm_as_interrupt():
+            status: int = args.handler(args)
     except SasError as error:
         if args.debug:
             raise
@@ -65,6 +93,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"{error.filename}: " if error.filename else ""
         print(f"sas {args.command}: error: {where}{error.strerror or error}", file=sys.stderr)
         return 2
+    except Terminated:
+        print(f"sas {args.command}: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print(f"sas {args.command}: interrupted", file=sys.stderr)
         return 130

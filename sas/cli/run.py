@@ -9,6 +9,7 @@ shipped one of that name. Worlds are built by name through :mod:`sas.world.facto
 from __future__ import annotations
 
 import argparse
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -121,14 +122,24 @@ def run(args: argparse.Namespace) -> int:
             header = trace_header(
                 executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
             )
-            with TraceWriter(args.trace, header) as writer:
+            writer = TraceWriter(args.trace, header)
+            try:
+                with writer:
 
-                def record(report: CycleReport) -> None:
-                    observe(report)
-                    writer.write(report)
+                    def record(report: CycleReport) -> None:
+                        observe(report)
+                        writer.write(report)
 
-                result = run_until_done(executive, dt_s, args.max_cycles, record)
-                writer.close(result)
+                    result = run_until_done(executive, dt_s, args.max_cycles, record)
+                    writer.close(result)
+            except KeyboardInterrupt:
+                if writer.kept_cycles is not None:
+                    print(
+                        f"sas run: the trace of the {writer.kept_cycles} complete cycles "
+                        f"before the interrupt is kept in {args.trace}",
+                        file=sys.stderr,
+                    )
+                raise
     _print(executive, scene, start_positions, timeline, result, args)
     return 0 if result.status.value == "done" else 1
 

@@ -3,12 +3,18 @@
 The data goes to a temporary file in the target's folder (same file system), is flushed and
 fsync'ed, then renamed over the target with :func:`os.replace`, which is atomic on POSIX.
 If anything fails before the rename, the temporary file is removed and the old file is intact.
+
+A path through symbolic links writes the file the links lead to, and the links stay
+(:func:`write_target`). Anything at the path that is not a regular file (a folder, a FIFO, a
+device such as ``/dev/stdout``, a socket) is refused with an :class:`~sas.errors.InputError`
+rather than replaced by a new file.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -22,14 +28,12 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
     """Open ``path`` for writing (``"w"`` text or ``"wb"`` bytes) so that it appears atomically."""
     if mode not in ("w", "wb"):
         raise ValueError(f"atomic_open writes only, with mode 'w' or 'wb', not {mode!r}")
-    target = Path(path)
-    if target.is_dir():
-        raise InputError(f"cannot write {target}: it is a folder")
-    folder = target.parent if str(target.parent) else Path(".")
+    given = Path(path)
+    target = write_target(given)
     try:
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+        fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     except OSError as error:
-        raise InputError(f"cannot write {target}: {error.strerror}") from error
+        raise InputError(f"cannot write {given}: {error.strerror}") from error
     try:
         os.chmod(tmp_name, plain_file_mode(target))
         encoding = None if "b" in mode else "utf-8"
@@ -40,11 +44,41 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
         try:
             os.replace(tmp_name, target)
         except OSError as error:
-            raise InputError(f"cannot write {target}: {error.strerror}") from error
+            raise InputError(f"cannot write {given}: {error.strerror}") from error
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp_name)
         raise
+
+
+#: What a file that is not a regular one is, for error messages, by its mode's test.
+_KINDS = (
+    (stat.S_ISDIR, "a folder"),
+    (stat.S_ISFIFO, "a FIFO"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def write_target(path: str | os.PathLike[str]) -> Path:
+    """The regular file a write to ``path`` replaces: symbolic links followed (a dangling
+    link leads to the file it names, which is created). :class:`InputError` for a loop of
+    links or a path whose existing target is not a regular file."""
+    given = Path(path)
+    real = Path(os.path.realpath(given))
+    if real.is_symlink():  # realpath stops at a link it cannot follow: a loop
+        raise InputError(f"cannot write {given}: a loop of symbolic links")
+    try:
+        mode = os.stat(real).st_mode
+    except FileNotFoundError:
+        return real
+    except OSError as error:
+        raise InputError(f"cannot write {given}: {error.strerror}") from error
+    for test, kind in _KINDS:
+        if test(mode):
+            raise InputError(f"cannot write {given}: it is {kind}, not a regular file")
+    return real
 
 
 def plain_file_mode(target: Path) -> int:
@@ -68,13 +102,11 @@ def check_writable(path: str | os.PathLike[str]) -> None:
     """:class:`InputError` unless a file can be written at ``path`` atomically: its folder
     exists and takes new files, and ``path`` is no folder. For commands that work a long time
     before they write, so that a bad output path fails at once."""
-    target = Path(path)
-    if target.is_dir():
-        raise InputError(f"cannot write {target}: it is a folder")
-    folder = target.parent if str(target.parent) else Path(".")
+    given = Path(path)
+    target = write_target(given)
     try:
-        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".probe", dir=folder)
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".probe", dir=target.parent)
     except OSError as error:
-        raise InputError(f"cannot write {target}: {error.strerror}") from error
+        raise InputError(f"cannot write {given}: {error.strerror}") from error
     os.close(fd)
     os.unlink(probe)

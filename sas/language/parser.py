@@ -24,7 +24,7 @@ from typing import Any
 from lark import Lark, Token, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from lark.lexer import PatternStr
 
-from sas.errors import InputError
+from sas.io.reading import MAX_SCHEMA_BYTES, read_bounded
 from sas.language.ast import (
     And,
     ArmsDecl,
@@ -403,12 +403,9 @@ def decode_source(data: bytes, file: str) -> str:
 
 
 def read_source(path: str | Path) -> str:
-    """Text of a ``.schema`` file; InputError if it cannot be read, located error if not UTF-8."""
-    try:
-        data = Path(path).read_bytes()
-    except OSError as error:
-        raise InputError(f"cannot read {path}: {error.strerror or error}") from None
-    return decode_source(data, str(path))
+    """Text of a ``.schema`` file; InputError if it cannot be read, is no regular file or is
+    larger than :data:`~sas.io.reading.MAX_SCHEMA_BYTES`; a located error if not UTF-8."""
+    return decode_source(read_bounded(path, MAX_SCHEMA_BYTES, ""), str(path))
 
 
 def parse_file(path: str | Path) -> SchemaFile:

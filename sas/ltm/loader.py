@@ -59,7 +59,9 @@ def load_files(paths: Sequence[str | Path]) -> LoadedFiles:
 def load_text(text: str, file: str) -> LoadedFiles:
     """Parse ``text`` (named ``file``; includes relative to its folder) and its includes."""
     loaded = LoadedFiles()
-    seen: set[Path] = {Path(file).resolve()}
+    seen: set[Path] = set()
+    with contextlib.suppress(OSError, RuntimeError, ValueError):  # a symlink loop: no file
+        seen.add(Path(file).resolve())
     _parse_into(text, file, loaded, seen)
     return loaded
 
@@ -68,7 +70,7 @@ def _load(path: Path, include: Include | None, loaded: LoadedFiles, seen: set[Pa
     try:
         try:
             resolved = path.resolve()
-        except (OSError, ValueError) as error:  # a NUL byte in the name, a symlink loop
+        except (OSError, RuntimeError, ValueError) as error:  # a NUL byte, a symlink loop
             raise InputError(f"cannot read {str(path)!r}: {error}") from error
         if resolved in seen:
             return

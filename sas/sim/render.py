@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from sas.errors import InputError
-from sas.io.atomic import plain_file_mode, write_atomic
+from sas.io.atomic import plain_file_mode, write_atomic, write_target
 
 #: Video formats :class:`VideoWriter` can write, by file suffix.
 VIDEO_SUFFIXES = (".mp4", ".gif")
@@ -79,14 +79,19 @@ class VideoWriter(contextlib.AbstractContextManager["VideoWriter"]):
         self.frames_written = 0
         self._writer: Any = None
         self._tmp_path: Path | None = None
+        self._target = self.path
 
     def __enter__(self) -> VideoWriter:
-        folder = self.path.parent if str(self.path.parent) else Path(".")
-        handle, name = tempfile.mkstemp(
-            prefix=f".{self.path.stem}.", suffix=self.path.suffix, dir=folder
-        )
+        target = write_target(self.path)
+        try:
+            handle, name = tempfile.mkstemp(
+                prefix=f".{target.stem}.", suffix=target.suffix, dir=target.parent
+            )
+        except OSError as error:
+            raise InputError(f"cannot write {self.path}: {error.strerror}") from error
         os.close(handle)
-        os.chmod(name, plain_file_mode(self.path))
+        os.chmod(name, plain_file_mode(target))
+        self._target = target
         self._tmp_path = Path(name)
         if self.path.suffix.lower() == ".gif":
             self._writer = imageio.get_writer(name, mode="I", duration=1000.0 / self.fps, loop=0)
@@ -113,7 +118,7 @@ class VideoWriter(contextlib.AbstractContextManager["VideoWriter"]):
         self._writer.close()
         self._writer = None
         if exc_type is None:
-            os.replace(self._tmp_path, self.path)
+            os.replace(self._tmp_path, self._target)
         else:
             self._tmp_path.unlink(missing_ok=True)
 

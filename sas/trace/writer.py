@@ -2,7 +2,9 @@
 
 Lines go to a temporary file next to the target as they come (a long MuJoCo run is never held
 in memory); :meth:`TraceWriter.close` fsyncs it and renames it over the target, so a reader
-never sees half a trace (:mod:`sas.io.atomic`).
+never sees half a trace (:mod:`sas.io.atomic`). A run interrupted by the user (Ctrl-C, SIGTERM)
+keeps its trace up to the last complete cycle, ended by a line of status ``interrupted``: a long
+MuJoCo run's trace is worth keeping, and it replays like any other.
 """
 
 from __future__ import annotations
@@ -62,7 +64,8 @@ class TraceWriter:
     """Writes a header, then :meth:`write` per cycle, then :meth:`close` with the run's result.
 
     Use it as a context manager; if the block raises, the partial trace is discarded and an
-    existing file at ``path`` is left untouched.
+    existing file at ``path`` is left untouched, except on an interrupt (``KeyboardInterrupt``):
+    then the cycles written so far are kept (:attr:`kept_cycles`).
     """
 
     def __init__(self, path: str | os.PathLike[str], header: dict[str, Any]) -> None:
@@ -70,11 +73,17 @@ class TraceWriter:
         self._context: AbstractContextManager[IO[str] | IO[bytes]] = atomic_open(self.path, "w")
         self._handle = cast(IO[str], self._context.__enter__())
         self._closed = False
+        self._cycles = 0
+        self._time_s = 0.0
+        #: Cycles kept when an interrupt ended the run (None: not interrupted).
+        self.kept_cycles: int | None = None
         self._line(header)
 
     def write(self, report: CycleReport) -> None:
         """Append the line of one cycle."""
         self._line(cycle_line(report))
+        self._cycles += 1
+        self._time_s = report.time_s
 
     def close(self, result: RunResult | None = None) -> None:
         """Write the end line (if ``result``) and make the trace appear at its path."""
@@ -114,6 +123,19 @@ class TraceWriter:
     ) -> None:
         if error is None:
             self.close()
+        elif isinstance(error, KeyboardInterrupt) and not self._closed:
+            self.kept_cycles = self._cycles
+            self._line(
+                {
+                    "type": "end",
+                    "status": "interrupted",
+                    "cycles": self._cycles,
+                    "time_s": self._time_s,
+                    "reason": "interrupted",
+                }
+            )
+            self._closed = True
+            self._context.__exit__(None, None, None)
         else:
             self.discard(error)
 

@@ -51,6 +51,10 @@ in the arm's own hand is carried all the way back above its origin) or ``hand`` 
 The hand is *at* an object when it is within ``at_m`` of its work point. Object positions are
 drawn from a seed inside their areas (:func:`draw_positions`), so a scene plus a seed fixes a
 trial.
+
+Every key is checked (:class:`sas.io.typed.Fields`): a key the scene format does not have is
+an error naming its path and the known keys, and every number must be finite and in range
+(:data:`MAX_COORDINATE_M` and the other limits below).
 """
 
 from __future__ import annotations
@@ -65,6 +69,18 @@ from typing import Any
 import numpy as np
 
 from sas.errors import InputError
+from sas.io.reading import MAX_SCENE_BYTES, read_bounded
+from sas.io.typed import Fields
+
+#: The ranges a scene's numbers must lie in (anything else is a typo or a unit mistake):
+#: coordinates within 100 m of the base, distances up to 10 m, durations up to a day, hand
+#: speeds from 1 mm/s to 100 m/s, areas of at most 10,000 objects.
+MAX_COORDINATE_M = 100.0
+MAX_DISTANCE_M = 10.0
+MAX_DURATION_S = 86_400.0
+MIN_SPEED_M_S = 1e-3
+MAX_SPEED_M_S = 100.0
+MAX_CAPACITY = 10_000
 
 
 class MoveTarget(enum.Enum):
@@ -159,10 +175,14 @@ class Scene:
 def load_scene(path: str | Path) -> Scene:
     """Read and validate a scene file; :class:`~sas.errors.InputError` if it is malformed."""
     scene_path = Path(path)
+    data = read_bounded(scene_path, MAX_SCENE_BYTES, "scene file ")
     try:
-        text = scene_path.read_text(encoding="utf-8")
-    except OSError as error:
-        raise InputError(f"cannot read scene file {scene_path}: {error.strerror}") from error
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = data[: error.start].count(b"\n") + 1
+        raise InputError(
+            f"{scene_path}:{line}: not valid UTF-8 (byte 0x{data[error.start]:02x})"
+        ) from None
     return scene_from_text(text, str(scene_path))
 
 
@@ -172,10 +192,7 @@ def scene_from_text(text: str, source: str = "<scene>") -> Scene:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise InputError(f"{source}: not valid TOML: {error}") from error
-    try:
-        return _scene_from_data(data, source)
-    except (KeyError, TypeError, ValueError) as error:
-        raise InputError(f"{source}: malformed scene: {error}") from error
+    return scene_from_data(data, source)
 
 
 def scene_to_data(scene: Scene) -> dict[str, Any]:
@@ -213,87 +230,71 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
 
 
 def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
-    """Inverse of :func:`scene_to_data`."""
-    try:
-        return _scene_from_data(data, source)
-    except (KeyError, TypeError, ValueError) as error:
-        raise InputError(f"{source}: malformed scene: {error}") from error
-
-
-def _scene_from_data(data: Mapping[str, Any], source: str) -> Scene:
-    areas = {
-        name: Area(
-            name,
-            _pair(spec["min_m"]),
-            _pair(spec["max_m"]),
-            int(spec["capacity"]) if "capacity" in spec else None,
-        )
-        for name, spec in data.get("areas", {}).items()
-    }
-    arms = {
-        name: ArmSpec(
-            name,
-            _triple(spec["home_m"]),
-            tuple(str(a) for a in spec.get("reaches", list(areas))),
-            tuple(str(f) for f in spec.get("facts", ())),
-        )
-        for name, spec in data.get("arms", {}).items()
-    }
-    objects = {
-        name: ObjectSpec(name, tuple(str(a) for a in spec["areas"]))
-        for name, spec in data.get("objects", {}).items()
-    }
-    actions = {
-        verb: ActionEffect(
-            verb,
-            float(spec.get("duration_s", 1.0)),
-            MoveTarget(spec.get("moves_to", "target")),
-            tuple(str(f) for f in spec.get("adds", ())),
-            tuple(str(f) for f in spec.get("removes", ())),
-            _flag(spec.get("closes", False), f"action {verb}: closes"),
-            tuple(str(f) for f in spec.get("holding_adds", ())),
-            tuple(str(o) for o in spec.get("holding_targets", ())),
-        )
-        for verb, spec in data.get("actions", {}).items()
-    }
+    """Inverse of :func:`scene_to_data`; every key checked (:mod:`sas.io.typed`)."""
+    top = Fields(data, source)
+    areas = {name: _area(name, spec) for name, spec in top.tables("areas").items()}
+    arms = {name: _arm(name, spec, areas) for name, spec in top.tables("arms").items()}
+    objects = {}
+    for name, spec in top.tables("objects").items():
+        objects[name] = ObjectSpec(name, spec.strings("areas"))
+        spec.done()
+    actions = {verb: _action(verb, spec) for verb, spec in top.tables("actions").items()}
     scene = Scene(
         areas,
         arms,
         objects,
         actions,
-        float(data.get("table_height_m", 0.75)),
-        float(data.get("speed_m_s", 0.25)),
-        float(data.get("separation_m", 0.08)),
-        float(data.get("hover_m", 0.10)),
-        float(data.get("approach_m", 0.10)),
-        float(data.get("at_m", 0.02)),
+        top.number("table_height_m", 0.75, -MAX_COORDINATE_M, MAX_COORDINATE_M),
+        top.number("speed_m_s", 0.25, MIN_SPEED_M_S, MAX_SPEED_M_S),
+        top.number("separation_m", 0.08, 0.0, MAX_DISTANCE_M),
+        top.number("hover_m", 0.10, 0.0, MAX_DISTANCE_M),
+        top.number("approach_m", 0.10, 0.0, MAX_DISTANCE_M),
+        top.number("at_m", 0.02, 0.0, MAX_DISTANCE_M),
         source,
     )
-    _validate(scene)
+    top.done()
+    try:
+        _validate(scene)
+    except ValueError as error:
+        raise InputError(f"{source}: malformed scene: {error}") from error
     return scene
 
 
-def _flag(value: Any, what: str) -> bool:
-    if not isinstance(value, bool):
-        raise ValueError(f"{what} must be true or false, not {value!r}")
-    return value
+def _area(name: str, spec: Fields) -> Area:
+    low, high = -MAX_COORDINATE_M, MAX_COORDINATE_M
+    min_x, min_y = spec.numbers("min_m", 2, low, high)
+    max_x, max_y = spec.numbers("max_m", 2, low, high)
+    capacity = spec.integer("capacity", 0, 0, MAX_CAPACITY) if spec.has("capacity") else None
+    spec.done()
+    return Area(name, (min_x, min_y), (max_x, max_y), capacity)
 
 
-def _pair(values: Any) -> tuple[float, float]:
-    x, y = (float(v) for v in values)
-    return (x, y)
+def _arm(name: str, spec: Fields, areas: Mapping[str, Area]) -> ArmSpec:
+    x, y, z = spec.numbers("home_m", 3, -MAX_COORDINATE_M, MAX_COORDINATE_M)
+    arm = ArmSpec(name, (x, y, z), spec.strings("reaches", tuple(areas)), spec.strings("facts", ()))
+    spec.done()
+    return arm
 
 
-def _triple(values: Any) -> tuple[float, float, float]:
-    x, y, z = (float(v) for v in values)
-    return (x, y, z)
+def _action(verb: str, spec: Fields) -> ActionEffect:
+    moves = tuple(m.value for m in MoveTarget)
+    effect = ActionEffect(
+        verb,
+        spec.number("duration_s", 1.0, 0.0, MAX_DURATION_S),
+        MoveTarget(spec.string("moves_to", "target", moves)),
+        spec.strings("adds", ()),
+        spec.strings("removes", ()),
+        spec.flag("closes", False),
+        spec.strings("holding_adds", ()),
+        spec.strings("holding_targets", ()),
+    )
+    spec.done()
+    return effect
 
 
 def _validate(scene: Scene) -> None:
     if not scene.arms:
         raise ValueError("no [arms.*] table")
-    if scene.speed_m_s <= 0:
-        raise ValueError(f"speed_m_s must be positive, not {scene.speed_m_s}")
     for area in scene.areas.values():
         if not (area.min_m[0] <= area.max_m[0] and area.min_m[1] <= area.max_m[1]):
             raise ValueError(f"area {area.name}: min_m must not exceed max_m")
@@ -308,11 +309,7 @@ def _validate(scene: Scene) -> None:
         for name in obj.areas:
             if name not in scene.areas:
                 raise ValueError(f"object {obj.name} in unknown area {name!r} (areas: {known})")
-    if scene.approach_m < 0 or scene.at_m < 0:
-        raise ValueError("approach_m and at_m must not be negative")
     for effect in scene.actions.values():
-        if effect.duration_s < 0:
-            raise ValueError(f"action {effect.verb}: duration_s must not be negative")
         for name in effect.holding_targets:
             if name not in scene.objects:
                 raise ValueError(f"action {effect.verb}: holding target {name!r} is no object")

@@ -67,7 +67,7 @@ def test_data_round_trip() -> None:
 @pytest.mark.parametrize(
     ("text", "message"),
     [
-        ("speed_m_s = 1\n[arms.left]\nhome_m = [0, 0]\n", "malformed scene"),
+        ("speed_m_s = 1\n[arms.left]\nhome_m = [0, 0]\n", "arms.left.home_m: must be a list of 3"),
         ("[arms.left\n", "not valid TOML"),
         (
             "[areas.a]\nmin_m=[0,0]\nmax_m=[1,1]\n[arms.left]\nhome_m=[0,0,0]\nreaches=['b']\n",
@@ -77,11 +77,14 @@ def test_data_round_trip() -> None:
             "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[objects.x]\nareas=['nowhere']\n",
             "unknown area 'nowhere'",
         ),
-        ("speed_m_s = 0\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n", "speed_m_s must be positive"),
+        (
+            "speed_m_s = 0\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n",
+            "speed_m_s: must be in [0.001, 100], not 0",
+        ),
         ("", "no [arms.*] table"),
         (
             "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[actions.grasp]\ncloses='yes'\n",
-            "closes must be true or false",
+            "actions.grasp.closes: must be true or false, not 'yes'",
         ),
         (
             "[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n[actions.noa]\nholding_targets=['p']\n",
@@ -89,9 +92,35 @@ def test_data_round_trip() -> None:
         ),
         (
             "at_m = -1\n[arms.left]\nhome_m=[0,0,0]\nreaches=[]\n",
-            "approach_m and at_m must not be negative",
+            "at_m: must be in [0, 10], not -1",
         ),
-        ("[arms.left]\nhome_m=[0,0,0]\n[actions.foa]\nmoves_to='away'\n", "malformed scene"),
+        ("[arms.left]\nhome_m=[0,0,0]\n[actions.foa]\nmoves_to='away'\n", "must be one of target"),
+        # numbers that are not numbers, or out of range
+        (
+            "speed_m_s = nan\n[arms.left]\nhome_m=[0,0,0]\n",
+            "speed_m_s: must be a finite number, not nan",
+        ),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\n[actions.take]\nduration_s = inf\n",
+            "actions.take.duration_s: must be a finite number, not inf",
+        ),
+        ("[arms.left]\nhome_m=[0,-inf,0]\n", "arms.left.home_m[1]: must be a finite number"),
+        ("hover_m = 1e999\n[arms.left]\nhome_m=[0,0,0]\n", "hover_m: must be a finite number"),
+        ("at_m = 99999999999999999999999\n[arms.left]\nhome_m=[0,0,0]\n", "at_m: must be in"),
+        ("at_m = true\n[arms.left]\nhome_m=[0,0,0]\n", "at_m: must be a number, not true"),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\n[areas.a]\nmin_m=[0,0]\nmax_m=[1,1]\ncapacity=-1\n",
+            "capacity: must be between 0",
+        ),
+        ("[arms.left]\nhome_m=[0,0,0]\nfacts='x'\n", "arms.left.facts: must be a list of strings"),
+        ("arms = 3\n", "arms: must be a table, not 3"),
+        # unknown keys: a typo must not fall back to a default
+        ("speed_ms = 1\n[arms.left]\nhome_m=[0,0,0]\n", "unknown key speed_ms (known: "),
+        (
+            "[arms.left]\nhome_m=[0,0,0]\nreach=['a']\n",
+            "arms.left: unknown key reach (known: facts",
+        ),
+        ("[arms.left]\nhome_m=[0,0,0]\n[actions.take]\nduraton_s=1\n", "actions.take: unknown key"),
     ],
 )
 def test_malformed_scenes_are_input_errors(text: str, message: str) -> None:
