@@ -26,9 +26,11 @@ left at its start (a withdrawal), the object the hand holds; else none.
 
 **Jitter (beyond the paper).** A hand hovering at a sphere's surface would cut a burst of tiny
 segments. Inside/outside therefore has hysteresis: the hand enters when its distance drops below
-``r`` and leaves only when it exceeds ``r + hysteresis_m`` (1 cm by default, ten times the
-suit's tremor). Boundaries stay at the sample where the state changed, so there is no delay and
-no look-ahead.
+``r`` and a leave is confirmed only when the distance exceeds ``r + hysteresis_m`` (1 cm by
+default, ten times the suit's tremor). A confirmed leave is dated at the sample where the hand
+last crossed ``r`` on its way out, as the paper's rule dates it: the samples since the crossing,
+already buffered, begin the next segment. Entries and commands are dated at their own sample.
+The manager never looks ahead; it only emits an exit up to a band's width late.
 """
 
 from __future__ import annotations
@@ -147,25 +149,37 @@ class ArmManager:
         self._enter = self.config.radius_m
         self._leave = self.config.radius_m + self.config.hysteresis_m
         self._inside = [False] * len(self.objects)
+        # Per object: the sample at which the hand, inside its sphere, last crossed r outwards
+        # (None while it is within r).
+        self._crossed: list[int | None] = [None] * len(self.objects)
         self._held: int | None = None
         self._sample = 0
         self._count = 0
-        self._reset_segment(Boundary.START, left=None)
-        self._last_objects: Sequence[Sequence[float]] = ()
+        self._start = 0
+        self._times: list[float] = []
+        self._positions: list[Sequence[float]] = []
+        self._rotations: list[FloatArray] = []
+        self._near_at: list[int | None] = []
+        self._started_by = Boundary.START
+        self._left_at_start: int | None = None
+        self._objects_at: list[Sequence[Sequence[float]]] = []
 
     @property
     def held(self) -> str | None:
         """The object this arm holds now, if any."""
         return None if self._held is None else self.objects[self._held]
 
-    def _reset_segment(self, cause: Boundary, left: int | None) -> None:
-        self._start = self._sample
-        self._times: list[float] = []
-        self._positions: list[Sequence[float]] = []
-        self._rotations: list[FloatArray] = []
+    def _reset_segment(self, cause: Boundary, left: int | None, at: int) -> None:
+        """Begin a segment at sample ``at``; the buffered samples from ``at`` on stay in it."""
+        keep = at - self._start
+        self._start = at
+        self._times = self._times[keep:]
+        self._positions = self._positions[keep:]
+        self._rotations = self._rotations[keep:]
+        self._near_at = self._near_at[keep:]
+        self._objects_at = self._objects_at[keep:]
         self._started_by = cause
         self._left_at_start = left
-        self._near: int | None = None
 
     def step(
         self,
@@ -175,10 +189,11 @@ class ArmManager:
         objects_m: Sequence[Sequence[float]],
         commands: Sequence[Command] = (),
     ) -> list[Emitted]:
-        """Feed one sample; returns the segment and hand action closed at it (in that order).
+        """Feed one sample; returns the segments and hand action closed at it (in that order).
 
         ``hand_m`` (3,) and ``objects_m`` (K, 3), one row per object in ``objects`` order, are
-        in the robot base frame; ``commands`` are this arm's commands at this sample.
+        in the robot base frame; ``commands`` are this arm's commands at this sample. A leave
+        confirmed at this sample closes its segment at the sample of the crossing, earlier.
         """
         emitted: list[Emitted] = []
         boundary: Boundary | None = None
@@ -186,6 +201,7 @@ class ArmManager:
         x, y, z = hand_m[0], hand_m[1], hand_m[2]
         entered: int | None = None
         left: int | None = None
+        left_at = self._sample
         for command in commands:
             boundary = Boundary.COMMAND
             if command.kind is CommandKind.CLOSE:
@@ -194,10 +210,12 @@ class ArmManager:
                 if grasped is not None:
                     self._held = grasped
                     self._inside[grasped] = False
+                    self._crossed[grasped] = None
             elif command.kind is CommandKind.OPEN:
                 action = (PrimitiveKind.RELEASE, self._held)
                 self._held = None
         inside = self._inside
+        crossed = self._crossed
         for k, (ox, oy, oz) in enumerate(objects_m):
             if k == self._held:
                 continue
@@ -205,27 +223,42 @@ class ArmManager:
             if inside[k]:
                 if distance > self._leave:
                     inside[k] = False
-                    left = k if left is None else left
-                    boundary = boundary or Boundary.LEAVE
+                    at = crossed[k] if crossed[k] is not None else self._sample
+                    crossed[k] = None
+                    if left is None or at < left_at:
+                        left, left_at = k, at
+                elif distance >= self._enter:
+                    if crossed[k] is None:
+                        crossed[k] = self._sample
+                else:
+                    crossed[k] = None
             elif distance < self._enter:
                 inside[k] = True
                 entered = k if entered is None else entered
-                boundary = Boundary.ENTER if boundary in (None, Boundary.LEAVE) else boundary
-        if boundary is not None and self._positions:
-            emitted.append(self._close(boundary, entered, None if action is None else action[1]))
+                boundary = boundary or Boundary.ENTER
+        left_now = left if left_at == self._sample else None
+        if left is not None:
+            if left_now is not None:
+                boundary = boundary or Boundary.LEAVE
+            elif left_at > self._start:
+                emitted.append(self._close(Boundary.LEAVE, None, None, left_at))
+                self._reset_segment(Boundary.LEAVE, left, left_at)
+            elif self._left_at_start is None:
+                self._left_at_start = left  # crossed before this segment's command began it
         if boundary is not None:
-            self._reset_segment(boundary, left)
+            if self._positions:
+                commanded = None if action is None else action[1]
+                emitted.append(self._close(boundary, entered, commanded, self._sample))
+            self._reset_segment(boundary, left_now, self._sample)
         if action is not None:
             emitted.append(self._action(action[0], action[1], time_s))
-        if self._near is None:
-            for k, flag in enumerate(inside):
-                if flag:
-                    self._near = k
-                    break
+        self._near_at.append(
+            next((k for k, flag in enumerate(inside) if flag and crossed[k] is None), None)
+        )
         self._times.append(time_s)
         self._positions.append(hand_m)
         self._rotations.append(hand_rotation)
-        self._last_objects = objects_m
+        self._objects_at.append(objects_m)
         self._sample += 1
         return emitted
 
@@ -233,8 +266,8 @@ class ArmManager:
         """Close the last segment at the end of the demonstration."""
         if not self._positions:
             return []
-        segment = self._close(Boundary.END, None, None)
-        self._reset_segment(Boundary.END, None)
+        segment = self._close(Boundary.END, None, None, self._sample)
+        self._reset_segment(Boundary.END, None, self._sample)
         return [segment]
 
     def _nearest_inside(
@@ -260,10 +293,15 @@ class ArmManager:
         self._count += 1
         return action
 
-    def _close(self, cause: Boundary, entered: int | None, commanded: int | None) -> Segment:
+    def _close(
+        self, cause: Boundary, entered: int | None, commanded: int | None, stop: int
+    ) -> Segment:
+        """The segment of the buffered samples before sample ``stop``."""
+        count = stop - self._start
+        near = next((k for k in self._near_at[:count] if k is not None), None)
         target: int | None
-        if self._near is not None:
-            kind, target = PrimitiveKind.NOA, self._near
+        if near is not None:
+            kind, target = PrimitiveKind.NOA, near
         else:
             kind = PrimitiveKind.FOA
             target = entered
@@ -274,18 +312,18 @@ class ArmManager:
             if target is None:
                 target = self._held
         target_position = None
-        if target is not None and self._last_objects:
-            target_position = np.array(self._last_objects[target], dtype=float)
+        if target is not None and count > 0:
+            target_position = np.array(self._objects_at[count - 1][target], dtype=float)
         segment = Segment(
             arm=self.arm,
             index=self._count,
             kind=kind,
             target=None if target is None else self.objects[target],
             start=self._start,
-            stop=self._sample,
-            times_s=np.array(self._times),
-            positions_m=np.array(self._positions, dtype=float),
-            rotations=np.array(self._rotations, dtype=float),
+            stop=stop,
+            times_s=np.array(self._times[:count]),
+            positions_m=np.array(self._positions[:count], dtype=float),
+            rotations=np.array(self._rotations[:count], dtype=float),
             started_by=self._started_by,
             ended_by=cause,
             target_position_m=target_position,

@@ -138,7 +138,11 @@ class _SegmentLayout:
 
     columns: dict[BodyPart, int]
     palm_offsets_m: dict[BodyPart, FloatArray]
-    segment_count: int
+    labels: tuple[str, ...]
+
+    @property
+    def segment_count(self) -> int:
+        return len(self.labels)
 
 
 def _segment_layout(segments: ET.Element, source: Path) -> _SegmentLayout:
@@ -198,7 +202,7 @@ def _segment_layout(segments: ET.Element, source: Path) -> _SegmentLayout:
         columns[hand] = columns[wrist]
         top = points[f"{side}Hand"].get(f"p{side}TopOfHand")
         palm_offsets[hand] = np.zeros(3) if top is None else 0.5 * top
-    return _SegmentLayout(columns, palm_offsets, len(labels))
+    return _SegmentLayout(columns, palm_offsets, tuple(labels))
 
 
 def _iter_events(path: Path) -> Iterator[tuple[str, ET.Element]]:
@@ -310,7 +314,10 @@ def _frame_parts(
             )
         if not np.all(np.isfinite(values)):
             bad = int(np.flatnonzero(~np.isfinite(values))[0]) // width
-            raise InputError(f"{where}: <{name}> of segment {bad + 1} is NaN or infinite")
+            raise InputError(
+                f"{where}: <{name}> of segment {layout.labels[bad]} (number {bad + 1}) "
+                "is NaN or infinite"
+            )
         arrays[name] = values.reshape(layout.segment_count, width)
     columns = [layout.columns[part] for part in BODY_PARTS]
     positions = arrays["position"][columns].copy()

@@ -23,6 +23,7 @@ from sas.teaching.synthetic import teach_synthetic
 
 ONE_TOPPING = "take tomato, pour on pizza, put it back"
 CONFIG = SegmentationConfig()
+PAPER_RULE = SegmentationConfig(hysteresis_m=0.0)
 
 
 @dataclass(frozen=True)
@@ -48,12 +49,17 @@ def oracle(
     commands: dict[int, CommandKind],
     config: SegmentationConfig,
 ) -> list[Expected]:
-    """An independent batch implementation of the rule: hand (n, 3), objects (n, K, 3)."""
+    """An independent batch implementation of the rule: hand (n, 3), objects (n, K, 3).
+
+    An exit is confirmed at ``r + hysteresis`` and dated at the sample where the distance last
+    went above ``r`` (not before the latest boundary); samples past that crossing are not near.
+    """
     count = hand.shape[0]
     distances = np.linalg.norm(objects - hand[:, None, :], axis=2)
     leave = config.radius_m + config.hysteresis_m
     held: int | None = None
     inside = np.zeros(len(names), dtype=bool)
+    crossed: list[int | None] = [None] * len(names)
     boundaries = [0]
     near_object: list[int | None] = [None] * count
     for k in range(count):
@@ -65,19 +71,34 @@ def oracle(
                 free = [j for j in range(len(names)) if j != held and distances[k, j] < leave]
                 if free:
                     held = min(free, key=lambda j: distances[k, j])
-                    inside[held] = False
+                    inside[held], crossed[held] = False, None
             elif command is CommandKind.OPEN:
                 held = None
+        exits = []
         for j in range(len(names)):
             if j == held:
                 continue
             if inside[j] and distances[k, j] > leave:
-                inside[j], cut = False, True
-            elif not inside[j] and distances[k, j] < config.radius_m:
+                inside[j] = False
+                exits.append(k if crossed[j] is None else crossed[j])
+                crossed[j] = None
+            elif inside[j]:
+                if distances[k, j] >= config.radius_m:
+                    crossed[j] = k if crossed[j] is None else crossed[j]
+                else:
+                    crossed[j] = None
+            elif distances[k, j] < config.radius_m:
                 inside[j], cut = True, True
+        if exits:
+            at = min(exits)
+            if at == k:
+                cut = True
+            elif at > boundaries[-1]:
+                boundaries.append(at)
         if cut and k:
             boundaries.append(k)
-        near_object[k] = int(np.flatnonzero(inside)[0]) if inside.any() else None
+        near = [j for j in range(len(names)) if inside[j] and crossed[j] is None]
+        near_object[k] = near[0] if near else None
     boundaries.append(count)
     out = []
     for start, stop in itertools.pairwise(boundaries):
@@ -93,6 +114,13 @@ def oracle(
     return out
 
 
+def paper_boundaries(hand: np.ndarray, centre: np.ndarray, radius_m: float) -> list[int]:
+    """The paper's rule for one sphere, no hysteresis: a boundary at every sample whose
+    inside/outside (distance < r) differs from the sample before."""
+    inside = np.linalg.norm(hand - centre, axis=1) < radius_m
+    return [int(k) for k in np.flatnonzero(inside[1:] != inside[:-1]) + 1]
+
+
 def _session(tmp_path: Path, seed: int, script: str = ONE_TOPPING, arm: str = "left"):
     demo = teach_synthetic(arm, tmp_path, seed=seed, script=script)
     capture = read_mvnx(demo.mvnx_path)
@@ -101,7 +129,9 @@ def _session(tmp_path: Path, seed: int, script: str = ONE_TOPPING, arm: str = "l
 
 
 def _check_against_oracle(demo, result, arm: str) -> None:
-    expected = expected_segments(demo.plan, arm, CONFIG)
+    """Kinds and targets as the oracle gives them; every boundary within two samples of the
+    paper's rule (no hysteresis) on the teacher's clean plan."""
+    expected = expected_segments(demo.plan, arm, PAPER_RULE)
     segments = result.segments
     assert [s.kind for s in segments] == [e.kind for e in expected]
     for segment, wanted in zip(segments, expected, strict=True):
@@ -174,6 +204,39 @@ def _feed(
             if isinstance(item, Segment):
                 out.append(item)
     return out + [s for s in manager.finish() if isinstance(s, Segment)]
+
+
+def _through_a_sphere(speed_m_s: float, tremor_m: float, seed: int) -> np.ndarray:
+    """A hand at 100 Hz coming in to the centre of a sphere at the origin at 0.2 m/s, resting
+    there 0.5 s and leaving along x at ``speed_m_s``, with uniform tremor on every axis."""
+    period_s = 0.01
+    come = np.arange(-0.3, 0.0, 0.2 * period_s)
+    go = np.arange(0.0, 0.3, speed_m_s * period_s)
+    x = np.concatenate([come, np.zeros(50), go])
+    hand = np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)
+    rng = np.random.default_rng(seed)
+    return hand + rng.uniform(-tremor_m, tremor_m, size=hand.shape)
+
+
+@settings(max_examples=40, deadline=None)
+@given(speed=st.floats(0.05, 1.5), seed=st.integers(0, 2**31 - 1))
+def test_an_exit_is_dated_where_the_hand_crossed_r_whatever_its_speed(
+    speed: float, seed: int
+) -> None:
+    clean = _through_a_sphere(speed, 0.0, seed)
+    rule = paper_boundaries(clean, np.zeros(3), CONFIG.radius_m)
+    assert len(rule) == 2
+    objects = np.zeros((len(clean), 1, 3))
+    exact = _feed(ArmManager("left", ["cup"], CONFIG), clean, objects)
+    assert [s.start for s in exact[1:]] == rule  # no tremor: exactly the paper's rule
+    assert exact[1].ended_by.name == "LEAVE" and exact[1].kind is PrimitiveKind.NOA
+    if speed >= 0.1:  # 1 mm of tremor moves the crossing by at most a sample or two
+        shaky = _through_a_sphere(speed, 0.001, seed)
+        segments = _feed(ArmManager("left", ["cup"], CONFIG), shaky, objects)
+        assert len(segments) == 3
+        for segment, wanted in zip(segments[1:], rule, strict=True):
+            assert abs(segment.start - wanted) <= 2
+        assert segments[2].kind is PrimitiveKind.FOA
 
 
 def test_hysteresis_stops_a_burst_at_a_jittery_boundary() -> None:

@@ -67,6 +67,7 @@ def _variant(tmp_path: Path, old: str, new: str, count: int = 1) -> Path:
         ('time="33" index="2"', 'time="10" index="2"', "time does not increase at frame 2"),
         ("0.300000 0.180000 1.150000", "nan 0.180000 1.150000", "frame 2 (index 2)"),
         ("0.300000 0.180000 1.150000", "inf 0.180000 1.150000", "NaN or infinite"),
+        ("0.300000 0.180000 1.150000", "nan 0.180000 1.150000", "segment LeftForeArm"),
         ("0.300000 0.180000 1.150000", "0.300000 0.180000", "expected 69"),
         ('frameRate="60"', 'frameRate="fast"', "no valid frameRate"),
         ('<segment label="T8" id="5">', '<segment label="Chest" id="5">', "T8 or Sternum"),
