@@ -5,7 +5,9 @@ regular file (symbolic links followed); a file larger than its kind's limit is r
 it is read, with the limit in the message. The limits are far above what sas writes or a
 person types, and keep the memory of a read (and of what is built from it) bounded:
 
-* ``.schema`` files: :data:`MAX_SCHEMA_BYTES` (each file, includes counted separately);
+* ``.schema`` files: :data:`MAX_SCHEMA_BYTES` (each file, includes counted separately):
+  parsing and checking take about 95 times a file's size in memory (90 MiB for 1 MB, measured
+  with ``ru_maxrss``; linear in the size), so a file at the limit needs about 200 MiB;
 * scene files: :data:`MAX_SCENE_BYTES`;
 * one line of a trace: :data:`MAX_TRACE_LINE_BYTES` (a trace is streamed, so its length is free).
 """
@@ -20,7 +22,7 @@ from pathlib import Path
 from sas.errors import InputError
 
 MIB = 1 << 20
-MAX_SCHEMA_BYTES = 8 * MIB
+MAX_SCHEMA_BYTES = 2 * MIB
 MAX_SCENE_BYTES = 1 * MIB
 MAX_TRACE_LINE_BYTES = 16 * MIB
 

@@ -10,7 +10,9 @@ and, for every primitive ``<name>`` and key ``<key>`` of its ``to_arrays()``, an
 ``<name>/<key>``. One file can hold many primitives (the teaching phase writes one sidecar with
 every segment: :func:`save_many`/:func:`load_many`); :func:`save`/:func:`load` handle one.
 Files are read with ``allow_pickle=False`` and written atomically. A wrong format or version,
-a missing key, a non-float or non-finite array raise :class:`InputError` naming file and key.
+a missing key, a non-float or non-finite array, an archive larger than
+:data:`MAX_PRIMITIVE_FILE_BYTES` uncompressed or an array header claiming more than its data
+raise :class:`InputError` naming file and key.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.io.atomic import write_atomic
+from sas.io.reading import regular_size
 from sas.primitives.base import FloatArray, Primitive
 from sas.primitives.dmp import DMP
 from sas.primitives.euler_dmp import EulerDMP
@@ -84,26 +87,36 @@ def to_bytes(primitives: Mapping[str, Primitive]) -> bytes:
     return buffer.getvalue()
 
 
+#: The most a primitive file may hold, uncompressed (every array together). A taught pizza's
+#: sidecar holds well under 1 MiB; the limit is checked on the sizes the archive declares and on
+#: each array's header, before anything is decompressed.
+MAX_PRIMITIVE_FILE_BYTES = 64 << 20
+
+
 def load_many(path: str | os.PathLike[str]) -> dict[str, Primitive]:
     """Read every primitive in ``path``, by name."""
     source = Path(path)
+    if not source.exists() and not source.is_symlink():
+        raise InputError(f"{source}: no such primitive file")
     try:
-        with np.load(source, allow_pickle=False) as archive:
-            arrays = {key: archive[key] for key in archive.files}
-    except FileNotFoundError as error:
-        raise InputError(f"{source}: no such primitive file") from error
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
+        regular_size(source, "")
+        with zipfile.ZipFile(source) as archive:
+            arrays = _read_arrays(source, archive)
+    except (InputError, OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
         raise InputError(f"{source}: not a sas primitive file (.npz): {error}") from error
     meta = _meta(source, arrays)
     loaded: dict[str, Primitive] = {}
     for name, entry in meta["primitives"].items():
-        if not isinstance(entry, dict) or entry.get("class") not in CLASSES:
-            found = entry.get("class") if isinstance(entry, dict) else entry
+        found = entry.get("class") if isinstance(entry, dict) else entry
+        if not isinstance(found, str) or found not in CLASSES:
             raise InputError(
                 f"{source}: primitive {name!r} has class {found!r}; known: {', '.join(CLASSES)}"
             )
-        cls = CLASSES[entry["class"]]
-        parameters = {key: _array(source, arrays, f"{name}/{key}") for key in entry["keys"]}
+        keys = entry.get("keys")
+        if not isinstance(keys, list) or not all(isinstance(k, str) for k in keys):
+            raise InputError(f"{source}: primitive {name!r}: 'keys' must be a list of names")
+        cls = CLASSES[found]
+        parameters = {key: _array(source, arrays, f"{name}/{key}") for key in keys}
         try:
             loaded[name] = cls.from_arrays(parameters)
         except KeyError as error:
@@ -111,6 +124,42 @@ def load_many(path: str | os.PathLike[str]) -> dict[str, Primitive]:
         except InputError as error:
             raise InputError(f"{source}: primitive {name!r}: {error}") from error
     return loaded
+
+
+def _read_arrays(source: Path, archive: zipfile.ZipFile) -> dict[str, np.ndarray[Any, Any]]:
+    """The arrays of an ``.npz`` archive, refused before decompression if the archive declares
+    more than :data:`MAX_PRIMITIVE_FILE_BYTES` or an array's header a larger shape than its
+    member holds."""
+    members = archive.infolist()
+    declared = sum(member.file_size for member in members)
+    if declared > MAX_PRIMITIVE_FILE_BYTES:
+        raise ValueError(
+            f"it declares {declared / (1 << 20):.1f} MiB of arrays, more than the limit "
+            f"of {MAX_PRIMITIVE_FILE_BYTES >> 20} MiB"
+        )
+    arrays: dict[str, np.ndarray[Any, Any]] = {}
+    for member in members:
+        key = member.filename.removesuffix(".npy")
+        with archive.open(member) as handle:
+            version = np.lib.format.read_magic(handle)
+            if version == (1, 0):
+                shape, _, dtype = np.lib.format.read_array_header_1_0(handle)
+            elif version == (2, 0):
+                shape, _, dtype = np.lib.format.read_array_header_2_0(handle)
+            else:
+                raise ValueError(f"key {key!r} has .npy format version {version}")
+            if dtype.hasobject:
+                raise InputError(
+                    f"{source}: key {key!r} holds Python objects (not a sas primitive file)"
+                )
+            size = int(np.prod(shape, dtype=object)) * dtype.itemsize
+            if size > member.file_size:
+                raise ValueError(
+                    f"key {key!r} claims shape {shape}, more than its {member.file_size} bytes hold"
+                )
+        with archive.open(member) as handle:
+            arrays[key] = np.lib.format.read_array(handle, allow_pickle=False)
+    return arrays
 
 
 def _meta(source: Path, arrays: Mapping[str, np.ndarray[Any, Any]]) -> dict[str, Any]:

@@ -91,6 +91,10 @@ class ReplayWorld:
         """Time comes from the recorded lines."""
 
 
+#: What a line of the wrong shape raises while it is replayed.
+_MALFORMED = (KeyError, TypeError, ValueError, AttributeError, IndexError)
+
+
 class Trace:
     """A trace file opened for replay (:func:`load_trace`)."""
 
@@ -120,18 +124,24 @@ class Trace:
             config = ExecutiveConfig.from_data(header["config"])
             world = ReplayWorld(tuple(header["world_arms"]))
             executive = Executive(ltm, world, config, header["task"])
-        except (KeyError, TypeError, ValueError) as error:
-            raise InputError(f"{self.path}: malformed trace header: {error}") from error
+        except _MALFORMED as error:
+            raise InputError(f"{self.path}: malformed trace header: {error!r}") from error
         for line in self.cycle_lines():
-            world.load(line)
-            for target, factor in line.get("cues", ()):
-                executive.raise_magnitude(target, factor)
-            report = executive.cycle()
-            replayed = outputs_of(cycle_line(report))
-            if replayed != outputs_of(line):
+            try:  # a line of the wrong shape fails somewhere in the cycle it feeds
+                world.load(line)
+                for target, factor in line.get("cues", ()):
+                    executive.raise_magnitude(target, factor)
+                report = executive.cycle()
+                replayed = outputs_of(cycle_line(report))
+                recorded = outputs_of(line)
+            except _MALFORMED as error:
+                raise InputError(
+                    f"{self.path}: malformed cycle line {line.get('cycle')!r}: {error!r}"
+                ) from error
+            if replayed != recorded:
                 raise TraceMismatchError(
                     f"{self.path}: cycle {line.get('cycle')} replays differently: "
-                    f"{_difference(outputs_of(line), replayed)}"
+                    f"{_difference(recorded, replayed)}"
                 )
             yield report, executive
 

@@ -186,7 +186,10 @@ def read_timeline(path: str | Path) -> RunTimeline:
     """The timeline of the trace at ``path``; :class:`InputError` if it is not a trace."""
     header = read_header(path)
     try:
-        arms = tuple(header["config"]["arms"])
+        arms = tuple(str(arm) for arm in header["config"]["arms"])
     except (KeyError, TypeError) as error:
         raise InputError(f"{path}: malformed trace header: no arms ({error})") from error
-    return timeline_of_lines(arms, read_lines(path))
+    try:
+        return timeline_of_lines(arms, read_lines(path))
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as error:
+        raise InputError(f"{path}: malformed trace line: {error!r}") from error

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import io
 import json
+import tracemalloc
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -122,3 +124,55 @@ def test_a_wrong_shape_is_reported(tmp_path: Path) -> None:
 def test_names_with_slashes_are_refused() -> None:
     with pytest.raises(InputError, match="contain no '/'"):
         to_bytes({"a/b": _all_kinds()["reach"]})
+
+
+def bomb(path: Path, shape_text: str, payload: bytes, compress: bool) -> None:
+    """An .npz whose one array's header claims ``shape_text`` over ``payload``."""
+    header = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape_text + ", }"
+    header += " " * (63 - (len(header) + 10) % 64) + "\n"
+    npy = b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header.encode() + payload
+    method = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED
+    with zipfile.ZipFile(path, "w", method) as archive:
+        archive.writestr("p/weights.npy", npy)
+
+
+def test_a_header_claiming_a_huge_shape_is_refused_before_allocating(tmp_path: Path) -> None:
+    path = tmp_path / "huge.npz"
+    bomb(path, "(1000000000000,)", b"\0" * 64, compress=False)
+    with pytest.raises(InputError, match=r"claims shape \(1000000000000,\), more than"):
+        load_many(path)
+
+
+def test_a_decompression_bomb_is_refused_from_its_declared_size(tmp_path: Path) -> None:
+    """A few hundred KiB that inflate to 200 MiB (2.2 GB of memory before it was rejected)."""
+    path = tmp_path / "bomb.npz"
+    bomb(path, "(26214400,)", bytes(200 << 20), compress=True)
+    assert path.stat().st_size < 1 << 20
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match=r"it declares 200\.0 MiB of arrays, more than the"):
+            load_many(path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 8 << 20
+
+
+@pytest.mark.parametrize(
+    ("meta", "message"),
+    [
+        ({"p": {"class": "DMP"}}, "'keys' must be a list of names"),
+        ({"p": {"class": "DMP", "keys": 3}}, "'keys' must be a list of names"),
+        ({"p": {"class": "DMP", "keys": [1]}}, "'keys' must be a list of names"),
+        ({"p": {"class": ["DMP"], "keys": []}}, r"has class \['DMP'\]"),
+        ({"p": 7}, "has class 7"),
+    ],
+)
+def test_wrong_json_types_in_the_metadata_are_input_errors(
+    tmp_path: Path, meta: dict[str, object], message: str
+) -> None:
+    path = tmp_path / "meta.npz"
+    text = json.dumps({"format": "sas-primitives", "version": 1, "primitives": meta})
+    np.savez(path, __meta__=np.array(text))
+    with pytest.raises(InputError, match=message):
+        load_many(path)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import os
 import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -131,3 +133,24 @@ def test_malformed_scenes_are_input_errors(text: str, message: str) -> None:
 def test_missing_scene_file() -> None:
     with pytest.raises(InputError, match="cannot read scene file"):
         load_scene("/nonexistent/x.scene.toml")
+
+
+@pytest.mark.parametrize("kind", ["latin", "loop", "fifo", "big"])
+def test_scene_files_that_are_not_what_they_claim(tmp_path: Path, kind: str) -> None:
+    path = tmp_path / "s.scene.toml"
+    expected = {
+        "latin": "s.scene.toml:2: not valid UTF-8 (byte 0xe9)",
+        "loop": "Too many levels of symbolic links",
+        "fifo": "not a regular file",
+        "big": "is larger than the limit of 1.0 MiB",
+    }[kind]
+    if kind == "latin":
+        path.write_bytes(b"speed_m_s = 0.2\n# caf\xe9\n")
+    elif kind == "loop":
+        path.symlink_to(path.name)
+    elif kind == "fifo":
+        os.mkfifo(path)
+    else:
+        path.write_text("# padding\n" * 120_000)
+    with pytest.raises(InputError, match=re.escape(expected)):
+        load_scene(path)
