@@ -223,7 +223,8 @@ class ArmManager:
             if inside[k]:
                 if distance > self._leave:
                     inside[k] = False
-                    at = crossed[k] if crossed[k] is not None else self._sample
+                    mark = crossed[k]
+                    at = mark if mark is not None else self._sample
                     crossed[k] = None
                     if left is None or at < left_at:
                         left, left_at = k, at
