@@ -1,0 +1,195 @@
+"""Allocation: how ``alive`` puts tasks, alternatives groups and behaviours into the WM.
+
+An abstract node's children are allocated the first time it is enabled (lazily); a task whose
+arm variable is unbound gets one instance per arm and a task matched by several methods one
+instance per method, as siblings under an alternatives group (see :mod:`sas.wm.alive`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from sas.contention.resources import Resource
+from sas.language.ast import Compound, Condition, Const, Term, TrueCond, Var
+from sas.ltm import LTM, Method, substitute, term_str
+from sas.ltm.unify import variables
+from sas.wm.alive_state import AliveState, Candidates
+from sas.wm.awaited import Step, awaited_depths
+from sas.wm.conditions import atoms, reads_done
+from sas.wm.node import NodeKind, WMNode
+from sas.wm.table import NONE
+from sas.world.protocol import BehaviourSpec
+
+
+class Allocation(AliveState):
+    """Allocating WM nodes: instances, methods, behaviours and the nodes that read facts."""
+
+    def _allocate(
+        self, parent: int, task: Term, releaser: Condition, candidates: Candidates
+    ) -> int:
+        if len(candidates) == 1:
+            term, method = candidates[0]
+            return self._make(parent, term, method, releaser, None).id
+        group = self.wm.add(NodeKind.GROUP, task, parent, releaser, None, {})
+        self._register(group)
+        if not candidates:
+            arms = ", ".join(self.arms) or "none"
+            group.failure = f"no schema or primitive for {group.task} (arms: {arms})"
+        else:
+            self._alternatives[group.id] = candidates
+        return group.id
+
+    def _instances(self, task: Term) -> Candidates:
+        arm_variable = self._arm_variable(task)
+        if arm_variable is None:
+            terms = [task]
+        else:
+            terms = [substitute(task, {arm_variable: Const(arm)}) for arm in self.arms]
+        found: Candidates = []
+        for term in terms:
+            methods = self.ltm.methods(term)
+            if methods:
+                found.extend((method.head, method) for method in methods)
+                continue
+            primitive = self.ltm.primitive(term)
+            if primitive is not None:
+                found.append((primitive.task, None))
+        return found
+
+    def _arm_variable(self, task: Term) -> str | None:
+        if not self.arms:
+            return None
+        seen: list[str] = []
+        for var in variables(task):
+            if var.name in seen or var.name == "_":
+                continue
+            seen.append(var.name)
+            if all(
+                self.ltm.arm_of(substitute(task, {var.name: Const(arm)})) == arm
+                for arm in self.arms
+            ):
+                return var.name
+        return None
+
+    def _make(
+        self,
+        parent: int,
+        term: Term,
+        method: Method | None,
+        releaser: Condition,
+        group: int | None,
+    ) -> WMNode:
+        concrete = self.ltm.is_concrete(term)
+        kind = NodeKind.BEHAVIOUR if concrete else NodeKind.TASK
+        postcondition = method.postcondition if method is not None else None
+        bindings = method.bindings if method is not None else {}
+        node = self.wm.add(kind, term, parent, releaser, postcondition, bindings, group)
+        self._methods[node.id] = method
+        self._register(node)
+        if concrete:
+            self._make_behaviour(node, method)
+        return node
+
+    def _register(self, node: WMNode) -> None:
+        parent_path = self.group_path.get(node.parent, ()) if node.parent is not None else ()
+        self.group_path[node.id] = (
+            (*parent_path, node.group) if node.group is not None else parent_path
+        )
+        functor = node.term.functor if isinstance(node.term, Compound) else node.task
+        node.weight = self.attention.weight(node.task, functor)
+        node.cue = self.cues.get(node.task, 1.0)
+        for condition in (node.releaser, node.postcondition):
+            if condition is None:
+                continue
+            for atom in atoms(condition):
+                self._readers[atom].add(node.id)
+            if reads_done(condition):
+                self._done_readers.add(node.id)
+        self.events.allocated.append((node.id, node.parent, node.kind, node.task))
+        self.magnitudes_stale = True
+        self._touch((node.id,))
+
+    def _make_behaviour(self, node: WMNode, method: Method | None) -> None:
+        term = node.term
+        primitive = self.ltm.primitive(term)
+        arm = self.ltm.arm_of(term)
+        objects = self._objects(term, method)
+        node.arm = arm
+        node.resources = ((Resource.arm(arm),) if arm is not None else ()) + tuple(
+            Resource.object(o) for o in objects
+        )
+        if primitive is not None:
+            target = primitive.target.name if isinstance(primitive.target, Const) else None
+            action = primitive.kind.value
+        else:
+            uses = [o for o in self._object_names(method.uses if method else ()) if o in objects]
+            target = uses[0] if uses else (objects[0] if objects else None)
+            action = _verb(term, self.ltm)
+        postcondition = node.postcondition if node.postcondition is not None else TrueCond()
+        if arm is not None:
+            node.spec = BehaviourSpec(
+                node.id,
+                node.task,
+                arm,
+                objects,
+                primitive.kind if primitive else None,
+                action,
+                target,
+                primitive.ref if primitive else None,
+                postcondition,
+            )
+        node.slot = self.wm.table.add(
+            node.id,
+            self._arm_index.get(arm, 0) if arm is not None else 0,
+            self._object_index.get(target, NONE) if target is not None else NONE,
+            node.magnitude,
+        )
+        if any(isinstance(v, Var) for v in variables(term)):
+            node.failure = f"behaviour {node.task} is not ground"
+        elif arm is None:
+            node.failure = f"behaviour {node.task} names no arm"
+        elif arm not in self._arm_index:
+            node.failure = f"the {arm} arm is not available"
+
+    def _objects(self, term: Term, method: Method | None) -> tuple[str, ...]:
+        found: dict[str, None] = {}
+        args: list[Term] = list(term.args) if isinstance(term, Compound) else []
+        uses = list(method.uses) if method is not None else []
+        primitive = self.ltm.primitive(term)
+        targets = [primitive.target] if primitive is not None else []
+        for name in self._object_names([*args, *uses, *targets]):
+            found[name] = None
+        return tuple(found)
+
+    def _object_names(self, terms: Iterable[Term]) -> list[str]:
+        return [t.name for t in terms if isinstance(t, Const) and t.name in self._object_index]
+
+    def _expand(self, node: WMNode) -> None:
+        node.expanded = True
+        if node.kind is NodeKind.GROUP:
+            for term, method in self._alternatives.pop(node.id, []):
+                self._make(node.id, term, method, TrueCond(), node.id)
+            return
+        method = self._methods.get(node.id)
+        body = method.body if method is not None else ()
+        found = [self._instances(item.task) for item in body]
+        steps = [
+            Step(item.task, item.releaser, tuple(m.postcondition for _, m in c if m is not None))
+            for item, c in zip(body, found, strict=True)
+        ]
+        for item, candidates, depth in zip(body, found, awaited_depths(steps), strict=True):
+            child = self.wm[self._allocate(node.id, item.task, item.releaser, candidates)]
+            child.awaited = depth
+
+
+def _verb(term: Term, ltm: LTM) -> str:
+    """A leaf's action verb: its first constant argument that is no arm or object, else its name.
+
+    ``subtask(left,take,tomato)`` -> ``take``; ``take(left,tomato)`` -> ``take``.
+    """
+    if isinstance(term, Compound):
+        for arg in term.args:
+            if isinstance(arg, Const) and arg.name not in ltm.arms and arg.name not in ltm.objects:
+                return arg.name
+        return term.functor
+    return term_str(term)
