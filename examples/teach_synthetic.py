@@ -21,10 +21,11 @@ from pathlib import Path
 from sas.language.ast import PrimitiveKind
 from sas.language.parser import parse_task
 from sas.ltm import LTM
+from sas.ltm.learned import load_learned_ltm
 from sas.resources import shipped_ltm
 from sas.teaching.arm_manager import Segment
 from sas.teaching.events import read_events
-from sas.teaching.learned_ltm import load_learned_ltm, write_learned_ltm
+from sas.teaching.learned_ltm import write_learned_ltm
 from sas.teaching.mvnx import read_mvnx
 from sas.teaching.pipeline import SessionOutcome, teach_arm
 from sas.teaching.synthetic import teach_synthetic

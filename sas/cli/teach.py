@@ -98,9 +98,10 @@ def run(args: argparse.Namespace) -> int:
     from sas.io.atomic import check_writable, write_atomic
     from sas.language.parser import parse_task
     from sas.ltm import LTM
+    from sas.ltm.learned import load_learned_ltm
     from sas.resources import shipped_ltm
     from sas.teaching.arm_manager import SegmentationConfig
-    from sas.teaching.learned_ltm import load_learned_ltm, write_learned_ltm
+    from sas.teaching.learned_ltm import write_learned_ltm
 
     console = Console()
     base_path = Path(args.ltm) if args.ltm else shipped_ltm("pizza.schema")
@@ -281,8 +282,8 @@ def _synthetic(
 
 
 def _follow(outcome: Any, video: str | None, per_arm: bool, console: Any) -> None:
-    from sas.teaching.follow import follow_in_mujoco
-    from sas.teaching.session import command_samples
+    from sas.sim.follow import follow_in_mujoco
+    from sas.teaching.session import command_samples, grip_samples
 
     hand = outcome.result.hand
     arm = outcome.teaching.arm
@@ -293,7 +294,15 @@ def _follow(outcome: Any, video: str | None, per_arm: bool, console: Any) -> Non
     rate = 1.0 / max(float(hand.times_s[1] - hand.times_s[0]), 1e-6)
     commands = command_samples(outcome.commands, hand.times_s, arm, rate)
     with console.status(f"the MuJoCo robot follows the {arm} demonstration"):
-        report = follow_in_mujoco(hand, commands, outcome.scene, video=film)
+        report = follow_in_mujoco(
+            arm,
+            hand.times_s,
+            hand.positions_m,
+            hand.rotations,
+            grip_samples(commands),
+            outcome.scene.objects,
+            video=film,
+        )
     grasped = ", ".join(g or "nothing" for g in report.grasped) or "nothing"
     console.print(
         f"{arm} robot hand followed within {report.median_error_m * 1000:.1f} mm (median), "

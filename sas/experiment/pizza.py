@@ -128,7 +128,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _identity(config: Any) -> dict[str, Any]:
     """What makes two runs' trials comparable: the files' contents and the trial settings."""
-    from sas.teaching.learned_ltm import sidecar_path
+    from sas.ltm.learned import sidecar_path
 
     def digest(path: str) -> str:
         hasher = hashlib.sha256(Path(path).read_bytes())

@@ -1,7 +1,9 @@
 """The MuJoCo world: learned tasks executed on the simulated robot, facts read from the physics.
 
 :class:`MujocoWorld` implements the :class:`~sas.world.protocol.World` protocol (for the
-executive) and the :class:`~sas.execution.plant.Plant` protocol (for the behaviours). A
+executive) and the :class:`~sas.execution.plant.Plant` protocol (for the behaviours, in
+:mod:`sas.sim.kitchen_plant`); its settings are :mod:`sas.sim.world_settings`, and
+:mod:`sas.sim.factory` builds it for ``--world mujoco``. A
 contention winner starts on its arm as a behaviour (:mod:`sas.execution.behaviours`): a learned
 FOA/NOA steps its primitives every control period (100 Hz) in its target's frame, and the
 resulting hand pose goes through the whole-body IK (:class:`~sas.robot.controller.
@@ -29,81 +31,40 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
 from functools import partial
-from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from sas.errors import InputError
-from sas.execution.behaviours import HandCommand, MotionSettings, PrimitiveMotion, Refusal
-from sas.execution.clearance import Carried, Surroundings
-from sas.execution.frames import heading_rad
+from sas.execution.behaviours import HandCommand, PrimitiveMotion, Refusal
 from sas.execution.shared_area import SharedArea, Spot
 from sas.execution.withdrawal import Withdrawals
 from sas.language.ast import PrimitiveKind
-from sas.ltm import LTM
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import FloatArray
 from sas.primitives.base import Primitive as MotionPrimitive
-from sas.robot.controller import ControllerSettings, WholeBodyController
+from sas.robot.controller import WholeBodyController
 from sas.sim.contacts import ArmContactMonitor, link_points
-from sas.sim.grasping import clear_approach
 from sas.sim.kitchen import KitchenSim
+from sas.sim.kitchen_plant import KitchenPlant
 from sas.sim.layout import (
-    BOTTLE_HEIGHT_M,
     BOTTLE_RADIUS_M,
     BOTTLES,
     PIZZA,
     PIZZA_RADIUS_M,
-    TABLE_TOP_Z_M,
-    draw_object_positions,
     resting_height_m,
 )
 from sas.sim.work_areas import WorkAreas
+from sas.sim.world_settings import MujocoWorldSettings
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 from sas.world.workable import workable_facts
-
-if TYPE_CHECKING:
-    from sas.world.factory import WorldRequest
 
 #: Observers are called after every control step with the world.
 Observer = Callable[["MujocoWorld"], None]
 
 
-@dataclass(frozen=True)
-class MujocoWorldSettings:
-    """Rates and limits of the MuJoCo world.
-
-    ``control_period_s`` (0.01 s: the suit's 100 Hz) is the behaviours' and the IK's period;
-    the physics steps at the model's 2 ms under it. An arm that does not take part in the run
-    rests with its hand at ``rest_m`` (y mirrored to its side: beside the body, below the
-    shoulder, off the table), out of the working arm's way (held there in the world: resting in
-    the torso's frame instead makes the IK lose both arms on far reaches). The hand rests at
-    table height: 10 cm higher, the working forearm touched its fingers when it reached over
-    it for a bottle at the far side (single-arm seed 59). The controller's
-    ramp limits are raised above the teacher's hand speeds (the primitives are smooth: the ramp
-    only guards against jumps), and one DLS iteration per control step is enough to track
-    targets that move at most a centimetre a step (two give the same runs, 20 % slower).
-    """
-
-    control_period_s: float = 0.01
-    position_tolerance_m: float = 1e-3
-    rest_m: tuple[float, float, float] = (0.10, 0.40, 0.80)
-    motion: MotionSettings = field(default_factory=MotionSettings)
-    controller: ControllerSettings = field(
-        default_factory=lambda: ControllerSettings(
-            control_period_s=0.01,
-            max_speed_m_s=1.5,
-            max_angular_speed_rad_s=4.0,
-            iterations_per_update=1,
-        )
-    )
-
-
-class MujocoWorld:
+class MujocoWorld(KitchenPlant):
     """The kitchen with the robot executing learned primitives (see the module docstring)."""
 
     def __init__(
@@ -256,98 +217,6 @@ class MujocoWorld:
         for _ in range(max(1, round(dt_s / self.control_period_s))):
             self._control_step()
 
-    # ------------------------------------------------------------------- Plant protocol
-
-    @property
-    def control_period_s(self) -> float:
-        return self.settings.control_period_s
-
-    def commanded_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
-        body = self.kitchen.robot.arm(arm).hand_body
-        return self.controller.robot.frame_pose(self.controller.q_command, body)
-
-    def measured_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
-        pose = self.kitchen.hand_pose(arm)
-        return pose.position_m, pose.rotation()
-
-    def measured_hand_position(self, arm: str) -> FloatArray:
-        return self.kitchen.data.xpos[self._hand_body[arm]].copy()
-
-    def object_position(self, name: str) -> FloatArray:
-        return self.kitchen.data.xpos[self._object_body[name]].copy()
-
-    def holder(self, name: str) -> str | None:
-        return next(
-            (arm for arm in self.kitchen.robot.arm_names if self.kitchen.held(arm) == name), None
-        )
-
-    def taken_from(self, name: str) -> FloatArray:
-        if name not in self._taken_from:
-            raise InputError(
-                f"{name} is not something a hand takes (bottles: {', '.join(BOTTLES)})"
-            )
-        return self._taken_from[name].copy()
-
-    def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:
-        """From the arm's shoulder to the target; for a bottle, the side-grasp approach whose
-        corridor is clearest of the other standing bottles (:func:`sas.sim.grasping.
-        clear_approach`, turned by at most 60 degrees), so the palm does not come down on a
-        neighbour taught farther away than it stands now."""
-        shoulder = self._shoulders[arm]
-        if target not in BOTTLES:
-            return heading_rad(np.asarray(origin_m) - shoulder)
-        others = [
-            self.object_position(b) for b in BOTTLES if b != target and self.holder(b) is None
-        ]
-        try:
-            direction = clear_approach(shoulder, origin_m, others)
-        except InputError:
-            return None
-        return heading_rad(direction)
-
-    def surroundings(self, arm: str) -> Surroundings:
-        positions = self.kitchen.positions()
-        obstacles = [positions[b] for b in BOTTLES if self.holder(b) is None]
-        return Surroundings(
-            obstacles_m=np.array(obstacles).reshape(-1, 3),
-            pizza_m=positions[PIZZA],
-            pizza_radius_m=PIZZA_RADIUS_M,
-            table_z_m=TABLE_TOP_Z_M,
-        )
-
-    def carried(self, arm: str) -> Carried | None:
-        bottle = self.kitchen.held(arm)
-        if bottle is None:
-            return None
-        hand_m, hand_rotation = self.measured_hand_pose(arm)
-        pose = self.kitchen.object_pose(bottle)
-        return Carried(
-            hand_rotation.T @ (pose.position_m - hand_m),
-            hand_rotation.T @ pose.rotation()[:, 2],
-            BOTTLE_HEIGHT_M / 2,
-            BOTTLE_RADIUS_M,
-        )
-
-    def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
-        hand_m = self.measured_hand_position(behaviour.spec.arm)
-        return self.shared_area.blocker(behaviour, target_m, hand_m)
-
-    def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
-        self.controller.set_target(arm, position_m, rotation)
-
-    def hold_arm(self, arm: str) -> None:
-        self.controller.clear_target(arm)
-
-    def set_gripper(self, arm: str, closed: bool) -> str | None:
-        before = {name: self.object_position(name) for name in BOTTLES if self.holder(name) is None}
-        held = self.kitchen.set_gripper(arm, closed)
-        if held is not None and held in before:
-            self._taken_from[held] = before[held]
-        return held
-
-    def held(self, arm: str) -> str | None:
-        return self.kitchen.held(arm)
-
     # ------------------------------------------------------------------------- more
 
     def add_observer(self, observer: Observer) -> None:
@@ -450,35 +319,3 @@ class MujocoWorld:
                 spec, f"no learned parameters {spec.params_ref!r} (position and orientation)"
             )
         return PrimitiveMotion(spec, self, position, orientation, motion)
-
-
-def learned_parameters(ltm: LTM) -> dict[str, MotionPrimitive]:
-    """The primitive parameters of every learned file of ``ltm`` (their sidecars), merged."""
-    from sas.primitives import load_many
-    from sas.teaching.learned_ltm import check_parameters, sidecar_path
-
-    files = sorted({p.span.file for p in ltm.primitives if p.span is not None})
-    parameters: dict[str, MotionPrimitive] = {}
-    for file in files:
-        sidecar = sidecar_path(file)
-        if not Path(sidecar).exists():
-            raise InputError(f"{file} names learned primitives but {sidecar} is missing")
-        parameters.update(load_many(sidecar))
-    check_parameters(ltm, parameters, ", ".join(files))
-    return parameters
-
-
-def from_request(request: WorldRequest) -> MujocoWorld:
-    """The MuJoCo world of a request: objects drawn from its seed, parameters from the LTM's
-    sidecars, the requested arms."""
-    kitchen_objects = {PIZZA, *BOTTLES}
-    missing = [name for name in request.ltm.objects if name not in kitchen_objects]
-    if missing:
-        raise InputError(
-            f"the MuJoCo kitchen has no {', '.join(missing)} "
-            f"(objects: {', '.join(sorted(kitchen_objects))})"
-        )
-    kitchen = KitchenSim.build(draw_object_positions(request.seed), seed=request.seed)
-    arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
-    areas = WorkAreas.of_scene(request.scene, arms)
-    return MujocoWorld(kitchen, learned_parameters(request.ltm), arms, work_areas=areas)

@@ -2,7 +2,8 @@
 
 A learned LTM is a readable, diffable ``.schema`` file plus one sidecar of primitive parameters
 (``<name>.primitives.npz``, the versioned format of :mod:`sas.primitives.storage`), both written
-atomically, the sidecar first, so a schema file never names parameters that are not there.
+atomically, the sidecar first, so a schema file never names parameters that are not there
+(reading one back is :mod:`sas.ltm.learned`).
 The ``.schema`` file holds:
 
 * the declarations and the abstract (non-leaf) schemata of the task taught, unchanged;
@@ -49,15 +50,14 @@ from sas.language.ast import (
 )
 from sas.language.printer import statement_str, term_str
 from sas.ltm import LTM
+from sas.ltm.learned import check_parameters, sidecar_path
 from sas.ltm.unify import substitute, unify, variable_names
-from sas.primitives import load_many
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.primitives.storage import to_bytes
 from sas.teaching.arm_manager import HandAction, Segment
 from sas.teaching.learning import LearnedMotion
 
 Item = Segment | HandAction
-SIDECAR_SUFFIX = ".primitives.npz"
 
 
 @dataclass(frozen=True, eq=False)
@@ -83,12 +83,6 @@ class Teaching:
     subtasks: tuple[TaughtSubtask, ...]
     motions: Mapping[int, LearnedMotion]
     source: str
-
-
-def sidecar_path(schema_path: str | Path) -> Path:
-    """``learned.schema`` -> ``learned.primitives.npz`` (next to it)."""
-    path = Path(schema_path)
-    return path.with_name(path.stem + SIDECAR_SUFFIX)
 
 
 def _ref(subtask: Term, number: int) -> str:
@@ -336,25 +330,3 @@ def write_learned_ltm(
 def _ref_prefix(name: str) -> str:
     """``left.take.tomato.1.position`` -> ``left.take.tomato`` (the subtask's part)."""
     return name.rsplit(".", 2)[0]
-
-
-def check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where: str) -> None:
-    """:class:`InputError` unless every FOA/NOA of ``ltm`` has its position and orientation
-    parameters in ``parameters`` (a sidecar that does not match its ``.schema`` file)."""
-    for primitive in ltm.primitives:
-        if primitive.kind in (PrimitiveKind.FOA, PrimitiveKind.NOA):
-            for part in ("position", "orientation"):
-                if f"{primitive.ref}.{part}" not in parameters:
-                    raise InputError(
-                        f"{where}: primitive {term_str(primitive.task)} has no "
-                        f"'{primitive.ref}.{part}' parameters in its sidecar"
-                    )
-
-
-def load_learned_ltm(path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]:
-    """Load a learned ``.schema`` and its sidecar; every FOA/NOA must have its parameters."""
-    ltm = LTM.load(path)
-    sidecar = sidecar_path(path)
-    parameters = load_many(sidecar) if ltm.primitives else {}
-    check_parameters(ltm, parameters, str(path))
-    return ltm, parameters

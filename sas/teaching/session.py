@@ -83,6 +83,17 @@ def command_samples(
     return by_sample
 
 
+def grip_samples(by_sample: Mapping[int, Sequence[Command]]) -> dict[int, list[bool]]:
+    """The hand's ``close`` (True) and ``open`` (False) commands of ``by_sample``, in order, for
+    a robot that follows the demonstration (:func:`sas.sim.follow.follow_in_mujoco`)."""
+    grips: dict[int, list[bool]] = {}
+    for sample, commands in by_sample.items():
+        for command in commands:
+            if command.kind in (CommandKind.CLOSE, CommandKind.OPEN):
+                grips.setdefault(sample, []).append(command.kind is CommandKind.CLOSE)
+    return grips
+
+
 def run_session(
     arm: str,
     capture: MotionCapture,

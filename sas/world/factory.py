@@ -21,7 +21,7 @@ from sas.world.scene import Scene
 #: World name -> "module:function" building it from a WorldRequest.
 WORLD_FACTORIES: dict[str, str] = {
     "symbolic": "sas.world.symbolic:from_request",
-    "mujoco": "sas.sim.mujoco_world:from_request",
+    "mujoco": "sas.sim.factory:from_request",
 }
 
 

@@ -19,9 +19,11 @@ from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.timeline import Timeline
 from sas.language.ast import Const, PrimitiveKind, TrueCond
 from sas.ltm import LTM
+from sas.ltm.learned import learned_parameters
 from sas.resources import shipped_ltm
+from sas.sim.factory import from_request
 from sas.sim.layout import PIZZA
-from sas.sim.mujoco_world import MujocoWorld, from_request, learned_parameters
+from sas.sim.mujoco_world import MujocoWorld
 from sas.world.factory import WorldRequest, make_world
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
 from sas.world.scene import load_scene

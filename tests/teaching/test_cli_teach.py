@@ -8,8 +8,8 @@ import pytest
 
 from sas.cli.main import main
 from sas.ltm.checks import check
+from sas.ltm.learned import sidecar_path
 from sas.ltm.loader import load_files
-from sas.teaching.learned_ltm import sidecar_path
 
 
 def test_synthetic_one_arm_then_the_other_on_top(

@@ -13,13 +13,12 @@ from sas.language.parser import parse_task
 from sas.language.printer import term_str
 from sas.ltm import LTM
 from sas.ltm.checks import check
+from sas.ltm.learned import load_learned_ltm, sidecar_path
 from sas.ltm.loader import load_files
 from sas.teaching.learned_ltm import (
     TaughtSubtask,
     Teaching,
     abstract_view,
-    load_learned_ltm,
-    sidecar_path,
     write_learned_ltm,
 )
 

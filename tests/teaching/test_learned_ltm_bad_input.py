@@ -15,8 +15,9 @@ import pytest
 
 from sas.cli.main import main
 from sas.errors import InputError
+from sas.ltm.learned import load_learned_ltm, sidecar_path
 from sas.primitives.storage import META_KEY
-from sas.teaching.learned_ltm import load_learned_ltm, sidecar_path, write_learned_ltm
+from sas.teaching.learned_ltm import write_learned_ltm
 
 from .conftest import TaughtPizza
 

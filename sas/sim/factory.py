@@ -1,0 +1,31 @@
+"""The MuJoCo world of a :class:`~sas.world.factory.WorldRequest` (``--world mujoco``)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from sas.errors import InputError
+from sas.ltm.learned import learned_parameters
+from sas.sim.kitchen import KitchenSim
+from sas.sim.layout import BOTTLES, PIZZA, draw_object_positions
+from sas.sim.mujoco_world import MujocoWorld
+from sas.sim.work_areas import WorkAreas
+
+if TYPE_CHECKING:
+    from sas.world.factory import WorldRequest
+
+
+def from_request(request: WorldRequest) -> MujocoWorld:
+    """The MuJoCo world of a request: objects drawn from its seed, parameters from the LTM's
+    sidecars, the requested arms."""
+    kitchen_objects = {PIZZA, *BOTTLES}
+    missing = [name for name in request.ltm.objects if name not in kitchen_objects]
+    if missing:
+        raise InputError(
+            f"the MuJoCo kitchen has no {', '.join(missing)} "
+            f"(objects: {', '.join(sorted(kitchen_objects))})"
+        )
+    kitchen = KitchenSim.build(draw_object_positions(request.seed), seed=request.seed)
+    arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
+    areas = WorkAreas.of_scene(request.scene, arms)
+    return MujocoWorld(kitchen, learned_parameters(request.ltm), arms, work_areas=areas)

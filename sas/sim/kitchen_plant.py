@@ -1,0 +1,132 @@
+"""The kitchen as the behaviours' :class:`~sas.execution.plant.Plant`: hand poses and targets,
+the gripper, where objects are and were taken from, the approach and the surroundings.
+
+:class:`KitchenPlant` is the Plant half of :class:`~sas.sim.mujoco_world.MujocoWorld`, which
+builds the state it reads (the kitchen, the controller, the bodies, the shared area).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sas.errors import InputError
+from sas.execution.clearance import Carried, Surroundings
+from sas.execution.frames import heading_rad
+from sas.execution.shared_area import SharedArea
+from sas.primitives.base import FloatArray
+from sas.robot.controller import WholeBodyController
+from sas.sim.grasping import clear_approach
+from sas.sim.kitchen import KitchenSim
+from sas.sim.layout import (
+    BOTTLE_HEIGHT_M,
+    BOTTLE_RADIUS_M,
+    BOTTLES,
+    PIZZA,
+    PIZZA_RADIUS_M,
+    TABLE_TOP_Z_M,
+)
+from sas.sim.world_settings import MujocoWorldSettings
+from sas.world.behaviour import Behaviour
+
+
+class KitchenPlant:
+    """The Plant protocol on the kitchen's physics (see the module docstring)."""
+
+    settings: MujocoWorldSettings
+    kitchen: KitchenSim
+    controller: WholeBodyController
+    shared_area: SharedArea
+    _shoulders: dict[str, FloatArray]
+    _hand_body: dict[str, int]
+    _object_body: dict[str, int]
+    _taken_from: dict[str, FloatArray]
+
+    @property
+    def control_period_s(self) -> float:
+        return self.settings.control_period_s
+
+    def commanded_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        body = self.kitchen.robot.arm(arm).hand_body
+        return self.controller.robot.frame_pose(self.controller.q_command, body)
+
+    def measured_hand_pose(self, arm: str) -> tuple[FloatArray, FloatArray]:
+        pose = self.kitchen.hand_pose(arm)
+        return pose.position_m, pose.rotation()
+
+    def measured_hand_position(self, arm: str) -> FloatArray:
+        return self.kitchen.data.xpos[self._hand_body[arm]].copy()
+
+    def object_position(self, name: str) -> FloatArray:
+        return self.kitchen.data.xpos[self._object_body[name]].copy()
+
+    def holder(self, name: str) -> str | None:
+        return next(
+            (arm for arm in self.kitchen.robot.arm_names if self.kitchen.held(arm) == name), None
+        )
+
+    def taken_from(self, name: str) -> FloatArray:
+        if name not in self._taken_from:
+            raise InputError(
+                f"{name} is not something a hand takes (bottles: {', '.join(BOTTLES)})"
+            )
+        return self._taken_from[name].copy()
+
+    def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:
+        """From the arm's shoulder to the target; for a bottle, the side-grasp approach whose
+        corridor is clearest of the other standing bottles (:func:`sas.sim.grasping.
+        clear_approach`, turned by at most 60 degrees), so the palm does not come down on a
+        neighbour taught farther away than it stands now."""
+        shoulder = self._shoulders[arm]
+        if target not in BOTTLES:
+            return heading_rad(np.asarray(origin_m) - shoulder)
+        others = [
+            self.object_position(b) for b in BOTTLES if b != target and self.holder(b) is None
+        ]
+        try:
+            direction = clear_approach(shoulder, origin_m, others)
+        except InputError:
+            return None
+        return heading_rad(direction)
+
+    def surroundings(self, arm: str) -> Surroundings:
+        positions = self.kitchen.positions()
+        obstacles = [positions[b] for b in BOTTLES if self.holder(b) is None]
+        return Surroundings(
+            obstacles_m=np.array(obstacles).reshape(-1, 3),
+            pizza_m=positions[PIZZA],
+            pizza_radius_m=PIZZA_RADIUS_M,
+            table_z_m=TABLE_TOP_Z_M,
+        )
+
+    def carried(self, arm: str) -> Carried | None:
+        bottle = self.kitchen.held(arm)
+        if bottle is None:
+            return None
+        hand_m, hand_rotation = self.measured_hand_pose(arm)
+        pose = self.kitchen.object_pose(bottle)
+        return Carried(
+            hand_rotation.T @ (pose.position_m - hand_m),
+            hand_rotation.T @ pose.rotation()[:, 2],
+            BOTTLE_HEIGHT_M / 2,
+            BOTTLE_RADIUS_M,
+        )
+
+    def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
+        hand_m = self.measured_hand_position(behaviour.spec.arm)
+        return self.shared_area.blocker(behaviour, target_m, hand_m)
+
+    def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:
+        self.controller.set_target(arm, position_m, rotation)
+
+    def hold_arm(self, arm: str) -> None:
+        self.controller.clear_target(arm)
+
+    def set_gripper(self, arm: str, closed: bool) -> str | None:
+        before = {name: self.object_position(name) for name in BOTTLES if self.holder(name) is None}
+        held = self.kitchen.set_gripper(arm, closed)
+        if held is not None and held in before:
+            self._taken_from[held] = before[held]
+        return held
+
+    def held(self, arm: str) -> str | None:
+        return self.kitchen.held(arm)
