@@ -35,13 +35,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.execution.clearance import Arch, arch
 from sas.execution.frames import SegmentFrame, segment_frame
 from sas.execution.plant import Plant
 from sas.execution.withdrawal import minimum_jerk
 from sas.language.ast import PrimitiveKind
 from sas.primitives import DMP, EulerDMP, LinearDS
-from sas.primitives.base import FloatArray
 from sas.primitives.rotations import matrix_from_rotation_vector, rotation_vector_from_matrix
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 
 
 @dataclass(frozen=True)

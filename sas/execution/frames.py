@@ -30,17 +30,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 from sas.primitives.euler_dmp import EulerDMP
+from sas.primitives.rotations import rotation_about_z
 
 #: Below this horizontal length (m, or of a unit axis) a direction has no usable heading.
 _NO_HEADING = 1e-6
-
-
-def rotation_about_z(angle_rad: float) -> FloatArray:
-    """Rotation matrix (3, 3) about the vertical by ``angle_rad``."""
-    c, s = math.cos(angle_rad), math.sin(angle_rad)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def heading_rad(vector: FloatArray) -> float | None:

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Protocol
 
+from sas.arrays import FloatArray
 from sas.execution.clearance import Carried, Surroundings
-from sas.primitives.base import FloatArray
 
 if TYPE_CHECKING:
     from sas.world.behaviour import Behaviour

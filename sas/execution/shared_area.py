@@ -39,7 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourStatus
 

@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.execution.plant import Plant
-from sas.primitives.base import FloatArray
 
 
 @dataclass(frozen=True)

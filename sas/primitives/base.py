@@ -21,9 +21,8 @@ from typing import Protocol, Self
 import numpy as np
 import numpy.typing as npt
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-
-FloatArray = npt.NDArray[np.float64]
 
 MIN_SAMPLES = 10
 """Fewest samples a demonstration must have to be fitted."""

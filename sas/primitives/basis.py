@@ -13,8 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.primitives.base import FloatArray
 from sas.primitives.phase import CanonicalSystem
 
 DEFAULT_OVERLAP = 0.8

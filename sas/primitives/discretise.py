@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 
 _TAYLOR_TERMS = 13
 

@@ -32,10 +32,10 @@ from typing import Self
 import numpy as np
 import numpy.typing as npt
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.primitives.base import (
     MIN_SAMPLES,
-    FloatArray,
     PrimitiveState,
     Trajectory,
     sample_times,

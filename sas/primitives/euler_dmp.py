@@ -27,14 +27,9 @@ from typing import Any, Self
 import numpy as np
 import numpy.typing as npt
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.primitives.base import (
-    FloatArray,
-    PrimitiveState,
-    Trajectory,
-    validate_demonstration,
-    validate_point,
-)
+from sas.primitives.base import PrimitiveState, Trajectory, validate_demonstration, validate_point
 from sas.primitives.dmp import DMP
 from sas.primitives.rotations import (
     euler_zyx_from_matrix,

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.primitives.base import FloatArray
 
 
 def to_object_frame(

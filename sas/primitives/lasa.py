@@ -14,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.primitives.base import FloatArray
 
 _DATA_FOLDER = ("resources", "LASAHandwritingDataset", "DataSet")
 

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.primitives.base import FloatArray
 
 
 @dataclass(frozen=True)

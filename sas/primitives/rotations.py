@@ -1,15 +1,26 @@
-"""Rotation helpers for the orientation primitives: ZYX Euler angles, rotation vectors, unit
-quaternions (w, x, y, z). Plain numpy, vectorised over leading axes.
+"""Rotations, the one module of them: matrices, ZYX Euler angles, rotation vectors, unit
+quaternions in Xsens order (w, x, y, z), the shortest arc between two rotations. Plain numpy,
+vectorised over leading axes.
 
 ZYX Euler angles are ordered (yaw ψ about z, pitch θ about y, roll φ about x) with
 R = Rz(ψ) Ry(θ) Rx(φ); they are singular at pitch θ = ±90°, where yaw and roll are not separable.
+A quaternion of an MVNX segment rotates vectors from the segment frame into the Xsens world
+frame: ``v_world = R(q) @ v_segment``.
+
+Pinocchio (a dependency already) has ``exp3``, ``log3`` and ``Quaternion``, but for one rotation
+per call: the teacher, the MVNX reader and the primitives convert thousands of rows at once,
+which through Pinocchio would be a Python loop per row (2000 matrices to quaternions: 12.6 ms
+in a loop of ``pin.Quaternion``, 3.9 ms here). The tests check these functions against
+Pinocchio's.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 
 _SMALL_ANGLE = 1e-9
 
@@ -36,18 +47,40 @@ def euler_zyx_from_matrix(rotations: FloatArray) -> FloatArray:
     return np.stack([yaw, pitch, roll], axis=-1)
 
 
+def rotation_about_x(angle_rad: float) -> FloatArray:
+    """Rotation matrix (3, 3) about x by ``angle_rad``."""
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def rotation_about_z(angle_rad: float) -> FloatArray:
+    """Rotation matrix (3, 3) about the vertical by ``angle_rad``."""
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def rotation_about_axis(axis: FloatArray, angle_rad: float | FloatArray) -> FloatArray:
+    """Rotations by ``angle_rad`` (scalar or shape (...)) about ``axis`` (3,): shape (..., 3, 3)."""
+    unit = np.asarray(axis, dtype=np.float64)
+    unit = unit / np.linalg.norm(unit)
+    return matrix_from_rotation_vector(
+        np.multiply.outer(np.asarray(angle_rad, dtype=np.float64), unit)
+    )
+
+
 def rotation_vector_from_matrix(rotation: FloatArray) -> FloatArray:
     """The rotation vector (axis × angle, angle in [0, π]) of one rotation shape (3, 3)."""
     return 2.0 * quaternion_log(quaternion_from_matrix(rotation))
 
 
 def matrix_from_rotation_vector(vector: FloatArray) -> FloatArray:
-    """The rotation of a rotation vector shape (3,) (Rodrigues), shape (3, 3)."""
+    """The rotations of rotation vectors shape (..., 3) (axis × angle), shape (..., 3, 3)."""
     return matrix_from_quaternion(quaternion_exp(0.5 * np.asarray(vector, dtype=np.float64)))
 
 
 def rotation_aligning(source: FloatArray, target: FloatArray) -> FloatArray:
-    """The smallest rotation taking unit vector ``source`` onto unit vector ``target``."""
+    """The smallest rotation taking unit vector ``source`` onto unit vector ``target``: one
+    rotation, as the orientation primitives fit it (:func:`rotations_aligning` for many)."""
     axis = np.cross(source, target)
     sine, cosine = float(np.linalg.norm(axis)), float(np.dot(source, target))
     if sine < _SMALL_ANGLE:
@@ -57,6 +90,37 @@ def rotation_aligning(source: FloatArray, target: FloatArray) -> FloatArray:
         half_turn = np.cross(source, helper)
         return matrix_from_rotation_vector(np.pi * half_turn / np.linalg.norm(half_turn))
     return matrix_from_rotation_vector(axis / sine * np.arctan2(sine, cosine))
+
+
+def rotations_aligning(source: FloatArray, targets: FloatArray) -> FloatArray:
+    """The smallest rotations (n, 3, 3) taking unit vector ``source`` (3,) onto the direction of
+    each row of ``targets`` (n, 3); about any axis normal to ``source`` for an opposite row."""
+    unit = np.asarray(source, dtype=np.float64)
+    rows = np.asarray(targets, dtype=np.float64)
+    rows = rows / np.linalg.norm(rows, axis=-1, keepdims=True)
+    axes = np.cross(unit, rows)
+    sines = np.linalg.norm(axes, axis=-1)
+    cosines = rows @ unit
+    turned = sines >= _SMALL_ANGLE
+    vectors = np.zeros_like(rows)
+    vectors[turned] = axes[turned] * (np.arctan2(sines, cosines)[turned] / sines[turned])[:, None]
+    opposite = ~turned & (cosines < 0.0)
+    if opposite.any():
+        half_turn = np.cross(unit, np.eye(3)[int(np.argmin(np.abs(unit)))])
+        vectors[opposite] = np.pi * half_turn / np.linalg.norm(half_turn)
+    return matrix_from_rotation_vector(vectors)
+
+
+def slerp_matrices(start: FloatArray, end: FloatArray, phase: FloatArray) -> FloatArray:
+    """Rotations on the shortest arc from ``start`` to ``end`` (3, 3) at ``phase`` (n,) in [0, 1].
+
+    Returns shape (n, 3, 3): ``start @ exp(phase * log(start^T end))``.
+    """
+    relative = rotation_vector_from_matrix(np.asarray(start).T @ np.asarray(end))
+    steps = np.asarray(phase, dtype=np.float64)
+    if float(np.linalg.norm(relative)) < 1e-12:
+        return np.broadcast_to(np.asarray(start, dtype=np.float64), (*steps.shape, 3, 3)).copy()
+    return np.asarray(start) @ matrix_from_rotation_vector(np.multiply.outer(steps, relative))
 
 
 def quaternion_multiply(left: FloatArray, right: FloatArray) -> FloatArray:

@@ -27,10 +27,11 @@ from typing import Any
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.io.atomic import write_atomic
 from sas.io.reading import regular_size
-from sas.primitives.base import FloatArray, Primitive
+from sas.primitives.base import Primitive
 from sas.primitives.dmp import DMP
 from sas.primitives.euler_dmp import EulerDMP
 from sas.primitives.linear_ds import LinearDS

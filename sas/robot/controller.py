@@ -26,10 +26,11 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, IKReport, IKSettings, WholeBodyIK
-from sas.robot.model import FloatArray, JointMap, RobotModel, norm
+from sas.robot.model import JointMap, RobotModel, norm
 
 
 class SimulatedRobot(Protocol):

@@ -36,9 +36,10 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from sas.arrays import FloatArray, IntArray
 from sas.errors import SasError
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray, IntArray, RobotModel, norm
+from sas.robot.model import RobotModel, norm
 from sas.robot.tasks.base import NullSpaceTask, TaskViolation
 from sas.robot.tasks.elbow_sphere import ElbowSphereTask
 from sas.robot.tasks.joint_range import JointRangeTask

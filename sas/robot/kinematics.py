@@ -12,7 +12,8 @@ from collections.abc import Mapping
 import numpy as np
 import pinocchio as pin
 
-from sas.robot.model import FloatArray, IntArray, RobotModel
+from sas.arrays import FloatArray, IntArray
+from sas.robot.model import RobotModel
 
 
 class KinematicState:

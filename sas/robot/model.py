@@ -16,13 +16,10 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 import pinocchio as pin
-from numpy.typing import NDArray
 
+from sas.arrays import FloatArray, IntArray
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
-
-FloatArray = NDArray[np.float64]
-IntArray = NDArray[np.int64]
 
 
 def norm(vector: FloatArray) -> float:

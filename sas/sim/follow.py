@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 
 FOLLOW_SPEED_M_S = 1.5
 FOLLOW_ANGULAR_SPEED_RAD_S = 6.0

@@ -12,9 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
+from sas.primitives.rotations import rotation_about_x, rotation_about_z
 from sas.robot.ik import HandTarget, UnreachableTargetError, WholeBodyIK
-from sas.sim.layout import BOTTLE_MOUTH_OFFSET_M, FloatArray
+from sas.sim.layout import BOTTLE_MOUTH_OFFSET_M
 
 #: Default tilt of a pour (rad): past the kitchen's 100 degree pouring angle.
 POUR_TILT_RAD = float(np.deg2rad(115.0))
@@ -82,18 +84,6 @@ def _distance_to_segment(point_m: FloatArray, start_m: FloatArray, end_m: FloatA
     p, a, b = (np.asarray(v, dtype=np.float64)[:2] for v in (point_m, start_m, end_m))
     along = float(np.clip((p - a) @ (b - a) / max(float((b - a) @ (b - a)), 1e-12), 0.0, 1.0))
     return float(np.linalg.norm(p - (a + along * (b - a))))
-
-
-def rotation_about_x(angle_rad: float) -> FloatArray:
-    """Rotation matrix (3, 3) about x by ``angle_rad``."""
-    c, s = np.cos(angle_rad), np.sin(angle_rad)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
-def rotation_about_z(angle_rad: float) -> FloatArray:
-    """Rotation matrix (3, 3) about z by ``angle_rad``."""
-    c, s = np.cos(angle_rad), np.sin(angle_rad)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def pour_hand_pose(

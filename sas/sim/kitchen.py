@@ -23,6 +23,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.resources import robot_file
 from sas.robot.description import RobotDescription, rodyman
@@ -32,7 +33,6 @@ from sas.sim.layout import (
     BOTTLES,
     PIZZA,
     PIZZA_RADIUS_M,
-    FloatArray,
     draw_object_positions,
     on_table,
     overlaps,

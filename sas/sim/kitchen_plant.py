@@ -9,11 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.execution.clearance import Carried, Surroundings
 from sas.execution.frames import heading_rad
 from sas.execution.shared_area import SharedArea
-from sas.primitives.base import FloatArray
 from sas.robot.controller import WholeBodyController
 from sas.sim.grasping import clear_approach
 from sas.sim.kitchen import KitchenSim

@@ -13,11 +13,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import NDArray
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-
-FloatArray = NDArray[np.float64]
 
 #: Height of the table top (m).
 TABLE_TOP_Z_M = 0.75

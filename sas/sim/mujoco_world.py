@@ -35,13 +35,13 @@ from functools import partial
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.execution.behaviours import HandCommand, PrimitiveMotion, Refusal
 from sas.execution.shared_area import SharedArea, Spot
 from sas.execution.withdrawal import Withdrawals
 from sas.language.ast import PrimitiveKind
 from sas.primitives import DMP, EulerDMP, LinearDS
-from sas.primitives.base import FloatArray
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.robot.controller import WholeBodyController
 from sas.sim.contacts import ArmContactMonitor, link_points

@@ -42,10 +42,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
 from sas.teaching.events import Command, CommandKind
-from sas.teaching.quaternions import FloatArray
 
 
 @dataclass(frozen=True)

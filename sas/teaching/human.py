@@ -16,15 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import SasError
+from sas.primitives.rotations import quaternion_from_matrix, rotation_about_axis, rotations_aligning
 from sas.teaching.mvnx_writer import SegmentTrack
 from sas.teaching.plan import FRAME_RATE_HZ, PlannedMotion
-from sas.teaching.quaternions import (
-    FloatArray,
-    axis_angle_matrix,
-    rotation_between,
-    wxyz_from_matrix,
-)
 from sas.teaching.retarget import RobotGeometry
 
 _Z = np.array([0.0, 0.0, 1.0])
@@ -130,17 +126,17 @@ def human_tracks(
     count = times.shape[0]
     heading = float(rng.uniform(-np.pi, np.pi))
     origin = np.append(rng.uniform(-2.0, 2.0, size=2), 0.0)
-    facing = axis_angle_matrix(_Z, heading)
+    facing = rotation_about_axis(_Z, heading)
     forward_reach = np.max([p[:, 0] for p in plan.hand_m.values()], axis=0)
     lean = 0.35 * np.clip(forward_reach - 0.25, 0.0, None) + _smooth_noise(rng, count, 0.02, 2.0)
     sway_yaw = _smooth_noise(rng, count, 0.04, 3.0)
     sway_roll = _smooth_noise(rng, count, 0.015, 3.0)
-    hip_pitch = axis_angle_matrix(np.array([0.0, 1.0, 0.0]), lean)
+    hip_pitch = rotation_about_axis(np.array([0.0, 1.0, 0.0]), lean)
     sternum_rotation = (
         facing
-        @ axis_angle_matrix(_Z, sway_yaw)
+        @ rotation_about_axis(_Z, sway_yaw)
         @ hip_pitch
-        @ axis_angle_matrix(np.array([1.0, 0.0, 0.0]), sway_roll)
+        @ rotation_about_axis(np.array([1.0, 0.0, 0.0]), sway_roll)
     )
     pelvis = np.tile(origin + np.array([0.0, 0.0, body.pelvis_height_m]), (count, 1))
     pelvis_rotation = np.tile(facing, (count, 1, 1))
@@ -151,9 +147,9 @@ def human_tracks(
         "nij,j->ni", sternum_rotation, [0.02, 0.0, body.head_above_sternum_m]
     )
     tracks = [
-        SegmentTrack("Pelvis", pelvis, wxyz_from_matrix(pelvis_rotation)),
-        SegmentTrack("T8", sternum, wxyz_from_matrix(sternum_rotation)),
-        SegmentTrack("Head", head, wxyz_from_matrix(sternum_rotation)),
+        SegmentTrack("Pelvis", pelvis, quaternion_from_matrix(pelvis_rotation)),
+        SegmentTrack("T8", sternum, quaternion_from_matrix(sternum_rotation)),
+        SegmentTrack("Head", head, quaternion_from_matrix(sternum_rotation)),
     ]
     for side in ("left", "right"):
         robot_arm = geometry.arm(side)
@@ -188,17 +184,17 @@ def human_tracks(
             SegmentTrack(
                 f"{label}UpperArm",
                 shoulder,
-                wxyz_from_matrix(rotation_between(along_t_pose, elbow - shoulder)),
+                quaternion_from_matrix(rotations_aligning(along_t_pose, elbow - shoulder)),
             ),
             SegmentTrack(
                 f"{label}ForeArm",
                 elbow,
-                wxyz_from_matrix(rotation_between(along_t_pose, wrist - elbow)),
+                quaternion_from_matrix(rotations_aligning(along_t_pose, wrist - elbow)),
             ),
             SegmentTrack(
                 f"{label}Hand",
                 wrist,
-                wxyz_from_matrix(hand_world),
+                quaternion_from_matrix(hand_world),
                 {f"p{label}TopOfHand": np.array([0.0, sign * body.hand_m, 0.0])},
             ),
         ]

@@ -25,11 +25,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.language.ast import PrimitiveKind
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import MIN_SAMPLES
+from sas.primitives.rotations import slerp_matrices
 from sas.teaching.arm_manager import Segment
-from sas.teaching.quaternions import FloatArray, slerp_matrices
 
 #: Sample spacing a too-short segment is stretched to (the suit's 100 Hz).
 SHORT_SEGMENT_STEP_S = 0.01

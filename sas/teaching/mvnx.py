@@ -46,8 +46,9 @@ from pathlib import Path
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.teaching.quaternions import FloatArray, matrix_from_wxyz
+from sas.primitives.rotations import matrix_from_quaternion
 
 #: Frame types that MVN writes before the recording (calibration poses), skipped by the reader.
 CALIBRATION_FRAME_TYPES = frozenset({"identity", "tpose", "tpose-isb"})
@@ -106,7 +107,10 @@ class MotionCapture:
 
     def orientation(self, part: BodyPart) -> FloatArray:
         """Rotation matrices of ``part`` (part frame to world), shape (n, 3, 3)."""
-        return matrix_from_wxyz(self.orientations_wxyz[:, _PART_COLUMN[part], :])
+        quaternions = self.orientations_wxyz[:, _PART_COLUMN[part], :]
+        return matrix_from_quaternion(
+            quaternions / np.linalg.norm(quaternions, axis=-1, keepdims=True)
+        )
 
 
 # ----------------------------------------------------------------------------------- reading
@@ -328,7 +332,8 @@ def _frame_parts(
     orientations /= norms[:, None]
     for part, offset in layout.palm_offsets_m.items():
         column = _PART_COLUMN[part]
-        positions[column] += matrix_from_wxyz(orientations[column]) @ offset
+        unit = orientations[column] / np.linalg.norm(orientations[column], axis=-1, keepdims=True)
+        positions[column] += matrix_from_quaternion(unit) @ offset
     return positions, orientations
 
 

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.io.atomic import write_atomic
 from sas.teaching.mvnx import MVNX_NAMESPACE
-from sas.teaching.quaternions import FloatArray
 
 
 @dataclass(frozen=True, eq=False)

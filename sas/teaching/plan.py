@@ -17,9 +17,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError, SasError
+from sas.primitives.rotations import rotation_about_axis, slerp_matrices
 from sas.teaching.events import Command, CommandKind
-from sas.teaching.quaternions import FloatArray, axis_angle_matrix, slerp_matrices
 from sas.teaching.scene import TeachingScene
 from sas.teaching.script import Verb, parse_script
 
@@ -191,7 +192,7 @@ class _Planner:
     def heading(self, target: FloatArray, spread_rad: float = 0.08) -> FloatArray:
         shoulder_y = self.sign * 0.11
         yaw = math.atan2(float(target[1]) - shoulder_y, float(target[0]))
-        return axis_angle_matrix(_Z, yaw + float(self.rng.uniform(-spread_rad, spread_rad)))
+        return rotation_about_axis(_Z, yaw + float(self.rng.uniform(-spread_rad, spread_rad)))
 
     # --------------------------------------------------------------------------- the verbs
 
@@ -229,7 +230,7 @@ class _Planner:
         above = centre + np.array([-0.02, self.sign * 0.07, 0.22]) + self.jitter(0.01)
         self.move(above, upright, self.duration(1.2), keep_out={target})
         tilt = np.radians(112.0 + float(self.rng.uniform(-4, 4)))
-        tilted = axis_angle_matrix(np.array([1.0, 0.0, 0.0]), self.sign * tilt)
+        tilted = rotation_about_axis(np.array([1.0, 0.0, 0.0]), self.sign * tilt)
         pour_at = centre + np.array([0.0, self.sign * 0.04, 0.075]) + self.jitter(0.006)
         self.move(pour_at, tilted, self.duration(1.0), keep_out={target})
         self.hold(self.duration(1.5), drift_m=0.006)

@@ -42,9 +42,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.teaching.mvnx import BodyPart, MotionCapture
-from sas.teaching.quaternions import FloatArray
 
 if TYPE_CHECKING:
     from sas.robot.description import RobotDescription

@@ -21,9 +21,9 @@ from typing import Any
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.io.atomic import write_atomic
-from sas.teaching.quaternions import FloatArray
 
 SCENE_FORMAT = "sas-teaching-scene"
 SCENE_VERSION = 1

@@ -17,8 +17,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.teaching.quaternions import FloatArray
 
 
 class TeachingWorld:

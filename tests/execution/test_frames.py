@@ -11,12 +11,12 @@ from hypothesis import strategies as st
 from sas.execution.frames import (
     SegmentFrame,
     heading_rad,
-    rotation_about_z,
     segment_frame,
     taught_heading_rad,
     wrap_rad,
 )
 from sas.primitives import EulerDMP
+from sas.primitives.rotations import rotation_about_z
 
 coordinates = st.floats(-1.0, 1.0, allow_nan=False)
 points = st.tuples(coordinates, coordinates, coordinates).map(np.array)

@@ -9,9 +9,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.execution.behaviours import orientation_path
-from sas.execution.frames import rotation_about_z
 from sas.primitives import EulerDMP
-from sas.primitives.rotations import matrix_from_rotation_vector, rotation_angle_between
+from sas.primitives.rotations import (
+    matrix_from_rotation_vector,
+    rotation_about_z,
+    rotation_angle_between,
+)
 
 PERIOD_S = 0.01
 HORIZON_S = 3.7

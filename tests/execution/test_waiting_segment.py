@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from sas.execution.behaviours import PrimitiveMotion
-from sas.execution.frames import rotation_about_z
 from sas.language.ast import PrimitiveKind, TrueCond
 from sas.primitives import DMP, EulerDMP
+from sas.primitives.rotations import rotation_about_z
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import strategies as st
 
-from sas.primitives.base import FloatArray
+from sas.arrays import FloatArray
 
 
 def min_jerk(fraction: FloatArray) -> FloatArray:

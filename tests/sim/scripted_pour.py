@@ -13,10 +13,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.robot.controller import WholeBodyController
 from sas.sim.grasping import clear_approach, reachable_pour_pose, side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA, FloatArray
+from sas.sim.layout import BOTTLES, PIZZA
 
 #: Height (m) a held bottle is lifted by before it moves: its bottom clears the others' caps.
 LIFT_M = 0.25

@@ -13,13 +13,13 @@ import numpy as np
 import pytest
 
 from sas.execution.behaviours import PrimitiveMotion
-from sas.execution.frames import rotation_about_z
 from sas.execution.withdrawal import Withdrawals
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.timeline import Timeline
 from sas.language.ast import Const, PrimitiveKind, TrueCond
 from sas.ltm import LTM
 from sas.ltm.learned import learned_parameters
+from sas.primitives.rotations import rotation_about_z
 from sas.resources import shipped_ltm
 from sas.sim.factory import from_request
 from sas.sim.layout import PIZZA

@@ -6,8 +6,8 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
+from sas.primitives.rotations import quaternion_from_matrix, rotation_about_axis
 from sas.teaching.mvnx import BODY_PARTS, BodyPart, MotionCapture
-from sas.teaching.quaternions import axis_angle_matrix, wxyz_from_matrix
 from sas.teaching.retarget import RobotGeometry, retarget_arm
 
 GEOMETRY = RobotGeometry.paper_rodyman()
@@ -22,7 +22,7 @@ def _capture(
     for part, value in parts.items():
         positions[0, COLUMN[part]] = value
     for part, matrix in rotations.items():
-        orientations[0, COLUMN[part]] = wxyz_from_matrix(matrix)
+        orientations[0, COLUMN[part]] = quaternion_from_matrix(matrix)
     return MotionCapture("test", 100.0, 0.0, np.zeros(1), positions, orientations)
 
 
@@ -70,13 +70,13 @@ def test_turning_the_human_torso_or_changing_the_body_does_not_move_the_robot_ha
 ) -> None:
     shoulder = np.array([0.0, 0.19, 1.45])
     sternum = np.array([0.0, 0.0, 1.30])
-    hand_rotation = axis_angle_matrix(fore, 0.7)
+    hand_rotation = rotation_about_axis(fore, 0.7)
     base = _capture(
         {BodyPart.STERNUM: sternum, **_arm(shoulder, upper * 0.3, fore * 0.27)},
         {BodyPart.LEFT_HAND: hand_rotation},
     )
     # The whole upper body turned by Q about the sternum; the arm of another length.
-    turn = axis_angle_matrix(axis, angle)
+    turn = rotation_about_axis(axis, angle)
     moved_shoulder = sternum + turn @ (shoulder - sternum)
     turned = _capture(
         {
@@ -94,7 +94,7 @@ def test_turning_the_human_torso_or_changing_the_body_does_not_move_the_robot_ha
 def test_the_transposed_convention_would_move_the_hand() -> None:
     """The check above discriminates: with R_s = Q_s (not Q_s^T) a turned torso moves the hand."""
     upper, fore = np.array([0.2, 0.1, -0.2]), np.array([0.2, -0.05, 0.05])
-    turn = axis_angle_matrix(np.array([0.0, 0.0, 1.0]), 0.6)
+    turn = rotation_about_axis(np.array([0.0, 0.0, 1.0]), 0.6)
     sternum = np.zeros(3)
     arm = _arm(np.array([0.0, 0.2, 0.0]), turn @ upper, turn @ fore)
     turned = _capture({BodyPart.STERNUM: sternum, **arm}, {BodyPart.STERNUM: turn})

@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol
 
+from sas.arrays import FloatArray
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray
 
 
 @dataclass(frozen=True)

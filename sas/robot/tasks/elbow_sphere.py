@@ -12,8 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray, norm
+from sas.robot.model import norm
 from sas.robot.tasks.base import TaskViolation
 
 

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.robot.kinematics import KinematicState
-from sas.robot.model import FloatArray
 from sas.robot.tasks.base import TaskViolation
 
 
