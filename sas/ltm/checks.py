@@ -23,7 +23,7 @@ Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact sour
 All checks are linear in the size of the files (each body item is unified only with the heads of
 its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATOMS` shapes;
 releaser atoms are looked up in a hash index of the postcondition shapes, see
-:class:`ShapeIndex`).
+:class:`~sas.ltm.shapes.ShapeIndex`).
 """
 
 from __future__ import annotations
@@ -44,34 +44,23 @@ from sas.language.ast import (
     Primitive,
     Schema,
     Term,
-    Var,
 )
 from sas.language.printer import condition_str, term_str
 from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines
 from sas.ltm.index import task_key
 from sas.ltm.loader import LoadedFiles
 from sas.ltm.repository import LTM
-from sas.ltm.unify import ANONYMOUS, variable_names, variables
+from sas.ltm.shapes import (
+    WORLD_FACT_SHAPES,
+    AtomShape,
+    ShapeIndex,
+    atom_shape,
+    unreachable_atoms,
+)
+from sas.ltm.unify import canonical_str, variable_names, variables
 
 #: Beyond this many distinct atom shapes below a schema, it is assumed to make anything true.
 MAX_TRACKED_ATOMS = 64
-
-#: An atom with its variables generalised away: ``A.O.taken`` -> ``(None, None, "taken")``.
-AtomShape = tuple[str | None, ...]
-
-#: Facts the shipped worlds report by themselves, whatever the LTM's postconditions say (the
-#: symbolic world's default behaviours in :mod:`sas.world.scene`, the MuJoCo kitchen's physics):
-#: ``A.hand.free`` (holds at the start), ``A.O.taken`` and ``O.used``. A releaser may wait for
-#: them even when no postcondition mentions them.
-WORLD_FACT_SHAPES: tuple[AtomShape, ...] = (
-    (None, "hand", "free"),
-    (None, None, "taken"),
-    (None, "used"),
-)
-
-#: Atoms of at most this many parts are indexed by every subset of their parts (2**n keys);
-#: longer ones, which the language allows but no task uses, are compared one by one.
-MAX_INDEXED_PARTS = 6
 
 
 def check(loaded: LoadedFiles) -> tuple[LTM | None, list[Diagnostic]]:
@@ -112,37 +101,6 @@ def _subterms(term: Term) -> Iterator[Term]:
         yield current
         if isinstance(current, Compound):
             stack.extend(current.args)
-
-
-def _shape(atom: Atom) -> AtomShape:
-    return tuple(part.name if isinstance(part, Const) else None for part in atom.parts)
-
-
-def _shapes_match(a: AtomShape, b: AtomShape) -> bool:
-    return len(a) == len(b) and all(
-        x is None or y is None or x == y for x, y in zip(a, b, strict=False)
-    )
-
-
-def _canonical(term: Term) -> str:
-    """The head with variables renamed by first appearance (each ``_`` distinct)."""
-    names: dict[str, str] = {}
-    counter = 0
-
-    def rename(t: Term) -> str:
-        nonlocal counter
-        if isinstance(t, Var):
-            if t.name == ANONYMOUS or t.name not in names:
-                counter += 1
-                if t.name == ANONYMOUS:
-                    return f"_{counter}"
-                names[t.name] = f"_{counter}"
-            return names[t.name]
-        if isinstance(t, Compound):
-            return t.functor + "(" + ",".join(rename(a) for a in t.args) + ")"
-        return term_str(t)
-
-    return rename(term)
 
 
 class _Checker:
@@ -212,7 +170,7 @@ class _Checker:
         ):
             first: dict[str, Term] = {}
             for head in heads:
-                key = _canonical(head)
+                key = canonical_str(head)
                 if key in first:
                     where = first[key].span
                     self.error(
@@ -376,7 +334,7 @@ class _Checker:
             schema = self.ltm.schemas[index]
             if schema.is_leaf:
                 makes[index] = {
-                    _shape(n) for n in _conditions(schema.postcondition) if isinstance(n, Atom)
+                    atom_shape(n) for n in _conditions(schema.postcondition) if isinstance(n, Atom)
                 }
                 continue
             shapes: set[AtomShape] | None = set()
@@ -392,7 +350,7 @@ class _Checker:
                 shapes = None
             makes[index] = shapes
             if shapes is not None:
-                for atom in _unreachable(schema.postcondition, shapes):
+                for atom in unreachable_atoms(schema.postcondition, shapes):
                     self.warning(
                         atom,
                         f"postcondition {condition_str(atom)} of {term_str(schema.head)}: "
@@ -406,14 +364,14 @@ class _Checker:
         for schema in self.ltm.schemas:
             for node in _conditions(schema.postcondition):
                 if isinstance(node, Atom):
-                    made.add(_shape(node))
+                    made.add(atom_shape(node))
         known: dict[AtomShape, bool] = {}
         for schema in self.ltm.schemas:
             for item in schema.body:
                 for node in _conditions(item.releaser):
                     if not isinstance(node, Atom):
                         continue
-                    shape = _shape(node)
+                    shape = atom_shape(node)
                     if shape not in known:
                         known[shape] = made.matches(shape)
                     if not known[shape]:
@@ -422,52 +380,3 @@ class _Checker:
                             f"nothing makes '{condition_str(node)}' true: no postcondition in "
                             "the LTM mentions it (a typo?)",
                         )
-
-
-class ShapeIndex:
-    """Atom shapes, answering "does any stored shape match this one?" (a ``None`` part matches
-    anything, on either side) in time independent of how many are stored.
-
-    A stored shape ``p`` of ``n`` parts is filed under ``(n, Q, p restricted to Q)`` for every
-    subset ``Q`` of its positions; a query ``s`` matches when, on the positions ``Q`` where ``s``
-    is a constant, some ``p`` holds there ``s``'s constant or ``None``: one of ``2**|Q|`` keys.
-    """
-
-    def __init__(self, shapes: tuple[AtomShape, ...] = ()) -> None:
-        self._keys: set[tuple[int, int, AtomShape]] = set()
-        self._long: dict[int, set[AtomShape]] = {}
-        for shape in shapes:
-            self.add(shape)
-
-    def add(self, shape: AtomShape) -> None:
-        n = len(shape)
-        if n > MAX_INDEXED_PARTS:
-            self._long.setdefault(n, set()).add(shape)
-            return
-        for mask in range(1 << n):
-            self._keys.add((n, mask, tuple(shape[i] for i in range(n) if mask >> i & 1)))
-
-    def matches(self, shape: AtomShape) -> bool:
-        n = len(shape)
-        if n > MAX_INDEXED_PARTS:
-            return any(_shapes_match(shape, p) for p in self._long.get(n, ()))
-        positions = [i for i in range(n) if shape[i] is not None]
-        mask = sum(1 << i for i in positions)
-        for wild in range(1 << len(positions)):
-            key = tuple(None if wild >> k & 1 else shape[i] for k, i in enumerate(positions))
-            if (n, mask, key) in self._keys:
-                return True
-        return False
-
-
-def _unreachable(condition: Condition, shapes: set[AtomShape]) -> list[Atom]:
-    """The atoms that keep ``condition`` from ever being made true by atoms of ``shapes``."""
-    if isinstance(condition, Atom):
-        shape = _shape(condition)
-        return [] if any(_shapes_match(shape, s) for s in shapes) else [condition]
-    if isinstance(condition, And):
-        return [atom for op in condition.operands for atom in _unreachable(op, shapes)]
-    if isinstance(condition, Or):
-        parts = [_unreachable(op, shapes) for op in condition.operands]
-        return [atom for part in parts for atom in part] if all(parts) else []
-    return []

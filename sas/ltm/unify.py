@@ -27,6 +27,7 @@ from sas.language.ast import (
     TrueCond,
     Var,
 )
+from sas.language.printer import term_str
 
 ANONYMOUS = "_"
 
@@ -210,3 +211,25 @@ def ground_atom(atom: Atom) -> str:
             raise SasError(f"state atom{where} is not ground: variable {part.name} is unbound")
         names.append(part.name)
     return ".".join(names)
+
+
+def canonical_str(term: Term) -> str:
+    """``term`` as text with its variables renamed by first appearance (each ``_`` distinct):
+    two heads are the same up to renaming variables when their texts are equal."""
+    names: dict[str, str] = {}
+    counter = 0
+
+    def rename(t: Term) -> str:
+        nonlocal counter
+        if isinstance(t, Var):
+            if t.name == ANONYMOUS or t.name not in names:
+                counter += 1
+                if t.name == ANONYMOUS:
+                    return f"_{counter}"
+                names[t.name] = f"_{counter}"
+            return names[t.name]
+        if isinstance(t, Compound):
+            return t.functor + "(" + ",".join(rename(a) for a in t.args) + ")"
+        return term_str(t)
+
+    return rename(term)

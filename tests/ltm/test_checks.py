@@ -6,10 +6,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sas.ltm import LTM, SchemaCheckError
-from sas.ltm.checks import WORLD_FACT_SHAPES, AtomShape, ShapeIndex, check
+from sas.ltm import SchemaCheckError, load_ltm, ltm_from_text
+from sas.ltm.checks import check
 from sas.ltm.diagnostics import Diagnostic, Severity
 from sas.ltm.loader import load_text
+from sas.ltm.shapes import WORLD_FACT_SHAPES, AtomShape, ShapeIndex
 from sas.resources import shipped_ltm
 
 HEADER = "arms left, right.\nobjects pizza, tomato.\n"
@@ -234,10 +235,10 @@ def test_long_atoms_fall_back_to_comparing_one_by_one() -> None:
 
 def test_load_raises_with_all_diagnostics_and_keeps_warnings_on_success() -> None:
     with pytest.raises(SchemaCheckError) as caught:
-        LTM.from_text(HEADER + "schema(a, <(b, true), (c, true)>, true).\n", "t.schema")
+        ltm_from_text(HEADER + "schema(a, <(b, true), (c, true)>, true).\n", "t.schema")
     assert [d.line for d in caught.value.diagnostics] == [3, 3]
     assert str(caught.value).startswith("t.schema:3:13: error: unknown subtask b")
-    ltm = LTM.from_text(HEADER + "schema(a, <(b, true)>, tomato.used).\nschema(b, <>, true).\n")
+    ltm = ltm_from_text(HEADER + "schema(a, <(b, true)>, tomato.used).\nschema(b, <>, true).\n")
     assert [d.severity for d in ltm.diagnostics] == [Severity.WARNING]
 
 
@@ -251,7 +252,7 @@ def test_diagnostic_shows_the_line_and_a_caret() -> None:
 
 
 def test_shipped_pizza_is_clean() -> None:
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     assert ltm.diagnostics == ()
 
 
