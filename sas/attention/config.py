@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from sas.errors import InputError
+
 
 @dataclass(frozen=True)
 class AttentionConfig:
@@ -42,17 +44,16 @@ class AttentionConfig:
     root_magnitude: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.distance_scale_m <= 0:
-            raise ValueError(f"distance_scale_m must be positive, not {self.distance_scale_m}")
-        if not 0 < self.period_min_s <= self.period_max_s:
-            raise ValueError("periods must satisfy 0 < period_min_s <= period_max_s")
-        if self.running_factor <= 0:
-            raise ValueError(f"running_factor must be positive, not {self.running_factor}")
-        if self.engaged_gain <= 0 or self.root_magnitude <= 0 or self.awaited_gain <= 0:
-            raise ValueError("engaged_gain, awaited_gain and root_magnitude must be positive")
+        positive = ("distance_scale_m", "period_min_s", "running_factor", "engaged_gain")
+        for name in (*positive, "awaited_gain", "root_magnitude"):
+            _positive(name, getattr(self, name))
+        if not self.period_min_s <= self.period_max_s:
+            raise InputError(
+                f"AttentionConfig.period_max_s must be at least period_min_s "
+                f"({self.period_min_s}), not {self.period_max_s}"
+            )
         for key, weight in self.weights:
-            if weight <= 0:
-                raise ValueError(f"weight of {key} must be positive, not {weight}")
+            _positive(f"weights[{key!r}]", weight)
 
     def weight(self, task: str, functor: str) -> float:
         """w(schema) of a task: its own entry, else its functor's, else 1."""
@@ -78,3 +79,10 @@ class AttentionConfig:
         fields = dict(data)
         fields["weights"] = tuple((str(k), float(w)) for k, w in fields.get("weights", ()))
         return cls(**fields)
+
+
+def _positive(field_name: str, value: float) -> None:
+    """:class:`InputError` naming ``AttentionConfig.<field_name>`` unless ``value`` > 0 (NaN is
+    not)."""
+    if not value > 0:
+        raise InputError(f"AttentionConfig.{field_name} must be positive, not {value}")

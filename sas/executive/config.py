@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from sas.attention.config import AttentionConfig
+from sas.errors import InputError
 
 
 @dataclass(frozen=True)
@@ -42,14 +43,21 @@ class ExecutiveConfig:
     look_ahead: bool = True
 
     def __post_init__(self) -> None:
-        if self.rate_hz <= 0:
-            raise ValueError(f"rate_hz must be positive, not {self.rate_hz}")
-        if self.max_attempts < 1:
-            raise ValueError(f"max_attempts must be at least 1, not {self.max_attempts}")
-        if self.max_restarts < 0:
-            raise ValueError(f"max_restarts must not be negative, not {self.max_restarts}")
-        if self.preemption_margin < 1:
-            raise ValueError(f"preemption_margin must be at least 1, not {self.preemption_margin}")
+        if not self.rate_hz > 0:
+            raise InputError(f"ExecutiveConfig.rate_hz must be positive, not {self.rate_hz}")
+        if not self.max_attempts >= 1:
+            raise InputError(
+                f"ExecutiveConfig.max_attempts must be at least 1, not {self.max_attempts}"
+            )
+        if not self.max_restarts >= 0:
+            raise InputError(
+                f"ExecutiveConfig.max_restarts must not be negative, not {self.max_restarts}"
+            )
+        if not self.preemption_margin >= 1:
+            raise InputError(
+                "ExecutiveConfig.preemption_margin must be at least 1, "
+                f"not {self.preemption_margin}"
+            )
 
     @property
     def period_s(self) -> float:

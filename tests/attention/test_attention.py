@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -9,6 +11,8 @@ from hypothesis import strategies as st
 
 from sas.attention import AttentionConfig, emphasis, magnitude, period_s, stimulus
 from sas.attention.stimulus import distances_m
+from sas.errors import InputError
+from sas.executive import ExecutiveConfig
 
 CONFIG = AttentionConfig()
 distance = st.floats(0.0, 5.0, allow_nan=False)
@@ -103,13 +107,28 @@ def test_weights_by_task_then_functor() -> None:
 def test_config_round_trip_and_validation() -> None:
     config = AttentionConfig(distance_scale_m=0.5, weights=(("add", 2.0),))
     assert AttentionConfig.from_data(config.to_data()) == config
-    for bad in (
-        {"distance_scale_m": 0.0},
-        {"period_min_s": 0.0},
-        {"period_min_s": 2.0, "period_max_s": 1.0},
-        {"running_factor": 0.0},
-        {"engaged_gain": -1.0},
-        {"weights": (("add", 0.0),)},
+    for bad, field_name in (
+        ({"distance_scale_m": 0.0}, "distance_scale_m"),
+        ({"distance_scale_m": float("nan")}, "distance_scale_m"),
+        ({"period_min_s": 0.0}, "period_min_s"),
+        ({"period_min_s": 2.0, "period_max_s": 1.0}, "period_max_s"),
+        ({"running_factor": 0.0}, "running_factor"),
+        ({"engaged_gain": -1.0}, "engaged_gain"),
+        ({"awaited_gain": 0.0}, "awaited_gain"),
+        ({"root_magnitude": 0.0}, "root_magnitude"),
+        ({"weights": (("add", 0.0),)}, "weights['add']"),
     ):
-        with pytest.raises(ValueError):
+        with pytest.raises(InputError, match=re.escape(f"AttentionConfig.{field_name} ")):
             AttentionConfig(**bad)  # type: ignore[arg-type]
+
+
+def test_executive_config_names_the_bad_field() -> None:
+    for bad, field_name in (
+        ({"rate_hz": 0.0}, "rate_hz"),
+        ({"rate_hz": float("nan")}, "rate_hz"),
+        ({"max_attempts": 0}, "max_attempts"),
+        ({"max_restarts": -1}, "max_restarts"),
+        ({"preemption_margin": 0.5}, "preemption_margin"),
+    ):
+        with pytest.raises(InputError, match=re.escape(f"ExecutiveConfig.{field_name} ")):
+            ExecutiveConfig(**bad)  # type: ignore[arg-type]
