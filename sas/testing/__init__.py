@@ -4,6 +4,14 @@ Needs Hypothesis (``pip install 'sas[test]'``). See :mod:`sas.testing.strategies
 :mod:`sas.testing.invariants`.
 """
 
+try:
+    import hypothesis  # noqa: F401  (the strategies below are built on it)
+except ImportError as missing:
+    raise ImportError(
+        "sas.testing needs Hypothesis, which the 'test' extra installs: pip install 'sas[test]'",
+        name="hypothesis",
+    ) from missing
+
 from sas.testing.events import DisableArm, FailBehaviour, MoveObject, WorldEvent, apply_event
 from sas.testing.generated import GeneratedTask, ReachPlan, StepPlan, TaskPlan, build_task
 from sas.testing.invariants import (
