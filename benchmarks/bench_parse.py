@@ -5,7 +5,7 @@ pour subtasks and its two leaves), then measures in the same run:
 
 * bare Lark: an LALR parse of the same text with a minimal grammar (Lark's default parse tree,
   no transformer, no checks) - the ceiling;
-* sas: parse + AST (one pass) + every static check (``LTM.from_text``, which pauses the cyclic
+* sas: parse + AST (one pass) + every static check (``ltm_from_text``, which pauses the cyclic
   garbage collector while it allocates); the pair is timed once as a user runs them and once
   with the collector paused for both, to show what is left of the comparison;
 * ``sas check FILE`` in a fresh process, end to end (target < 5 s);
@@ -29,7 +29,7 @@ from pathlib import Path
 
 from lark import Lark
 
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 
 SCHEMATA = 10_000
 REPEATS = 5
@@ -122,7 +122,7 @@ def main() -> None:
     bare = Lark(MINIMAL_GRAMMAR, parser="lalr")
     actions: dict[str, Callable[[], object]] = {
         "bare": lambda: bare.parse(text),
-        "sas": lambda: LTM.from_text(text, "bench.schema"),
+        "sas": lambda: ltm_from_text(text, "bench.schema"),
     }
     print(f"file: {count} schemata, {len(text) / 1e6:.2f} MB")
     for label, paused in (("as run", False), ("both with gc paused", True)):

@@ -27,7 +27,7 @@ import numpy as np
 import py_trees
 
 from sas.executive import Executive
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 
 LEAVES = 10
@@ -143,7 +143,7 @@ def rate(step: Callable[[], None], seconds: float) -> float:
 def bench_sas(tasks: int, seconds: float) -> tuple[int, float, float, float]:
     """(WM nodes, cycles/s when hands move, when also a fact flips, when nothing changes)."""
     world = BenchWorld(tasks)
-    executive = Executive(LTM.from_text(bench_ltm_text(tasks), "<bench>"), world)
+    executive = Executive(ltm_from_text(bench_ltm_text(tasks), "<bench>"), world)
     for _ in range(3):
         executive.cycle()
         world.advance(0.01)

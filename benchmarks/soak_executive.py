@@ -46,7 +46,7 @@ from sas.faults import (
     supervise,
     unreachable,
 )
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.trace import TraceWriter, trace_header
 from sas.world.scene import Scene, load_scene
@@ -130,7 +130,7 @@ def one_run(
 
 def soak(cycles: int, seed: int = 0, warm_up: int | None = None) -> SoakFigures:
     """Run pizza runs until ``cycles`` executive cycles are done (see the module docstring)."""
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
     figures = SoakFigures()
     warm = warm_up if warm_up is not None else max(20_000, cycles // 20)

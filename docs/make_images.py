@@ -29,7 +29,7 @@ from rich.console import RenderableType
 from sas.contention.resources import ResourceKind
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import write_png
@@ -46,7 +46,7 @@ from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 IMAGES = Path(__file__).resolve().parent / "images"
-PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 TEACHING = (
@@ -198,7 +198,7 @@ def live_view(path: Path, folder: Path) -> None:
 
 
 def learned_pizza(folder: Path) -> LTM:
-    return LTM.load(teach_synthetic_ltm(PIZZA, parse_task("pizza"), PIZZA.arms, folder))
+    return load_ltm(teach_synthetic_ltm(PIZZA, parse_task("pizza"), PIZZA.arms, folder))
 
 
 def subtask(task: str | None) -> str | None:

@@ -22,7 +22,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.testing import (
     GeneratedTask,
@@ -36,7 +36,7 @@ from sas.testing import (
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
-PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 

@@ -26,7 +26,7 @@ from pathlib import Path
 
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import VideoWriter
@@ -41,8 +41,8 @@ from sas.world.scene import load_scene
 def learned_pizza(folder: Path, arms: tuple[str, ...], script: str | None = None) -> LTM:
     """Teach the pizza to ``arms`` from the synthetic teacher demonstrating ``script`` (default:
     every topping); the learned LTM, loaded."""
-    base = LTM.load(shipped_ltm("pizza.schema"))
-    return LTM.load(teach_synthetic_ltm(base, parse_task("pizza"), arms, folder, script=script))
+    base = load_ltm(shipped_ltm("pizza.schema"))
+    return load_ltm(teach_synthetic_ltm(base, parse_task("pizza"), arms, folder, script=script))
 
 
 def subtask(task: str | None) -> str | None:

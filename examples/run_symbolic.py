@@ -19,14 +19,14 @@ from pathlib import Path
 
 from sas.contention.resources import Resource, ResourceKind
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.trace import TraceWriter, load_trace, trace_header
 from sas.wm.node import NodeState
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
-PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 

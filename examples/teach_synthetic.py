@@ -20,7 +20,7 @@ from pathlib import Path
 
 from sas.language.ast import PrimitiveKind
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.ltm.learned import load_learned_ltm
 from sas.resources import shipped_ltm
 from sas.teaching.arm_manager import Segment
@@ -63,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="seed of the synthetic teacher")
     parser.add_argument("--fast", action="store_true", help="teach the left arm only")
     args = parser.parse_args(argv)
-    base = LTM.load(shipped_ltm("pizza.schema"))
+    base = load_ltm(shipped_ltm("pizza.schema"))
     arms = ("left",) if args.fast else base.arms
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(args.out or scratch)

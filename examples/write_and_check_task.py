@@ -15,7 +15,7 @@ from pathlib import Path
 
 from sas.cli.main import main as sas
 from sas.executive import Executive, RunStatus, run_until_done
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.ltm.checks import check
 from sas.ltm.loader import load_files
 from sas.world.scene import load_scene
@@ -99,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
         sas(["show", str(schema), "tea"])
 
         # 3. Run it in the symbolic world and check that it finishes.
-        ltm = LTM.load(schema)
+        ltm = load_ltm(schema)
         world = SymbolicWorld(load_scene(folder / "tea.scene.toml"), seed=0)
         result = run_until_done(Executive(ltm, world))
         print(f"symbolic run: {result.status.value} in {result.time_s:.1f} s")

@@ -24,11 +24,11 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from sas.ltm.checks import check
     from sas.ltm.diagnostics import Severity
-    from sas.ltm.loader import bulk_allocation, load_files
+    from sas.ltm.loader import bulk_allocation, load_files, source_chars
 
     errors = warnings = 0
     for file in args.files:
-        with bulk_allocation():
+        with bulk_allocation(source_chars([file])):
             _, diagnostics = check(load_files([file]))
         for diagnostic in diagnostics:
             print(diagnostic)

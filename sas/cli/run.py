@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.executive.timeline import Timeline
     from sas.faults import FaultInjector, parse_fault
     from sas.faults.supervisor import run_supervised
-    from sas.ltm import LTM
+    from sas.ltm import load_ltm
     from sas.sim.video import video_recording
     from sas.trace import TraceWriter, trace_header
     from sas.viz.live import live_observer
@@ -100,7 +100,7 @@ def run(args: argparse.Namespace) -> int:
     if args.max_cycles < 1:
         raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")
     schema_file = Path(args.file)
-    ltm = LTM.load(schema_file)
+    ltm = load_ltm(schema_file)
     arms = _arms(args.arms, ltm.arms)
     scene_file = scene_path_for(schema_file, args.scene)
     scene = load_scene(scene_file)

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 from sas.errors import InputError
 from sas.language.ast import Condition, Term, TrueCond
 from sas.language.printer import condition_str, string_literal, term_str
+from sas.ltm import load_ltm
 
 if TYPE_CHECKING:
     from sas.ltm.repository import LTM, Method
@@ -99,9 +100,8 @@ def _children(method: Method, indent: str) -> list[_Pending]:
 
 def run(args: argparse.Namespace) -> int:
     from sas.language.parser import parse_task
-    from sas.ltm.repository import LTM
 
-    ltm = LTM.load(args.file)
+    ltm = load_ltm(args.file)
     for line in tree_lines(ltm, parse_task(args.task)):
         print(line)
     return 0

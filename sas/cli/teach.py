@@ -97,7 +97,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.executive.root import check_task
     from sas.io.atomic import check_writable, write_atomic
     from sas.language.parser import parse_task
-    from sas.ltm import LTM
+    from sas.ltm import load_ltm
     from sas.ltm.learned import load_learned_ltm
     from sas.resources import shipped_ltm
     from sas.teaching.arm_manager import SegmentationConfig
@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
 
     console = Console()
     base_path = Path(args.ltm) if args.ltm else shipped_ltm("pizza.schema")
-    base = LTM.load(base_path)
+    base = load_ltm(base_path)
     parameters = load_learned_ltm(base_path)[1] if base.primitives else {}
     task = parse_task(args.task)
     check_task(base, task)

@@ -87,12 +87,12 @@ def _animate(args: argparse.Namespace) -> int:
 def _trace_of(args: argparse.Namespace) -> Any:
     """The trace of ``--trace``, checked to come from FILE (and TASK, if given)."""
     from sas.executive.root import parse_task
-    from sas.ltm import LTM, term_str
+    from sas.ltm import load_ltm, term_str
     from sas.trace import load_trace
     from sas.trace.writer import ltm_text
 
     trace = load_trace(args.trace)
-    if ltm_text(LTM.load(args.file)) != trace.header.get("ltm_text"):
+    if ltm_text(load_ltm(args.file)) != trace.header.get("ltm_text"):
         raise InputError(f"{args.trace} was not recorded from {args.file} (its LTM differs)")
     if args.task is not None and term_str(parse_task(args.task)) != trace.header.get("task"):
         raise InputError(f"{args.trace} ran task {trace.header.get('task')}, not {args.task}")
@@ -117,7 +117,7 @@ def _frame_from_trace(args: argparse.Namespace) -> Any:
 def _frame_from_run(args: argparse.Namespace) -> Any:
     from sas.cli.run import scene_path_for
     from sas.executive import Executive
-    from sas.ltm import LTM
+    from sas.ltm import load_ltm
     from sas.viz.contention_marks import ContentionMarks
     from sas.viz.trace_frames import frame_after
     from sas.wm.alive import RunOutcome
@@ -127,7 +127,7 @@ def _frame_from_run(args: argparse.Namespace) -> Any:
     if args.seed < 0:
         raise InputError(f"--seed must not be negative, not {args.seed}")
     schema_file = Path(args.file)
-    ltm = LTM.load(schema_file)
+    ltm = load_ltm(schema_file)
     scene = load_scene(scene_path_for(schema_file, args.scene))
     world = make_world("symbolic", WorldRequest(ltm, scene, args.seed))
     executive = Executive(ltm, world, task=args.task)

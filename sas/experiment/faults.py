@@ -37,7 +37,7 @@ from sas.experiment.fault_plan import Nominal, Span, nominal_run, plan_fault
 from sas.experiment.fault_trial import FaultOutcome, FaultTrialResult, run_fault_trial
 from sas.faults import FaultKind
 from sas.io.atomic import write_atomic
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.world.scene import Scene
 
 __all__ = [
@@ -174,7 +174,7 @@ def handle(args: argparse.Namespace) -> int:
         check_writable(out)
     with tempfile.TemporaryDirectory() as scratch:
         schema_file = _ltm_file(args, out, Path(scratch))
-        ltm = LTM.load(schema_file)
+        ltm = load_ltm(schema_file)
         scene = load_scene(scene_path_for(schema_file, args.scene))
         seeds = range(args.seed, args.seed + args.trials)
 

@@ -249,13 +249,13 @@ def run_trial(
     """Run one trial (see the module docstring); ``video`` records it (MuJoCo world, 10 frames
     per simulated second) and ``on_report`` watches it, neither changing its result."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
-    from sas.ltm import LTM
+    from sas.ltm import load_ltm
     from sas.sim.video import video_recording
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
     started = time.perf_counter()
-    ltm = LTM.load(config.ltm_path)
+    ltm = load_ltm(config.ltm_path)
     scene = load_scene(config.scene_path)
     arms = config.arms(condition, seed)
     world = make_world(config.world, WorldRequest(ltm, scene, seed, arms))

@@ -15,6 +15,7 @@ from pathlib import Path
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
 from sas.language.printer import term_str
+from sas.ltm.checked import load_ltm
 from sas.ltm.repository import LTM
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.primitives.storage import load_many
@@ -43,7 +44,7 @@ def check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where:
 
 def load_learned_ltm(path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]:
     """Load a learned ``.schema`` and its sidecar; every FOA/NOA must have its parameters."""
-    ltm = LTM.load(path)
+    ltm = load_ltm(path)
     sidecar = sidecar_path(path)
     parameters = load_many(sidecar) if ltm.primitives else {}
     check_parameters(ltm, parameters, str(path))

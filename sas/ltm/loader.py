@@ -30,21 +30,40 @@ class LoadedFiles:
     diagnostics: list[Diagnostic] = field(default_factory=list)
 
 
+#: Sources of at least this many characters are parsed and checked with the collector paused.
+PAUSE_GC_FROM_CHARS = 128_000
+
+
 @contextlib.contextmanager
-def bulk_allocation() -> Iterator[None]:
-    """Pause Python's cyclic garbage collector while a large LTM is parsed and checked.
+def bulk_allocation(size_chars: int) -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while a large LTM (``size_chars`` of source, at
+    least :data:`PAUSE_GC_FROM_CHARS`) is parsed and checked; a smaller one leaves it alone.
 
     A parse allocates millions of small acyclic objects (tokens, AST nodes, spans); each
     generation-2 collection would rescan all of them, which makes loading grow faster than
-    linearly. The AST has no reference cycles, so nothing is lost by collecting afterwards.
+    linearly. The AST has no reference cycles, so nothing is lost by collecting afterwards. The
+    pause is process-wide while it lasts, so it is kept to the loads where it pays: 0.66 MB of
+    schemata load 1.47 times faster with it, 2 MB 1.58 times, 0.06 MB only 1.06 times
+    (``docs/language.md``, *Speed*).
     """
-    was_enabled = gc.isenabled()
+    if size_chars < PAUSE_GC_FROM_CHARS or not gc.isenabled():
+        yield
+        return
     gc.disable()
     try:
         yield
     finally:
-        if was_enabled:
-            gc.enable()
+        gc.enable()
+
+
+def source_chars(paths: Sequence[str | Path]) -> int:
+    """About how many characters the files ``paths`` hold, includes not counted (a file that
+    cannot be read counts 0: loading it says why)."""
+    total = 0
+    for path in paths:
+        with contextlib.suppress(OSError, ValueError):
+            total += Path(path).stat().st_size
+    return total
 
 
 def load_files(paths: Sequence[str | Path]) -> LoadedFiles:

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 from sas.language.ast import (
     ArmsDecl,
@@ -39,9 +38,8 @@ from sas.language.ast import (
     Term,
     Var,
 )
-from sas.ltm.diagnostics import Diagnostic, SchemaCheckError
+from sas.ltm.diagnostics import Diagnostic
 from sas.ltm.index import HeadIndex, task_key
-from sas.ltm.loader import LoadedFiles, bulk_allocation, load_files, load_text
 from sas.ltm.unify import substitute, unify, variable_names
 
 __all__ = ["LTM", "Method", "task_key"]
@@ -111,7 +109,8 @@ def _caller_bindings(
 
 
 class LTM:
-    """A loaded, checked repertoire of schemata and primitives (see the module docstring)."""
+    """A repertoire of schemata and primitives (see the module docstring); loaded and checked
+    by :func:`sas.ltm.checked.load_ltm`."""
 
     def __init__(
         self,
@@ -162,32 +161,6 @@ class LTM:
             for item in schema.body
         )
         return _Prepared(_rename_head(schema.head, head_names), tuple(head_names), local)
-
-    # ------------------------------------------------------------------------ construction
-    @classmethod
-    def load(cls, *paths: str | Path) -> LTM:
-        """Parse ``paths`` (with their includes) and run the static checks.
-
-        Raises :class:`SchemaCheckError` (with all diagnostics) if any error is found; the
-        warnings of a successful load are in :attr:`diagnostics`.
-        """
-        with bulk_allocation():
-            return cls._checked(load_files(paths))
-
-    @classmethod
-    def from_text(cls, text: str, file: str = "<string>") -> LTM:
-        """Like :meth:`load` for text; includes are resolved relative to ``file``'s folder."""
-        with bulk_allocation():
-            return cls._checked(load_text(text, file))
-
-    @classmethod
-    def _checked(cls, loaded: LoadedFiles) -> LTM:
-        from sas.ltm.checks import check
-
-        ltm, diagnostics = check(loaded)
-        if ltm is None or any(d.is_error for d in diagnostics):
-            raise SchemaCheckError(diagnostics)
-        return ltm
 
     # ----------------------------------------------------------------------------- queries
     def _matches(self, task: Term) -> list[tuple[Schema, _Prepared, dict[str, Term]]]:
@@ -273,14 +246,15 @@ class LTM:
                     return arg.name
         return None
 
-    def objects_of(self, task: Term) -> tuple[str, ...]:
-        """Declared objects among the task's arguments, its first method's ``uses`` and its
-        primitive's target (ground ones only), without repeats, in that order."""
+    def objects_of(self, task: Term, uses: Sequence[Term] | None = None) -> tuple[str, ...]:
+        """Declared objects among the task's arguments, ``uses`` (default: its first method's)
+        and its primitive's target (ground ones only), without repeats, in that order."""
         found: dict[str, None] = {}
         candidates: list[Term] = list(task.args) if isinstance(task, Compound) else []
-        methods = self.methods(task)
-        if methods:
-            candidates.extend(methods[0].uses)
+        if uses is None:
+            methods = self.methods(task)
+            uses = methods[0].uses if methods else ()
+        candidates.extend(uses)
         primitive = self.primitive(task)
         if primitive is not None:
             candidates.append(primitive.target)

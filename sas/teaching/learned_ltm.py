@@ -49,7 +49,7 @@ from sas.language.ast import (
     TrueCond,
 )
 from sas.language.printer import statement_str, term_str
-from sas.ltm import LTM
+from sas.ltm import LTM, ltm_from_text
 from sas.ltm.learned import check_parameters, sidecar_path
 from sas.ltm.unify import substitute, unify, variable_names
 from sas.primitives.base import Primitive as MotionPrimitive
@@ -297,7 +297,7 @@ def abstract_view(ltm: LTM) -> LTM:
         if _is_learned(schema, ltm):
             schema = Schema(schema.head, (), schema.postcondition, schema.uses)
         lines.append(statement_str(schema))
-    return LTM.from_text("\n".join(lines) + "\n", "<abstract view>")
+    return ltm_from_text("\n".join(lines) + "\n", "<abstract view>")
 
 
 def write_learned_ltm(
@@ -320,7 +320,7 @@ def write_learned_ltm(
         k: v for k, v in (base_parameters or {}).items() if _ref_prefix(k) not in retaught
     }
     parameters.update(learned)
-    ltm = LTM.from_text(text, str(target))
+    ltm = ltm_from_text(text, str(target))
     check_parameters(ltm, parameters, str(target))
     write_atomic(sidecar, to_bytes(parameters))
     write_atomic(target, text)

@@ -25,7 +25,7 @@ from sas.executive.config import ExecutiveConfig
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 from sas.executive.run import RunResult, run_until_done
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.testing.events import WorldEvent, apply_event
 from sas.testing.generated import GeneratedTask
 from sas.wm.conditions import holds
@@ -140,7 +140,7 @@ def run_checked(
     ``events`` (sorted by time) happen when world time first reaches their ``time_s``;
     ``keep_going``: a failed part of the task does not end the run (``ExecutiveConfig``).
     """
-    ltm = LTM.from_text(task.ltm_text, "<generated>")
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
     world = SymbolicWorld(task.scene, seed)
     config = ExecutiveConfig(arms=arms, keep_going=keep_going)
     executive = Executive(ltm, world, config, task.task)

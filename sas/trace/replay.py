@@ -21,7 +21,7 @@ from sas.errors import InputError, SasError
 from sas.executive.config import ExecutiveConfig
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.trace.format import cycle_line, outputs_of
 from sas.trace.reader import read_header, read_lines
 from sas.wm.node import NodeInfo
@@ -120,7 +120,7 @@ class Trace:
         """Replay cycle after cycle, yielding each replayed report and the executive after it."""
         header = self.header
         try:
-            ltm = LTM.from_text(header["ltm_text"], f"{self.path}#ltm")
+            ltm = ltm_from_text(header["ltm_text"], f"{self.path}#ltm")
             config = ExecutiveConfig.from_data(header["config"])
             world = ReplayWorld(tuple(header["world_arms"]))
             executive = Executive(ltm, world, config, header["task"])

@@ -113,7 +113,7 @@ class Allocation(AliveState):
         term = node.term
         primitive = self.ltm.primitive(term)
         arm = self.ltm.arm_of(term)
-        objects = self._objects(term, method)
+        objects = self.ltm.objects_of(term, method.uses if method is not None else ())
         node.arm = arm
         node.resources = ((Resource.arm(arm),) if arm is not None else ()) + tuple(
             Resource.object(o) for o in objects
@@ -150,16 +150,6 @@ class Allocation(AliveState):
             node.failure = f"behaviour {node.task} names no arm"
         elif arm not in self._arm_index:
             node.failure = f"the {arm} arm is not available"
-
-    def _objects(self, term: Term, method: Method | None) -> tuple[str, ...]:
-        found: dict[str, None] = {}
-        args: list[Term] = list(term.args) if isinstance(term, Compound) else []
-        uses = list(method.uses) if method is not None else []
-        primitive = self.ltm.primitive(term)
-        targets = [primitive.target] if primitive is not None else []
-        for name in self._object_names([*args, *uses, *targets]):
-            found[name] = None
-        return tuple(found)
 
     def _object_names(self, terms: Iterable[Term]) -> list[str]:
         return [t.name for t in terms if isinstance(t, Const) and t.name in self._object_index]

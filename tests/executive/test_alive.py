@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from sas.executive import Executive
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.testing import check_cycle
 from sas.wm import NodeKind, NodeState
 
@@ -20,7 +20,7 @@ schema(subtask(A,pour,O), <>, O.full, uses(box)).
 
 
 def executive(text: str, world: ScriptedWorld, task: str | None = None) -> Executive:
-    return Executive(LTM.from_text(text, "test.schema"), world, task=task)
+    return Executive(ltm_from_text(text, "test.schema"), world, task=task)
 
 
 def tasks(ex: Executive) -> dict[str, NodeState]:

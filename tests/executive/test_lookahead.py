@@ -9,7 +9,7 @@ import pytest
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.executive.lookahead import shared_objects
 from sas.executive.report import CycleReport
-from sas.ltm import LTM
+from sas.ltm import load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
 from sas.testing import check_cycle
 from sas.world.scene import load_scene
@@ -30,8 +30,8 @@ schema(shake(A,O), <>, O.used, uses(pizza)).
 
 
 def test_the_objects_in_uses_are_the_shared_ones() -> None:
-    assert shared_objects(LTM.from_text(TWO_SEGMENT_POURS, "t.schema")) == {"pizza"}
-    assert shared_objects(LTM.load(shipped_ltm("pizza.schema"))) == {"pizza"}
+    assert shared_objects(ltm_from_text(TWO_SEGMENT_POURS, "t.schema")) == {"pizza"}
+    assert shared_objects(load_ltm(shipped_ltm("pizza.schema"))) == {"pizza"}
 
 
 def test_a_job_keeps_the_object_between_the_segments_of_its_step() -> None:
@@ -41,7 +41,7 @@ def test_a_job_keeps_the_object_between_the_segments_of_its_step() -> None:
         ("left", "right"),
         positions={"pizza": (0.5, 0.0, 0.8), "left": (0.5, 0.5, 1.0), "right": (0.5, 0.0, 0.9)},
     )
-    ex = Executive(LTM.from_text(TWO_SEGMENT_POURS, "t.schema"), world, ExecutiveConfig())
+    ex = Executive(ltm_from_text(TWO_SEGMENT_POURS, "t.schema"), world, ExecutiveConfig())
     first = ex.cycle()
     check_cycle(ex, first)
     starter = first.started[0]
@@ -77,7 +77,7 @@ schema(place(A,O), <>, A.hand.free).
 def hand_on(look_ahead: bool) -> tuple[Executive, ScriptedWorld]:
     world = ScriptedWorld(("left", "right"), facts={"left.hand.free", "right.hand.free"})
     config = ExecutiveConfig(look_ahead=look_ahead)
-    ex = Executive(LTM.from_text(HAND_ON, "t.schema"), world, config)
+    ex = Executive(ltm_from_text(HAND_ON, "t.schema"), world, config)
     report = ex.cycle()
     assert sorted(s.task for s in report.started) == ["take(left,a)", "take(right,b)"]
     world.finish("left", add={"left.a.taken"}, remove={"left.hand.free"})
@@ -134,7 +134,7 @@ def sides(world: SymbolicWorld) -> dict[str, str]:
 def pours(scene_path: Path, seed: int, look_ahead: bool) -> tuple[list[str], float]:
     world = SymbolicWorld(load_scene(scene_path), seed)
     ex = Executive(
-        LTM.load(shipped_ltm("pizza.schema")), world, ExecutiveConfig(look_ahead=look_ahead)
+        load_ltm(shipped_ltm("pizza.schema")), world, ExecutiveConfig(look_ahead=look_ahead)
     )
     order: list[str] = []
 

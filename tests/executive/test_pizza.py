@@ -11,14 +11,14 @@ from sas.attention import AttentionConfig
 from sas.errors import InputError
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.executive.report import CycleReport
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.testing import check_cycle
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 TOPPINGS = ("tomato", "oil", "cheese", "basil")
-LTM_PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+LTM_PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 

@@ -6,7 +6,7 @@ from sas.contention.preemption import preemptions
 from sas.contention.resources import Holder, HoldKind, Resource
 from sas.contention.winner import Candidate
 from sas.executive import Executive, ExecutiveConfig
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.testing import check_cycle
 
 from .scripted import ScriptedWorld
@@ -23,7 +23,7 @@ schema(subtask(A,wipe,O), <>, O.clean).
 def setup(preemption: bool) -> tuple[Executive, ScriptedWorld]:
     world = ScriptedWorld(("left",))
     config = ExecutiveConfig(preemption=preemption)
-    ex = Executive(LTM.from_text(TWO_LEAVES, "t.schema"), world, config)
+    ex = Executive(ltm_from_text(TWO_LEAVES, "t.schema"), world, config)
     ex.cycle()
     assert [s.task for s in world.started] == ["subtask(left,wipe,cup)"]
     ex.raise_magnitude("subtask(left,wipe,jar)", 100.0)

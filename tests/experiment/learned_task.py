@@ -12,7 +12,7 @@ import shutil
 from pathlib import Path
 
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.sim.layout import AREAS, draw_object_positions
 from sas.teaching.synthetic_ltm import teach_synthetic_ltm
@@ -20,7 +20,7 @@ from sas.teaching.synthetic_ltm import teach_synthetic_ltm
 
 def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed: int = 0) -> Path:
     """Teach ``topping`` to ``arm`` into ``folder/learned.schema``; returns its path."""
-    base = LTM.load(shipped_ltm("pizza.schema"))
+    base = load_ltm(shipped_ltm("pizza.schema"))
     script = f"take {topping}, pour on pizza, put it back"
     schema = teach_synthetic_ltm(base, parse_task("pizza"), [arm], folder, seed=seed, script=script)
     shutil.copyfile(shipped_ltm("pizza.scene.toml"), folder / "learned.scene.toml")

@@ -36,12 +36,12 @@ from sas.faults import (
     supervise,
     unreachable,
 )
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
-PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 EXPECTED = {
     FaultKind.OBJECT_MOVED: {FaultOutcome.RECOVERED},

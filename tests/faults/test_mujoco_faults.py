@@ -16,7 +16,7 @@ from sas.experiment.pizza import TEACH_SEED, learned_ltm, scene_of
 from sas.faults import FaultInjector, FaultKind, object_dropped, object_moved, object_removed
 from sas.faults.actuator import actuator_for
 from sas.faults.mujoco_actuator import MujocoActuator
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.sim.layout import BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 from sas.sim.mujoco_world import MujocoWorld
 from sas.world.factory import WorldRequest, make_world
@@ -26,7 +26,7 @@ from sas.world.scene import Scene, load_scene
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> tuple[LTM, Scene]:
     schema = learned_ltm(tmp_path_factory.mktemp("learned"), TEACH_SEED)
-    return LTM.load(schema), load_scene(scene_of(schema))
+    return load_ltm(schema), load_scene(scene_of(schema))
 
 
 @pytest.fixture(scope="module")

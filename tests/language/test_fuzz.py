@@ -18,8 +18,7 @@ from sas.language.ast import SchemaFile
 from sas.language.errors import SchemaSyntaxError
 from sas.language.parser import MAX_NESTING, decode_source, parse_text
 from sas.language.printer import statement_str
-from sas.ltm import LTM, SchemaCheckError
-from sas.ltm.loader import bulk_allocation
+from sas.ltm import LTM, SchemaCheckError, load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
 from tests.language.strategies import schema_files, statements
 
@@ -37,8 +36,7 @@ def check_cleanly(text: str, file: str = "fuzz.schema") -> LTM | None:
     """Load ``text`` as an LTM: the LTM, or None after checking that every diagnostic is located
     inside the file. Any other exception than SasError fails the test by escaping."""
     try:
-        with bulk_allocation():
-            return LTM.from_text(text, file)
+        return ltm_from_text(text, file)
     except SchemaCheckError as error:
         assert error.diagnostics
         for diagnostic in error.diagnostics:
@@ -170,7 +168,7 @@ def test_includes_of_folders_binaries_and_themselves_are_located(tmp_path: Path)
         'arms left.\ninclude "folder.schema".\ninclude "binary.schema".\ninclude "main.schema".\n'
     )
     with pytest.raises(SchemaCheckError) as caught:
-        LTM.load(main)
+        load_ltm(main)
     where = {(Path(d.file).name, d.line) for d in caught.value.diagnostics}
     assert ("main.schema", 2) in where  # the folder, at its include
     assert ("binary.schema", 1) in where  # the binary, inside it
@@ -218,8 +216,7 @@ def test_a_megabyte_file_broken_at_its_end_is_located_there_in_seconds() -> None
 
 
 def check_cleanly_raising(text: str) -> None:
-    with bulk_allocation():
-        LTM.from_text(text, "mega.schema")
+    ltm_from_text(text, "mega.schema")
 
 
 def test_a_megabyte_line_checks_in_seconds() -> None:

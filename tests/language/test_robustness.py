@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from sas.errors import SasError
 from sas.language.errors import SchemaSyntaxError
 from sas.language.parser import decode_source, parse_text
-from sas.ltm import LTM, SchemaCheckError
+from sas.ltm import SchemaCheckError, ltm_from_text
 from sas.resources import shipped_ltm
 
 VALID = shipped_ltm("pizza.schema").read_text(encoding="utf-8") + (
@@ -27,7 +27,7 @@ def assert_inside(text: str, line: int, column: int) -> None:
 
 def assert_fails_cleanly(text: str) -> None:
     try:
-        LTM.from_text(text, "mutant.schema")
+        ltm_from_text(text, "mutant.schema")
     except SchemaCheckError as error:
         assert error.diagnostics
         for diagnostic in error.diagnostics:

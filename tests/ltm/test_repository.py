@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from sas.language.ast import BodyItem, Compound, Const, PrimitiveKind, Var
 from sas.language.parser import parse_task
 from sas.language.printer import body_item_str, condition_str, term_str
-from sas.ltm import LTM, SchemaCheckError, unify
+from sas.ltm import SchemaCheckError, load_ltm, ltm_from_text, unify
 from sas.ltm.unify import variable_names
 
 BASE = """
@@ -28,7 +28,7 @@ def texts(items: tuple[BodyItem, ...]) -> list[str]:
 
 
 def test_expand_binds_a_ground_task() -> None:
-    ltm = LTM.from_text(BASE)
+    ltm = ltm_from_text(BASE)
     assert texts(ltm.expand(parse_task("add(left,tomato)"))) == [
         "(subtask(left,take,tomato), left.hand.free)",
         "(subtask(left,pour,tomato), left.tomato.taken)",
@@ -39,7 +39,7 @@ def test_expand_binds_a_ground_task() -> None:
 
 
 def test_expand_keeps_a_partly_ground_task_open() -> None:
-    ltm = LTM.from_text(BASE)
+    ltm = ltm_from_text(BASE)
     assert texts(ltm.expand(parse_task("add(A,tomato)"))) == [
         "(subtask(A,take,tomato), A.hand.free)",
         "(subtask(A,pour,tomato), A.tomato.taken)",
@@ -47,7 +47,7 @@ def test_expand_keeps_a_partly_ground_task_open() -> None:
 
 
 def test_head_variables_are_renamed_apart_from_the_task() -> None:
-    ltm = LTM.from_text(BASE)
+    ltm = ltm_from_text(BASE)
     (method,) = ltm.methods(parse_task("add(O,A)"))
     assert term_str(method.head) == "add(O,A)"
     assert texts(method.body) == [
@@ -57,7 +57,7 @@ def test_head_variables_are_renamed_apart_from_the_task() -> None:
 
 
 def test_local_variables_are_renamed_apart_per_item() -> None:
-    ltm = LTM.from_text(
+    ltm = ltm_from_text(
         BASE + "schema(pizza(A_1), <(add(A,tomato), true), (add(A,oil), A.hand.free)>, true).\n"
     )
     (method,) = ltm.methods(parse_task("pizza(X)"))
@@ -72,7 +72,7 @@ def test_local_variables_are_renamed_apart_per_item() -> None:
 
 
 def test_local_renaming_avoids_the_tasks_variables() -> None:
-    ltm = LTM.from_text(BASE + "schema(pizza(P), <(add(A,tomato), true)>, true).\n")
+    ltm = ltm_from_text(BASE + "schema(pizza(P), <(add(A,tomato), true)>, true).\n")
     (method,) = ltm.methods(parse_task("pizza(A_1)"))
     (item,) = method.body
     assert variable_names(item.task) != ["A_1"]
@@ -89,7 +89,7 @@ def test_alternative_methods_come_in_file_order_with_includes_first(tmp_path: Pa
         "schema(add(right,O), <(subtask(right,pour,O), true)>, O.used).\n",
         encoding="utf-8",
     )
-    ltm = LTM.load(main)
+    ltm = load_ltm(main)
     heads = [term_str(m.schema.head) for m in ltm.methods(parse_task("add(left,oil)"))]
     assert heads == ["add(left,O)", "add(A,O)", "add(A,oil)"]
     heads = [term_str(m.schema.head) for m in ltm.methods(parse_task("add(A,oil)"))]
@@ -101,7 +101,7 @@ def test_alternative_methods_come_in_file_order_with_includes_first(tmp_path: Pa
 def test_a_file_included_twice_or_in_a_cycle_is_read_once(tmp_path: Path) -> None:
     (tmp_path / "a.schema").write_text('include "b.schema".\n' + BASE, encoding="utf-8")
     (tmp_path / "b.schema").write_text('include "a.schema".\n', encoding="utf-8")
-    ltm = LTM.load(tmp_path / "a.schema", tmp_path / "b.schema")
+    ltm = load_ltm(tmp_path / "a.schema", tmp_path / "b.schema")
     assert len(ltm.schemas) == 3
 
 
@@ -109,14 +109,14 @@ def test_a_missing_include_is_an_error_at_the_include(tmp_path: Path) -> None:
     main = tmp_path / "main.schema"
     main.write_text('arms left.\n  include "nowhere.schema".\n', encoding="utf-8")
     with pytest.raises(SchemaCheckError) as caught:
-        LTM.load(main)
+        load_ltm(main)
     (diagnostic,) = caught.value.diagnostics
     assert (diagnostic.line, diagnostic.column) == (2, 3)
     assert "cannot read" in diagnostic.message
 
 
 def test_concrete_leaves_arms_and_objects() -> None:
-    ltm = LTM.from_text(
+    ltm = ltm_from_text(
         BASE + 'primitive(seg(left,tomato,1), noa, left, tomato, "add_tomato/1").\n'
         'primitive(seg(A,O,2), grasp, A, O, "grasp").\n'
     )
@@ -138,13 +138,13 @@ def test_concrete_leaves_arms_and_objects() -> None:
 
 
 def test_methods_leave_a_task_variable_bound_by_the_head() -> None:
-    ltm = LTM.from_text(BASE + "schema(add(left,oil), <>, oil.used).\n")
+    ltm = ltm_from_text(BASE + "schema(add(left,oil), <>, oil.used).\n")
     methods = ltm.methods(Compound("add", (Var("A"), Const("oil"))))
     assert [term_str(m.head) for m in methods] == ["add(A,oil)", "add(left,oil)"]
 
 
 def test_head_variables_left_open_get_fresh_names_not_internal_ones() -> None:
-    ltm = LTM.from_text(
+    ltm = ltm_from_text(
         "schema(hold(A,f(X)), <(grab(A,X), true)>, true).\nschema(grab(A,X), <>, true).\n"
     )
     (method,) = ltm.methods(parse_task("hold(left,X)"))
@@ -167,7 +167,7 @@ def test_head_variables_left_open_get_fresh_names_not_internal_ones() -> None:
 def test_methods_never_leak_internal_names_or_capture_task_variables(
     args: list[Var | Const],
 ) -> None:
-    ltm = LTM.from_text(BASE + "schema(pair(A,A), <(add(A,B), true)>, true).\n")
+    ltm = ltm_from_text(BASE + "schema(pair(A,A), <(add(A,B), true)>, true).\n")
     for functor in ("add", "pair"):
         task = Compound(functor, tuple(args))
         for method in ltm.methods(task):

@@ -17,7 +17,7 @@ from sas.execution.withdrawal import Withdrawals
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.timeline import Timeline
 from sas.language.ast import Const, PrimitiveKind, TrueCond
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm, ltm_from_text
 from sas.ltm.learned import learned_parameters
 from sas.primitives.rotations import rotation_about_z
 from sas.resources import shipped_ltm
@@ -34,7 +34,7 @@ TASK = "add(left,tomato)"
 
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> LTM:
-    return LTM.load(teach_topping(tmp_path_factory.mktemp("learned"), seed=3))
+    return load_ltm(teach_topping(tmp_path_factory.mktemp("learned"), seed=3))
 
 
 @pytest.fixture(scope="module")
@@ -209,7 +209,7 @@ def test_sas_run_world_mujoco_runs_the_learned_task(
 
 
 def test_from_request_refuses_objects_the_kitchen_lacks() -> None:
-    ltm = LTM.from_text(
+    ltm = ltm_from_text(
         "arms left. objects salt.\nschema(subtask(left,take,salt), <>, left.salt.taken).\n",
         "<salt>",
     )

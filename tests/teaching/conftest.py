@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.teaching.events import read_events
 from sas.teaching.mvnx import read_mvnx
@@ -27,7 +27,7 @@ class TaughtPizza:
 @pytest.fixture(scope="session")
 def taught_pizza(tmp_path_factory: pytest.TempPathFactory) -> TaughtPizza:
     folder = tmp_path_factory.mktemp("pizza_teaching")
-    base = LTM.load(shipped_ltm("pizza.schema"))
+    base = load_ltm(shipped_ltm("pizza.schema"))
     demos = {}
     outcomes = {}
     for arm, seed in (("left", 11), ("right", 12)):

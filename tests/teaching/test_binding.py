@@ -8,7 +8,7 @@ import pytest
 from sas.language.ast import PrimitiveKind
 from sas.language.parser import parse_task
 from sas.language.printer import term_str
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.teaching.arm_manager import Segment
 from sas.teaching.binding import Binder
@@ -76,7 +76,7 @@ def test_a_segment_is_bound_before_its_subtask_retires(taught_pizza: TaughtPizza
 
 
 def _binder_world() -> tuple[Binder, TeachingWorld]:
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     binder = Binder(ltm, parse_task("pizza"), "left")
     world = TeachingWorld(
         {

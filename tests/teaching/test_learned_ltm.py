@@ -11,7 +11,7 @@ from sas.errors import InputError
 from sas.language.ast import Done, PrimitiveKind, TrueCond
 from sas.language.parser import parse_task
 from sas.language.printer import term_str
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.ltm.checks import check
 from sas.ltm.learned import load_learned_ltm, sidecar_path
 from sas.ltm.loader import load_files
@@ -136,5 +136,5 @@ def test_a_missing_sidecar_is_a_clear_error(taught_pizza: TaughtPizza, tmp_path:
 def test_the_abstract_task_alone_has_no_primitives() -> None:
     from sas.resources import shipped_ltm
 
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     assert abstract_view(ltm) is ltm

@@ -10,7 +10,7 @@ from sas.contention.resources import Resource
 from sas.executive import Executive
 from sas.executive.report import CycleReport, Retired
 from sas.language.ast import Atom, Const, TrueCond
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.testing import (
     GeneratedTask,
     InvariantViolation,
@@ -33,7 +33,7 @@ from sas.world.symbolic import SymbolicWorld
 
 @given(generated_tasks())
 def test_generated_ltm_text_passes_the_static_checks(task: GeneratedTask) -> None:
-    ltm = LTM.from_text(task.ltm_text, "<generated>")
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
     assert ltm.arms == ("left", "right")
     carrying = sum(task.plan.carries(p) for p in range(len(task.plan.parts)))
     leaf_kinds = len(task.plan.steps) + (2 if carrying else 0)
@@ -56,7 +56,7 @@ def test_event_streams_are_sorted_and_name_real_objects(
 
 
 def fresh(task: GeneratedTask) -> Executive:
-    ltm = LTM.from_text(task.ltm_text, "<generated>")
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
     return Executive(ltm, SymbolicWorld(task.scene, 0), task=task.task)
 
 

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from sas.errors import InputError
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.report import CycleReport
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
 from sas.testing import GeneratedTask, generated_tasks
 from sas.trace import TraceMismatchError, TraceWriter, load_trace, trace_header
@@ -20,7 +20,7 @@ from sas.wm.node import NodeInfo
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
-PIZZA = LTM.load(shipped_ltm("pizza.schema"))
+PIZZA = load_ltm(shipped_ltm("pizza.schema"))
 SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
@@ -83,7 +83,7 @@ def test_the_header_carries_everything_replay_needs(tmp_path: Path) -> None:
 def test_generated_runs_replay_exactly(task: GeneratedTask, seed: int) -> None:
     import tempfile
 
-    ltm = LTM.from_text(task.ltm_text, "<generated>")
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "g.jsonl"
         live = record(path, ltm, SymbolicWorld(task.scene, seed), task=task.task)

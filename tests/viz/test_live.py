@@ -9,7 +9,7 @@ from rich.console import Console
 
 from sas.executive import Executive, run_until_done
 from sas.executive.timeline import Timeline
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.viz.live import LiveView, folded, live_observer
 from sas.viz.trace_frames import TraceFrame
@@ -19,7 +19,7 @@ from sas.world.scene import load_scene
 
 
 def pizza_executive(seed: int = 2) -> Executive:
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
     return Executive(ltm, make_world("symbolic", WorldRequest(ltm, scene, seed)))
 

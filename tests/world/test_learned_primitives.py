@@ -15,7 +15,7 @@ from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.executive.report import CycleReport
 from sas.language.ast import PrimitiveKind, TrueCond
 from sas.language.parser import parse_task
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.teaching.events import read_events
 from sas.teaching.learned_ltm import write_learned_ltm
@@ -175,7 +175,7 @@ class Learned:
 def learned(tmp_path_factory: pytest.TempPathFactory) -> Learned:
     """Learned pizza LTMs from the synthetic teacher: both arms, and the left arm alone."""
     folder: Path = tmp_path_factory.mktemp("learned_symbolic")
-    base = LTM.load(shipped_ltm("pizza.schema"))
+    base = load_ltm(shipped_ltm("pizza.schema"))
     teachings = {}
     for arm, seed in (("left", 21), ("right", 22)):
         demo = teach_synthetic(arm, folder, seed=seed)
