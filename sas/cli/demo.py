@@ -22,6 +22,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+from sas.cli.numbers import SEED
 from sas.errors import InputError
 from sas.experiment.pizza import TEACH_SEED
 
@@ -34,7 +35,7 @@ def register(subparsers: Any) -> None:
         "task with both arms in MuJoCo, and write a video, a WM picture and a Gantt chart.",
     )
     parser.add_argument("--out", default="sas-demo", help="output folder (default: sas-demo)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the scene (0)")
+    parser.add_argument("--seed", type=SEED, default=0, help="seed of the scene (0)")
     parser.add_argument(
         "--teach-seed", type=int, default=TEACH_SEED, help=f"seed of the teacher ({TEACH_SEED})"
     )

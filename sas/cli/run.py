@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from sas.cli.lazy import LazyChoices
+from sas.cli.numbers import SEED
 from sas.errors import InputError
 
 if TYPE_CHECKING:
@@ -43,7 +44,7 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--arms", default="both", help="both, or one arm name (left, right): the arms to use"
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed of the object positions")
+    parser.add_argument("--seed", type=SEED, default=0, help="seed of the object positions")
     parser.add_argument("--task", help="task to run, e.g. pizza or add(A,tomato)")
     parser.add_argument(
         "--fault",
@@ -95,8 +96,6 @@ def run(args: argparse.Namespace) -> int:
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
-    if args.seed < 0:
-        raise InputError(f"--seed must not be negative, not {args.seed}")
     if args.max_cycles < 1:
         raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")
     schema_file = Path(args.file)

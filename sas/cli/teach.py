@@ -24,6 +24,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from sas.cli.numbers import SEED, number_in
 from sas.errors import InputError
 
 
@@ -50,12 +51,14 @@ def register(subparsers: Any) -> None:
         help="task LTM, abstract or learned (default: shipped pizza)",
     )
     parser.add_argument(
-        "--out", default="learned.schema", metavar="FILE.schema", help="learned LTM to write"
+        "--out",
+        metavar="FILE.schema",
+        help="learned LTM to write (default: learned.schema here, which must not exist yet)",
     )
     parser.add_argument(
         "--synthetic", action="store_true", help="demonstrate with the shipped synthetic teacher"
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed of the synthetic teacher")
+    parser.add_argument("--seed", type=SEED, default=0, help="seed of the synthetic teacher")
     parser.add_argument(
         "--arms", default="both", help="arms the synthetic teacher demonstrates: both, left, right"
     )
@@ -76,10 +79,16 @@ def register(subparsers: Any) -> None:
         "--keep-demos", metavar="DIR", help="keep the synthetic MVNX/events/scene files in DIR"
     )
     parser.add_argument(
-        "--radius", type=float, default=0.10, help="proximity sphere radius r, m (default 0.1)"
+        "--radius",
+        type=number_in(0.0, 1.0, low_open=True),
+        default=0.10,
+        help="proximity sphere radius r, m (default 0.1)",
     )
     parser.add_argument(
-        "--hysteresis", type=float, default=0.01, help="leaving hysteresis, m (default 0.01)"
+        "--hysteresis",
+        type=number_in(0.0, 0.5),
+        default=0.01,
+        help="leaving hysteresis, m (default 0.01)",
     )
     parser.add_argument(
         "--follow", action="store_true", help="make the MuJoCo robot follow the demonstration"
@@ -109,7 +118,9 @@ def run(args: argparse.Namespace) -> int:
     parameters = load_learned_ltm(base_path)[1] if base.primitives else {}
     task = parse_task(args.task)
     check_task(base, task)
-    out = Path(args.out)
+    out = Path(args.out or "learned.schema")
+    if args.out is None and (out.exists() or out.is_symlink()):
+        raise InputError(f"{out} exists: pass --out {out} to replace it, or another --out")
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
     except FileExistsError as error:
@@ -173,13 +184,14 @@ def _teach(
     console: Any,
     label: str,
 ) -> Any:
-    from sas.teaching.events import read_events
+    from sas.teaching.events import check_cue_names, read_events
     from sas.teaching.mvnx import read_mvnx
     from sas.teaching.pipeline import teach_arm
 
     capture = read_mvnx(mvnx)
     source = label.removeprefix("teaching ")
     commands = read_events(events, base.arms)
+    check_cue_names(commands, base.objects, _task_names(base), str(events))
     bar, handle = _progress(console, label)
     with bar:
         return teach_arm(
@@ -240,8 +252,6 @@ def _synthetic(
     for arm in arms:
         if arm not in base.arms:
             raise InputError(f"unknown arm {arm!r} (arms: both, {', '.join(base.arms)})")
-    if args.seed < 0:
-        raise InputError(f"--seed must not be negative, not {args.seed}")
     for arm in ("left", "right"):
         if getattr(args, f"script_{arm}") is not None and arm not in arms:
             raise InputError(f"--script-{arm} given but the teacher demonstrates {args.arms}")
@@ -359,3 +369,20 @@ def _summary(outcome: Any, console: Any, verbose: bool) -> None:
     if verbose:
         for decision in outcome.decisions:
             console.print(decision.reason, markup=False)
+
+
+def _task_names(ltm: Any) -> set[str]:
+    """The names a task cue may use: the functors and constants of the LTM's tasks."""
+    from sas.language.ast import Compound, Const
+
+    names: set[str] = set()
+    pending = [s.head for s in ltm.schemas] + [i.task for s in ltm.schemas for i in s.body]
+    pending += [p.task for p in ltm.primitives]
+    while pending:
+        term = pending.pop()
+        if isinstance(term, Const):
+            names.add(term.name)
+        elif isinstance(term, Compound):
+            names.add(term.functor)
+            pending.extend(term.args)
+    return names

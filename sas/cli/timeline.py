@@ -11,6 +11,8 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from sas.cli.numbers import DPI, number_in
+
 
 def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
@@ -23,13 +25,14 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--out", required=True, metavar="FILE", help="picture to write: .png, .svg or .pdf"
     )
-    parser.add_argument("--width", type=float, default=12.0, help="width in inches (12)")
-    parser.add_argument("--dpi", type=float, default=100.0, help="pixels per inch (100)")
+    parser.add_argument(
+        "--width", type=number_in(2.0, 100.0), default=12.0, help="width in inches, 2-100 (12)"
+    )
+    parser.add_argument("--dpi", type=DPI, default=100.0, help="pixels per inch, 10-600 (100)")
     parser.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
-    from sas.errors import InputError
     from sas.io.atomic import check_writable
     from sas.viz.figure_io import PICTURE_FORMATS, picture_format, save_figure
     from sas.viz.gantt import draw_gantt
@@ -37,8 +40,6 @@ def run(args: argparse.Namespace) -> int:
 
     picture_format(args.out, PICTURE_FORMATS)
     check_writable(args.out)
-    if args.width <= 1 or args.dpi <= 0:
-        raise InputError("--width must exceed 1 inch and --dpi be positive")
     timeline = read_timeline(args.trace)
     figure = draw_gantt(timeline, Path(args.trace).name, args.width, args.dpi)
     save_figure(figure, args.out)

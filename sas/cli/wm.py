@@ -15,6 +15,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from sas.cli.numbers import DPI, SEED, integer_in, number_in
 from sas.errors import InputError
 
 #: Formats ``--out`` may name: DOT text, a picture drawn with matplotlib, an animation.
@@ -38,12 +39,17 @@ def register(subparsers: Any) -> None:
         metavar="FILE",
         help="file to write: .dot, .svg, .png, .pdf, or .gif/.html (animated, needs --trace)",
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed of a symbolic run (0)")
+    parser.add_argument("--seed", type=SEED, default=0, help="seed of a symbolic run (0)")
     parser.add_argument("--scene", help="scene of a symbolic run (default: FILE's)")
-    parser.add_argument("--dpi", type=float, help="pixels per inch (PNG 100, GIF 60)")
-    parser.add_argument("--fps", type=float, default=1.0, help="frames per second of a GIF (1)")
+    parser.add_argument("--dpi", type=DPI, help="pixels per inch, 10-600 (PNG 100, GIF 60)")
     parser.add_argument(
-        "--max-frames", type=int, default=60, help="most frames in an animation (60)"
+        "--fps", type=number_in(0.0, 60.0, low_open=True), default=1.0, help="GIF frames/s (1)"
+    )
+    parser.add_argument(
+        "--max-frames",
+        type=integer_in(1, 10_000),
+        default=60,
+        help="most frames in an animation (60)",
     )
     parser.set_defaults(handler=run)
 
@@ -58,8 +64,6 @@ def run(args: argparse.Namespace) -> int:
     check_writable(args.out)
     if args.at is not None and args.at < 0:
         raise InputError(f"--at must not be negative, not {args.at}")
-    if args.dpi is not None and args.dpi <= 0:
-        raise InputError(f"--dpi must be positive, not {args.dpi}")
     if file_format in ("gif", "html"):
         return _animate(args)
     frame = _frame_from_trace(args) if args.trace else _frame_from_run(args)
@@ -124,8 +128,6 @@ def _frame_from_run(args: argparse.Namespace) -> Any:
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
-    if args.seed < 0:
-        raise InputError(f"--seed must not be negative, not {args.seed}")
     schema_file = Path(args.file)
     ltm = load_ltm(schema_file)
     scene = load_scene(scene_path_for(schema_file, args.scene))

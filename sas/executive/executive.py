@@ -120,12 +120,15 @@ class Executive:
 
         The teacher's cues (pointing, verbal cueing) use this. A cue takes effect at the start of
         the next cycle and is recorded in its inputs; a task cue also applies to nodes of that
-        task allocated later.
+        task allocated later. :class:`InputError` for a node that is not in the WM, or a task
+        that names what the LTM does not have.
         """
-        if factor <= 0:
-            raise InputError(f"a magnitude factor must be positive, not {factor}")
+        if not factor > 0 or factor == float("inf"):
+            raise InputError(f"a magnitude factor must be positive and finite, not {factor}")
         if isinstance(node_or_task, int) and node_or_task not in self.wm:
             raise InputError(f"no node {node_or_task} in the working memory")
+        if isinstance(node_or_task, str):  # a cue of a task no schema has would do nothing
+            check_task(self.ltm, parse_task(node_or_task))
         self._cues.append((node_or_task, factor))
 
     def cycle(self) -> CycleReport:

@@ -18,6 +18,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+from sas.cli.numbers import integer_in, number_in
 from sas.errors import InputError
 
 #: The synthetic teacher's seed used by default. The teacher's pre-grasp point (2 cm behind the
@@ -33,7 +34,10 @@ def register(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--trials", type=int, default=10, help="scenes (seeds) to run (10)")
     parser.add_argument("--seed", type=int, default=0, help="first seed (0)")
     parser.add_argument(
-        "--workers", type=int, default=os.cpu_count() or 1, help="worker processes (all cores)"
+        "--workers",
+        type=integer_in(1, 1024),
+        default=os.cpu_count() or 1,
+        help="worker processes (all cores)",
     )
     parser.add_argument("--backend", default="local", choices=("local", "ray"), help="backend")
     parser.add_argument("--address", help="Ray cluster address (with --backend ray)")
@@ -54,7 +58,10 @@ def register(parser: argparse.ArgumentParser) -> None:
         "--conditions", default="both", choices=("both", "dual", "single"), help="conditions"
     )
     parser.add_argument(
-        "--max-time", type=float, default=300.0, help="simulated time limit per trial (s)"
+        "--max-time",
+        type=number_in(0.0, 86_400.0, low_open=True),
+        default=300.0,
+        help="simulated time limit per trial (s)",
     )
     parser.set_defaults(handler=run)
 
@@ -91,8 +98,6 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--trials must be at least 1, not {args.trials}")
     if args.seed < 0:
         raise InputError(f"--seed must not be negative, not {args.seed}")
-    if args.max_time <= 0:
-        raise InputError(f"--max-time must be positive, not {args.max_time}")
     console = Console(highlight=False)
     out = Path(args.out)
     schema = Path(args.ltm) if args.ltm else learned_ltm(out / "learned", args.teach_seed)

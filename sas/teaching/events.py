@@ -137,6 +137,26 @@ def read_events(path: str | Path, arms: Sequence[str] = ("left", "right")) -> tu
     return tuple(commands)
 
 
+def check_cue_names(
+    commands: Iterable[Command], objects: Iterable[str], names: Iterable[str], source: str
+) -> None:
+    """:class:`InputError` for a cue or a pointing gesture naming an object that is not one of
+    ``objects``, or a task that is none of ``names`` (the LTM's task names and constants): it
+    would raise nothing."""
+    known_objects, known_names = sorted(set(objects)), set(names) | set(objects)
+    for command in commands:
+        if command.object is not None and command.object not in known_objects:
+            raise InputError(
+                f"{source}: the {command.kind.value} at {command.time_s:.2f} s names "
+                f"{command.object!r}, which is no object (objects: {', '.join(known_objects)})"
+            )
+        if command.task is not None and command.task not in known_names:
+            raise InputError(
+                f"{source}: the {command.kind.value} at {command.time_s:.2f} s names the task "
+                f"{command.task!r}, which no schema of the LTM names"
+            )
+
+
 def _check_header(record: Any, where: str) -> None:
     if not isinstance(record, dict) or record.get("format") != EVENTS_FORMAT:
         raise InputError(

@@ -50,8 +50,20 @@ BAD_INPUT = [
     (["run", PIZZA, "--task", "add(left)"], r"no schema matches task add\(left\) \(top-level"),
     (["run", PIZZA, "--task", "add(("], r"not a task term: 'add\(\(' \(<task>:1:5: error"),
     (["run", PIZZA, "--arms", "middle"], r"unknown arm 'middle' \(use both, left, right\)"),
-    (["run", PIZZA, "--seed", "-1"], r"--seed must not be negative, not -1"),
-    (["run", PIZZA, "--seed", "abc"], r"argument --seed: invalid int value: 'abc'"),
+    (["run", PIZZA, "--seed", "-1"], r"argument --seed: must be between 0 and 4294967295, not -1"),
+    (["run", PIZZA, "--seed", "abc"], r"argument --seed: must be an integer, not 'abc'"),
+    (["timeline", "t.jsonl", "--out", "t.svg", "--width", "nan"], r"--width: must be a finite"),
+    (
+        ["timeline", "t.jsonl", "--out", "t.png", "--dpi", "1e9"],
+        r"--dpi: must be a finite number in",
+    ),
+    (["timeline", "t.jsonl", "--out", "t.png", "--width", "inf"], r"--width: must be a finite"),
+    (["wm", PIZZA, "--out", "w.gif", "--fps", "0"], r"--fps: must be a finite number in \(0, 60\]"),
+    (["wm", PIZZA, "--out", "w.png", "--dpi=-inf"], r"--dpi: must be a finite number"),
+    (["wm", PIZZA, "--out", "w.gif", "--max-frames", "0"], r"--max-frames: must be between 1"),
+    (["teach", "--synthetic", "--radius", "nan"], r"--radius: must be a finite number in \(0, 1\]"),
+    (["experiment", "pizza", "--max-time", "inf"], r"--max-time: must be a finite number"),
+    (["experiment", "pizza", "--workers", "0"], r"--workers: must be between 1 and 1024, not 0"),
     (["run", PIZZA, "--world", "moon"], r"argument --world: invalid choice: 'moon'"),
     (["run", PIZZA, "--max-cycles", "0"], r"--max-cycles must be positive, not 0"),
     # sas run: the task file and the scene
@@ -74,7 +86,7 @@ BAD_INPUT = [
     (["teach", "--synthetic", "--task", "bake"], r"task bake names bake"),
     (["teach", "--synthetic", "--arm", "middle"], r"--arm goes with --demo"),
     (["teach", "--synthetic", "--arms", "middle"], r"unknown arm 'middle' \(arms: both, left"),
-    (["teach", "--synthetic", "--seed", "-3"], r"--seed must not be negative, not -3"),
+    (["teach", "--synthetic", "--seed", "-3"], r"--seed: must be between 0 and 4294967295, not -3"),
     (["teach", "--arm", "left"], r"give --arm, --demo and --events \(or --synthetic\)"),
     # sas experiment faults
     (["experiment", "faults", "--trials", "0"], r"--trials must be at least 1, not 0"),
@@ -197,3 +209,13 @@ def test_experiment_faults_prints_its_table_and_resumes(
     assert status == 0
     lines = (folder / "f.jsonl").read_text().splitlines()
     assert len(lines) == 4 and lines[:2] == first
+
+
+def test_teach_without_out_keeps_an_existing_learned_schema(
+    folder: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (folder / "learned.schema").write_text("% taught before\n")
+    status, _, err = sas(["teach", "--synthetic"], capsys)
+    assert status == 2
+    assert "learned.schema exists: pass --out learned.schema to replace it" in err
+    assert (folder / "learned.schema").read_text() == "% taught before\n"

@@ -35,7 +35,7 @@ def test_single_arm_run_has_one_row(tmp_path: Path) -> None:
     [
         (["/nonexistent.jsonl", "--out", "g.png"], "cannot read trace"),
         (["TRACE", "--out", "g.bmp"], "must end in .png"),
-        (["TRACE", "--out", "g.png", "--dpi", "0"], "--dpi be positive"),
+        (["TRACE", "--out", "g.png", "--dpi", "0"], "--dpi: must be a finite number in [10, 600]"),
         (["TRACE", "--out", "/nonexistent/g.png"], "cannot write /nonexistent/g.png"),
     ],
 )
@@ -46,6 +46,10 @@ def test_user_mistakes_exit_2(
     assert main(["run", PIZZA, "--trace", str(trace), "--quiet"]) == 0
     arguments = [str(trace) if a == "TRACE" else a for a in arguments]
     capsys.readouterr()
-    assert main(["timeline", *arguments]) == 2
+    try:
+        status = main(["timeline", *arguments])
+    except SystemExit as usage:  # argparse's usage errors
+        status = int(usage.code or 0)
+    assert status == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err

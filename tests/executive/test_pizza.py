@@ -151,3 +151,15 @@ def test_unknown_arm_and_task_are_input_errors() -> None:
         Executive(LTM_PIZZA, world, task="bake")
     with pytest.raises(InputError, match="magnitude factor must be positive"):
         Executive(LTM_PIZZA, world).raise_magnitude("pizza", 0.0)
+
+
+def test_cues_of_unknown_tasks_and_odd_factors_are_input_errors() -> None:
+    executive = Executive(LTM_PIZZA, SymbolicWorld(SCENE, 0))
+    with pytest.raises(InputError, match="names bake, which is no arm, object or name"):
+        executive.raise_magnitude("add(left,bake)", 2.0)
+    with pytest.raises(InputError, match=r"no schema matches task subtask\(left,take,pizza,oil\)"):
+        executive.raise_magnitude("subtask(left,take,pizza,oil)", 2.0)
+    for factor in (float("nan"), float("inf"), -1.0):
+        with pytest.raises(InputError, match="positive and finite"):
+            executive.raise_magnitude("add(left,tomato)", factor)
+    executive.raise_magnitude("add(A,tomato)", 2.0)  # a known task, any arm: accepted

@@ -84,13 +84,16 @@ def test_an_event_for_an_unknown_arm_exits_2_and_writes_nothing(
         ([], "give --arm, --demo and --events"),
         (["--synthetic", "--arms", "middle"], "unknown arm 'middle'"),
         (["--synthetic", "--demo", "x.mvnx"], "drop --demo"),
-        (["--synthetic", "--radius", "0"], "radius must be > 0"),
+        (["--synthetic", "--radius", "0"], "--radius: must be a finite number in (0, 1]"),
     ],
 )
 def test_usage_mistakes_exit_2(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str
 ) -> None:
-    status = main(["teach", *extra, "--out", str(tmp_path / "x.schema")])
+    try:
+        status = main(["teach", *extra, "--out", str(tmp_path / "x.schema")])
+    except SystemExit as usage:  # argparse's usage errors
+        status = int(usage.code or 0)
     assert status == 2
     assert message in capsys.readouterr().err
 

@@ -113,3 +113,20 @@ def test_any_command_list_round_trips(
     path = tmp_path_factory.mktemp("events") / "e.jsonl"
     write_events(path, ordered)
     assert read_events(path) == ordered
+
+
+def test_cues_naming_unknown_objects_or_tasks_are_input_errors() -> None:
+    from sas.teaching.events import check_cue_names
+
+    objects, names = ("tomato", "pizza"), ("pour", "take", "add")
+    good = (
+        Command(0.0, CommandKind.CUE, None, "tomato"),
+        Command(1.0, CommandKind.CUE, task="pour"),
+    )
+    check_cue_names(good, objects, names, "e.jsonl")
+    with pytest.raises(InputError, match=r"the cue at 2.00 s names 'tomatoe', which is no obj"):
+        check_cue_names([Command(2.0, CommandKind.CUE, None, "tomatoe")], objects, names, "e")
+    with pytest.raises(InputError, match=r"the point at 3.00 s names 'oil'"):
+        check_cue_names([Command(3.0, CommandKind.POINT, None, "oil")], objects, names, "e")
+    with pytest.raises(InputError, match=r"names the task 'bake', which no schema"):
+        check_cue_names([Command(4.0, CommandKind.CUE, task="bake")], objects, names, "e")

@@ -68,14 +68,18 @@ def test_own_task_with_its_own_scene(tmp_path: Path) -> None:
     [
         (["--arms", "middle"], "unknown arm 'middle'"),
         (["--task", "bake"], "names bake"),
-        (["--seed", "-3"], "--seed must not be negative"),
+        (["--seed", "-3"], "--seed: must be between 0 and 4294967295, not -3"),
         (["--scene", "/nonexistent.toml"], "cannot read scene file"),
     ],
 )
 def test_user_mistakes_exit_2_without_traceback(
     arguments: list[str], message: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main(["run", PIZZA, *arguments]) == 2
+    try:
+        status = main(["run", PIZZA, *arguments])
+    except SystemExit as usage:  # argparse's usage errors
+        status = int(usage.code or 0)
+    assert status == 2
     err = capsys.readouterr().err
     assert message in err and "Traceback" not in err
 
