@@ -13,7 +13,7 @@ import argparse
 import sys
 from typing import Any
 
-from sas.errors import InputError, SasError
+from sas.errors import InputError, SasError, escape_controls
 from sas.io.atomic import write_atomic
 from sas.language.errors import SchemaSyntaxError
 from sas.language.printer import format_file
@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             text = read_source(file)
         except InputError as error:
-            print(f"sas fmt: error: {error}", file=sys.stderr)
+            print(f"sas fmt: error: {escape_controls(str(error))}", file=sys.stderr)
             unreadable = True
             continue
         try:

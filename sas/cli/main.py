@@ -22,7 +22,7 @@ import threading
 from collections.abc import Iterator, Sequence
 from types import FrameType
 
-from sas.errors import SasError
+from sas.errors import SasError, escape_controls
 
 #: Sub-command modules, in the order ``sas --help`` lists them.
 COMMAND_MODULES: tuple[str, ...] = (
@@ -85,13 +85,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except SasError as error:
         if args.debug:
             raise
-        print(f"sas {args.command}: error: {error}", file=sys.stderr)
+        print(f"sas {args.command}: error: {escape_controls(str(error))}", file=sys.stderr)
         return 2
     except OSError as error:  # the file system refused (disk full, permissions): bad input
         if args.debug:
             raise
         where = f"{error.filename}: " if error.filename else ""
-        print(f"sas {args.command}: error: {where}{error.strerror or error}", file=sys.stderr)
+        text = escape_controls(f"{where}{error.strerror or error}")
+        print(f"sas {args.command}: error: {text}", file=sys.stderr)
         return 2
     except Terminated:
         print(f"sas {args.command}: terminated", file=sys.stderr)

@@ -6,20 +6,24 @@ a caret under the column, so that editors can jump to it and a reader sees it at
 
 from __future__ import annotations
 
-from sas.errors import InputError
+from sas.errors import InputError, escape_controls
 
 
 def caret_block(source_line: str, column: int) -> str:
-    """The source line and a caret under 1-based ``column`` (tabs kept so the caret lines up)."""
-    prefix = "".join(ch if ch == "\t" else " " for ch in source_line[: max(column - 1, 0)])
-    return f"  {source_line}\n  {prefix}^"
+    """The source line and a caret under 1-based ``column`` (tabs kept so the caret lines up;
+    control characters shown escaped, the caret under the escape)."""
+    shown = [escape_controls(ch, keep="\t") for ch in source_line]
+    before = shown[: max(column - 1, 0)]
+    prefix = "".join(ch if ch == "\t" else " " * len(ch) for ch in before)
+    return f"  {''.join(shown)}\n  {prefix}^"
 
 
 def located_message(
     file: str, line: int, column: int, severity: str, message: str, source_line: str
 ) -> str:
     """``FILE:LINE:COL: severity: message`` with the source line and a caret."""
-    return f"{file}:{line}:{column}: {severity}: {message}\n{caret_block(source_line, column)}"
+    head = escape_controls(f"{file}:{line}:{column}: {severity}: {message}", keep="")
+    return f"{head}\n{caret_block(source_line, column)}"
 
 
 class SchemaSyntaxError(InputError):

@@ -16,7 +16,9 @@ expected tokens and the source line.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import re
 import threading
 from pathlib import Path
 from typing import Any
@@ -260,6 +262,35 @@ class _AstBuilder:
         return Atom(tuple(parts), self._join(parts[0].span, parts[-1].span))
 
 
+def _through_final_dot(statements: tuple[Statement, ...], text: str) -> tuple[Statement, ...]:
+    """The statements with their spans extended to their final ``.`` (the grammar drops it), so
+    that a comment written before the ``.`` is known to lie inside its statement."""
+    line_starts = [0]
+    line_starts += [match.end() for match in re.finditer("\n", text)]
+    extended: list[Statement] = []
+    for statement in statements:
+        span = statement.span
+        if span is None:
+            extended.append(statement)
+            continue
+        index = line_starts[span.end_line - 1] + span.end_column
+        line = span.end_line
+        while index < len(text) and text[index] != ".":
+            if text[index] == "%":
+                index = text.find("\n", index)
+                index = len(text) if index < 0 else index
+                continue
+            if text[index] == "\n":
+                line += 1
+            index += 1
+        if index < len(text):
+            column = index - line_starts[line - 1] + 1
+            span = Span(span.file, span.line, span.column, line, column)
+            statement = dataclasses.replace(statement, span=span)
+        extended.append(statement)
+    return tuple(extended)
+
+
 def _source_line(text: str, line: int) -> str:
     lines = text.split("\n")
     return lines[line - 1].rstrip("\r") if 1 <= line <= len(lines) else ""
@@ -294,7 +325,8 @@ class SchemaParser:
         """Parse ``text`` (read from ``file``, used in spans and messages) into a SchemaFile."""
         with self._lock:
             statements: tuple[Statement, ...] = self._parse(text, file, "start")
-            return SchemaFile(file, statements, tuple(self._builder.comments))
+            comments = tuple(self._builder.comments)
+        return SchemaFile(file, _through_final_dot(statements, text), comments)
 
     def parse_task(self, text: str, file: str = "<task>") -> Term:
         """Parse a task written on its own, such as ``add(left,tomato)`` or ``pizza``."""

@@ -88,3 +88,22 @@ def test_an_interrupted_run_keeps_its_trace_up_to_the_last_complete_cycle(
     end = trace.end()
     assert end is not None and end["status"] == "interrupted" and end["cycles"] == 4
     assert sorted(p.name for p in tmp_path.iterdir()) == ["run.jsonl"]
+
+
+TITLE = "\x1b]0;pwned\x07"
+
+
+@pytest.mark.parametrize("command", ["check", "fmt", "run"])
+def test_escape_sequences_in_a_schema_never_reach_the_terminal(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], command: str
+) -> None:
+    path = tmp_path / f"t{TITLE}.schema"
+    path.write_text(f"arms left.\n% {TITLE}\nobjects a.\nschema(t, <>, a.ok{TITLE}).\n")
+    main([command, str(path)])
+    captured = capsys.readouterr()
+    shown = captured.out + captured.err
+    assert "\x1b" not in shown and "\x07" not in shown
+    assert "\\x1b]0;pwned\\x07" in shown
+    if command == "check":  # the caret stays under the escaped character
+        line, caret = (row for row in shown.splitlines() if row.startswith("  "))
+        assert line[caret.index("^")] == "\\"

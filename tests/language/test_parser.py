@@ -123,7 +123,7 @@ def test_spans_point_at_the_source() -> None:
     assert isinstance(schema, Schema)
     assert schema.span is not None
     assert (schema.span.file, schema.span.line, schema.span.column) == ("f.schema", 2, 1)
-    assert (schema.span.end_line, schema.span.end_column) == (4, 9)
+    assert (schema.span.end_line, schema.span.end_column) == (4, 10)  # its final '.'
     item = schema.body[0]
     assert item.span is not None and (item.span.line, item.span.column) == (3, 4)
     releaser = item.releaser
