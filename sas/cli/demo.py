@@ -6,8 +6,10 @@
 2. **Execute** the learned task with both arms on the simulated robot (MuJoCo), the scene drawn
    from ``--seed``, while recording a video at 10 frames per simulated second with each arm's
    current subtask written on the frames.
-3. **Compare** (unless ``--fast``): the same scene with one arm, for the Table I row of each
-   condition and the dual-arm gain.
+3. **Compare** (unless ``--fast``): the same scene with both arms in the other executive mode
+   (``--look-ahead`` films the run with sas's look-ahead and compares contention alone, the
+   paper's mechanism; ``--no-look-ahead`` the other way round), and with one arm, for the
+   Table I rows of both modes side by side and their dual-arm gains.
 
 It prints each arm's timeline and the Table I rows, and writes into the output folder (named
 at the end): the learned LTM, ``demo.mp4``, a picture of the working memory while the arms
@@ -18,11 +20,13 @@ the table (``table1.png``).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 from pathlib import Path
 from typing import Any
 
 from sas.cli.numbers import SEED
+from sas.cli.options import add_look_ahead_option
 from sas.errors import InputError
 from sas.experiment.pizza import TEACH_SEED
 
@@ -39,7 +43,10 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--teach-seed", type=int, default=TEACH_SEED, help=f"seed of the teacher ({TEACH_SEED})"
     )
-    parser.add_argument("--fast", action="store_true", help="skip the single-arm comparison run")
+    parser.add_argument(
+        "--fast", action="store_true", help="skip the other mode's and the single-arm runs"
+    )
+    add_look_ahead_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -77,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
 
     from sas.experiment.figure import write_bar_chart, write_gantt
     from sas.experiment.pizza import learned_ltm, scene_of
-    from sas.experiment.table import render_lines, table_one
+    from sas.experiment.table import render_lines, render_modes, table_one
     from sas.experiment.trial import Condition, TrialConfig, run_trial
 
     if args.seed < 0 or args.teach_seed < 0:
@@ -87,14 +94,23 @@ def run(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     console.rule("[bold]1. teaching both arms (synthetic teacher)")
     schema = learned_ltm(out, args.teach_seed)
-    config = TrialConfig(str(schema), str(scene_of(schema)))
-    console.rule("[bold]2. executing with both arms in MuJoCo")
+    config = TrialConfig(str(schema), str(scene_of(schema)), look_ahead=args.look_ahead)
+    mode = _mode_name(config.look_ahead)
+    console.rule(f"[bold]2. executing with both arms in MuJoCo ({mode})")
     snapshot = _WMSnapshot()
     dual = run_trial(config, Condition.DUAL, args.seed, video=out / "demo.mp4", on_report=snapshot)
     results = [dual]
     _print_timeline(dual, console)
     if not args.fast:
-        console.rule("[bold]3. the same scene with one arm")
+        other = dataclasses.replace(config, look_ahead=not config.look_ahead)
+        console.rule(f"[bold]3. the same scene with both arms ({_mode_name(other.look_ahead)})")
+        second = run_trial(other, Condition.DUAL, args.seed)
+        console.print(
+            f"both arms, {_mode_name(other.look_ahead)}: {second.status} in "
+            f"{second.time_s:.1f} s (lower bound {second.bound.bound_s:.1f} s)",
+            markup=False,
+        )
+        console.rule("[bold]   and with one arm")
         single = run_trial(config, Condition.SINGLE, args.seed)
         console.print(
             f"{single.arms[0]} arm alone: {single.status} in {single.time_s:.1f} s",
@@ -103,7 +119,12 @@ def run(args: argparse.Namespace) -> int:
         results.append(single)
     table = table_one(results)
     console.rule("[bold]Table I")
-    for line in render_lines(table):
+    if args.fast:
+        lines = render_lines(table)
+    else:
+        tables = [(mode, table), (_mode_name(other.look_ahead), table_one([second, single]))]
+        lines = render_modes(sorted(tables, key=lambda t: t[0] != _mode_name(True)))
+    for line in lines:
         console.print(line, markup=False, soft_wrap=True)
     written = [schema.name, "demo.mp4"]
     if snapshot.snapshot:
@@ -113,7 +134,12 @@ def run(args: argparse.Namespace) -> int:
     write_bar_chart(table, out / "table1.png", f"seed {args.seed}")
     written += ["gantt.png", "table1.png"]
     console.print(f"wrote {', '.join(written)} in {out.resolve()}/", markup=False)
-    return 0 if all(r.success for r in results) else 1
+    runs = results if args.fast else [*results, second]
+    return 0 if all(r.success for r in runs) else 1
+
+
+def _mode_name(look_ahead: bool) -> str:
+    return "look-ahead" if look_ahead else "contention only"
 
 
 def _print_timeline(result: Any, console: Any) -> None:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 
 from sas.cli.lazy import LazyChoices
 from sas.cli.numbers import SEED
+from sas.cli.options import add_look_ahead_option
 from sas.errors import InputError
 
 if TYPE_CHECKING:
@@ -65,6 +66,7 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--video", metavar="FILE.mp4", help="record the run (--world mujoco), 10 frames/s"
     )
+    add_look_ahead_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -108,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
     if faults:  # the rest of the task goes on past a failed part, re-targeting reaches
         world = FaultInjector(world, faults)
         run_until_done = run_supervised
-    config = ExecutiveConfig(arms=arms, keep_going=bool(faults))
+    config = ExecutiveConfig(arms=arms, keep_going=bool(faults), look_ahead=args.look_ahead)
     executive = Executive(ltm, world, config, args.task)
     timeline = Timeline()
     start_positions = dict(world.positions())

@@ -31,7 +31,13 @@ TEACH_SEED = 2
 
 def register(parser: argparse.ArgumentParser) -> None:
     """Options and handler of ``sas experiment pizza``."""
-    parser.add_argument("--trials", type=int, default=10, help="scenes (seeds) to run (10)")
+    from sas.cli.options import add_look_ahead_option
+
+    parser.add_argument(
+        "--trials",
+        type=int,
+        help="trials (seeds) per condition (10; with --protocol paper 5)",
+    )
     parser.add_argument("--seed", type=int, default=0, help="first seed (0)")
     parser.add_argument(
         "--workers",
@@ -63,6 +69,14 @@ def register(parser: argparse.ArgumentParser) -> None:
         default=300.0,
         help="simulated time limit per trial (s)",
     )
+    parser.add_argument(
+        "--protocol",
+        default="randomised",
+        choices=("randomised", "paper"),
+        help="randomised: every seed in both conditions, two bottles a side (default); paper: "
+        "single-arm trials with every bottle in that arm's area, 3 left and 2 right in 5",
+    )
+    add_look_ahead_option(parser)
     parser.set_defaults(handler=run)
 
 
@@ -92,10 +106,12 @@ def run(args: argparse.Namespace) -> int:
 
     from sas.experiment.backends import make_backend
     from sas.experiment.store import ResultStore
-    from sas.experiment.trial import Condition, TrialConfig
+    from sas.experiment.trial import Condition, Protocol, TrialConfig
 
-    if args.trials < 1:
-        raise InputError(f"--trials must be at least 1, not {args.trials}")
+    protocol = Protocol(args.protocol)
+    trials = protocol.trials if args.trials is None else args.trials
+    if trials < 1:
+        raise InputError(f"--trials must be at least 1, not {trials}")
     if args.seed < 0:
         raise InputError(f"--seed must not be negative, not {args.seed}")
     console = Console(highlight=False)
@@ -108,6 +124,8 @@ def run(args: argparse.Namespace) -> int:
         str(scene_of(schema).resolve()),
         task=args.task,
         max_time_s=args.max_time,
+        look_ahead=args.look_ahead,
+        protocol=protocol,
     )
     store = ResultStore(out, _identity(config))
     store.open()
@@ -116,13 +134,14 @@ def run(args: argparse.Namespace) -> int:
         "dual": (Condition.DUAL,),
         "single": (Condition.SINGLE,),
     }[args.conditions]
-    seeds = range(args.seed, args.seed + args.trials)
+    seeds = range(args.seed, args.seed + trials)
     finished = store.finished()
     wanted = [(condition, seed) for seed in seeds for condition in conditions]
     jobs = [job for job in wanted if job not in finished]
     console.print(
         f"[bold]sas experiment pizza[/bold]: {len(wanted)} trials ({len(wanted) - len(jobs)} "
-        f"already in {out}), backend {args.backend}, {args.workers} workers"
+        f"already in {out}), protocol {protocol.value}, look-ahead "
+        f"{'on' if config.look_ahead else 'off'}, backend {args.backend}, {args.workers} workers"
     )
     backend = make_backend(args.backend, args.workers, args.address)
     _run_with_progress(backend, config, jobs, store, finished, console)
@@ -151,6 +170,8 @@ def _identity(config: Any) -> dict[str, Any]:
         "task": config.task,
         "max_time_s": config.max_time_s,
         "single_arms": list(config.single_arms),
+        "look_ahead": config.look_ahead,
+        "protocol": config.protocol.value,
     }
 
 
@@ -177,8 +198,7 @@ def _run_with_progress(
             progress.advance(task)
             if not result.success:
                 progress.console.print(
-                    f"  {result.condition.value} seed {result.seed}: {result.status} "
-                    f"({result.reason})",
+                    f"  {result.condition.value} seed {result.seed}: {result.failure_reason}",
                     soft_wrap=True,
                 )
 

@@ -39,6 +39,7 @@ CSV_FIELDS = (
     "cycles",
     "wall_s",
     "reason",
+    "failure",
 )
 
 
@@ -103,12 +104,18 @@ class ResultStore:
                     "cycles": r.cycles,
                     "wall_s": f"{r.wall_s:.2f}",
                     "reason": r.reason,
+                    "failure": r.failure_reason,
                 }
             )
         write_atomic(self.folder / "results.csv", buffer.getvalue())
         document = {
             "config": self.config,
             "table": table,
+            "failed": [
+                {"condition": r.condition.value, "seed": r.seed, "reason": r.failure_reason}
+                for r in results
+                if not r.success
+            ],
             "trials": [r.to_data() for r in results],
         }
         write_atomic(self.folder / "results.json", json.dumps(document, indent=1) + "\n")

@@ -128,6 +128,32 @@ def render_lines(table: TableOne) -> list[str]:
     return lines
 
 
+def render_modes(tables: Sequence[tuple[str, TableOne]]) -> list[str]:
+    """The dual-arm row of Table I in several executive modes (e.g. with the look-ahead and
+    contention only) side by side: success, time, time above the lower bound, gain."""
+    lines = [
+        f"{'dual-arm':24s}{'success':>10s}{'time [s] (mean ± std)':>26s}"
+        f"{'over bound':>12s}{'gain':>10s}"
+    ]
+    for name, table in tables:
+        dual = table.row(Condition.DUAL)
+        if dual is None:
+            continue
+        lines.append(
+            f"{name:24s}{dual.successes:>5d}/{dual.trials:<4d}"
+            f"{dual.mean_s:>17.1f} ± {dual.std_s:<6.2f}"
+            f"{_percent(table.bound_excess):>12s}{_percent(table.gain):>10s}"
+        )
+    single = next((t.row(Condition.SINGLE) for _, t in tables if t.row(Condition.SINGLE)), None)
+    if single is not None:
+        lines.append(
+            f"{'single-arm':24s}{single.successes:>5d}/{single.trials:<4d}"
+            f"{single.mean_s:>17.1f} ± {single.std_s:<6.2f}"
+        )
+    lines.append("paper: dual-arm 281.6 ± 13.83 s, single-arm 332.4 ± 28.05 s, gain 18.04 %")
+    return lines
+
+
 def _percent(value: float) -> str:
     return "n/a" if math.isnan(value) else f"{100.0 * value:.2f} %"
 

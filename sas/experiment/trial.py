@@ -33,11 +33,32 @@ class Condition(enum.Enum):
     DUAL = "dual"
 
 
+class Protocol(enum.Enum):
+    """How the trials of Table I are drawn.
+
+    ``randomised`` (sas's): every seed's scene, two bottles on each side, runs in both
+    conditions, the single arm alternating with the seed. ``paper`` (Sec. IV): single-arm trials
+    have every bottle in that arm's own area, the left arm for seeds ``s % 5 < 3`` and the right
+    for the others (3 left and 2 right in any 5 consecutive seeds); dual-arm trials draw the
+    bottles over both sides.
+    """
+
+    RANDOMISED = "randomised"
+    PAPER = "paper"
+
+    @property
+    def trials(self) -> int:
+        """Its number of trials per condition by default (the paper's 5, sas's 10)."""
+        return 5 if self is Protocol.PAPER else 10
+
+
 @dataclass(frozen=True)
 class TrialConfig:
     """What every trial of an experiment shares: the learned LTM (``.schema`` with its sidecar),
     the scene file, the world, the task (None: the LTM's top-level one), a simulated time limit
-    (s), and the arms single-arm trials alternate over."""
+    (s), the arms single-arm trials alternate over, whether the executive's look-ahead promises
+    shared objects (:mod:`sas.executive.lookahead`; off: contention alone, the paper's
+    mechanism), and the protocol drawing the trials."""
 
     ltm_path: str
     scene_path: str
@@ -45,12 +66,24 @@ class TrialConfig:
     task: str | None = None
     max_time_s: float = 300.0
     single_arms: tuple[str, ...] = ("left", "right")
+    look_ahead: bool = True
+    protocol: Protocol = Protocol.RANDOMISED
 
     def arms(self, condition: Condition, seed: int) -> tuple[str, ...] | None:
-        """The arms of a trial: None (all) for dual, one arm by seed parity for single."""
+        """The arms of a trial: None (all) for dual; for single one arm, by seed parity
+        (randomised) or 3 left and 2 right in every 5 seeds (paper)."""
         if condition is Condition.DUAL:
             return None
+        if self.protocol is Protocol.PAPER:
+            return (self.single_arms[0] if seed % 5 < 3 else self.single_arms[-1],)
         return (self.single_arms[seed % len(self.single_arms)],)
+
+    def bottle_area(self, condition: Condition, seed: int) -> str | None:
+        """The one area every bottle of the trial stands in (None: drawn over both sides)."""
+        arms = self.arms(condition, seed)
+        if self.protocol is Protocol.PAPER and arms is not None:
+            return arms[0]
+        return None
 
 
 @dataclass(frozen=True)
@@ -82,12 +115,23 @@ class TrialResult:
     contact_episodes: int
     intervals: tuple[Interval, ...]
     bound: LowerBound
+    failures: tuple[str, ...] = ()
     wall_s: float = field(default=0.0, compare=False)
 
     @property
     def success(self) -> bool:
-        """Whether the root task retired (its postcondition held) in time."""
-        return self.status == "done"
+        """Whether the root task retired (its postcondition held) in time and the physics shows
+        no failure (:mod:`sas.sim.outcome`)."""
+        return self.status == "done" and not self.failures
+
+    @property
+    def failure_reason(self) -> str:
+        """Why the trial failed ("" if it succeeded)."""
+        if self.success:
+            return ""
+        if self.status != "done":
+            return f"{self.status}: {self.reason}"
+        return "; ".join(self.failures)
 
     def to_data(self) -> dict[str, Any]:
         """Plain data (JSON)."""
@@ -107,6 +151,7 @@ class TrialResult:
                 "hold_s": self.bound.hold_s,
                 "held_object": self.bound.held_object,
             },
+            "failures": list(self.failures),
             "wall_s": self.wall_s,
         }
 
@@ -141,6 +186,7 @@ class TrialResult:
                 float(bound["hold_s"]),
                 None if bound["held_object"] is None else str(bound["held_object"]),
             ),
+            tuple(str(f) for f in data.get("failures", ())),
             float(data.get("wall_s", 0.0)),
         )
 
@@ -258,9 +304,12 @@ def run_trial(
     ltm = load_ltm(config.ltm_path)
     scene = load_scene(config.scene_path)
     arms = config.arms(condition, seed)
-    world = make_world(config.world, WorldRequest(ltm, scene, seed, arms))
+    request = WorldRequest(ltm, scene, seed, arms, config.bottle_area(condition, seed))
+    world = make_world(config.world, request)
     initial = world.facts()
-    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), config.task)
+    executive = Executive(
+        ltm, world, ExecutiveConfig(arms=arms, look_ahead=config.look_ahead), config.task
+    )
     recorder = _Recorder(executive, world)
     symbolic = config.world == "symbolic"
     dt_s = None if symbolic else executive.config.period_s
@@ -281,6 +330,12 @@ def run_trial(
         else LowerBound(0.0, (), 0.0, None)
     )
     contacts = getattr(world, "contacts", None)
+    failures: tuple[str, ...] = ()
+    if config.world == "mujoco" and result.status.value == "done" and root is not None:
+        from sas.sim.outcome import physical_failures, required_toppings
+
+        wanted = required_toppings(recorder.nodes[root].makes)
+        failures = physical_failures(world, wanted)  # type: ignore[arg-type]
     return TrialResult(
         condition,
         seed,
@@ -292,5 +347,6 @@ def run_trial(
         int(contacts.episodes) if contacts is not None else 0,
         tuple(sorted(recorder.intervals, key=lambda i: (i.start_s, i.arm, i.task))),
         bound,
+        failures,
         time.perf_counter() - started,
     )

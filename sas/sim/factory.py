@@ -16,8 +16,9 @@ if TYPE_CHECKING:
 
 
 def from_request(request: WorldRequest) -> MujocoWorld:
-    """The MuJoCo world of a request: objects drawn from its seed, parameters from the LTM's
-    sidecars, the requested arms."""
+    """The MuJoCo world of a request: objects drawn from its seed (every bottle in
+    ``request.bottle_area`` if it names one), parameters from the LTM's sidecars, the requested
+    arms."""
     kitchen_objects = {PIZZA, *BOTTLES}
     missing = [name for name in request.ltm.objects if name not in kitchen_objects]
     if missing:
@@ -25,7 +26,8 @@ def from_request(request: WorldRequest) -> MujocoWorld:
             f"the MuJoCo kitchen has no {', '.join(missing)} "
             f"(objects: {', '.join(sorted(kitchen_objects))})"
         )
-    kitchen = KitchenSim.build(draw_object_positions(request.seed), seed=request.seed)
+    areas_of = {b: request.bottle_area for b in BOTTLES} if request.bottle_area else None
+    kitchen = KitchenSim.build(draw_object_positions(request.seed, areas_of), seed=request.seed)
     arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
     areas = WorkAreas.of_scene(request.scene, arms)
     return MujocoWorld(kitchen, learned_parameters(request.ltm), arms, work_areas=areas)

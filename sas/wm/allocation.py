@@ -19,6 +19,7 @@ from sas.wm.conditions import atoms, reads_done
 from sas.wm.node import NodeKind, WMNode
 from sas.wm.table import NONE
 from sas.world.protocol import BehaviourSpec
+from sas.world.workable import workable_arms
 
 
 class Allocation(AliveState):
@@ -44,7 +45,7 @@ class Allocation(AliveState):
         if arm_variable is None:
             terms = [task]
         else:
-            terms = [substitute(task, {arm_variable: Const(arm)}) for arm in self.arms]
+            terms = [substitute(task, {arm_variable: Const(arm)}) for arm in self._capable(task)]
         found: Candidates = []
         for term in terms:
             methods = self.ltm.methods(term)
@@ -55,6 +56,18 @@ class Allocation(AliveState):
             if primitive is not None:
                 found.append((primitive.task, None))
         return found
+
+    def _capable(self, task: Term) -> tuple[str, ...]:
+        """The arms that may work at every object ``task`` names, as the world's workable facts
+        tell (the paper allocates one instance per capable arm); all arms if none may, so that
+        the refusal says why."""
+        names = self._object_names(task.args if isinstance(task, Compound) else ())
+        capable = tuple(
+            arm
+            for arm in self.arms
+            if all(arm in workable_arms(self.facts, name, self.arms) for name in names)
+        )
+        return capable or self.arms
 
     def _arm_variable(self, task: Term) -> str | None:
         if not self.arms:

@@ -28,12 +28,15 @@ WORLD_FACTORIES: dict[str, str] = {
 @dataclass(frozen=True)
 class WorldRequest:
     """What a world is built from: the LTM to run, the scene, the seed of the trial and, if
-    given, the arms the run may use (None: all)."""
+    given, the arms the run may use (None: all) and the one table area every bottle stands in
+    (None: the world's own layout; the paper's single-arm trials, in worlds that draw their
+    objects)."""
 
     ltm: LTM
     scene: Scene
     seed: int
     arms: tuple[str, ...] | None = None
+    bottle_area: str | None = None
 
 
 def world_names() -> tuple[str, ...]:
