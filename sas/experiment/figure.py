@@ -52,7 +52,7 @@ def write_gantt(result: TrialResult, path: str | Path) -> None:
     """The Gantt chart of one trial's behaviours at ``path``."""
     from sas.viz.figure_io import save_figure
     from sas.viz.gantt import draw_gantt
-    from sas.viz.run_timeline import Bar, RunTimeline, plain_task
+    from sas.viz.run_timeline import Bar, RunTimeline, Wait, plain_task
 
     bars = tuple(
         Bar(
@@ -67,7 +67,11 @@ def write_gantt(result: TrialResult, path: str | Path) -> None:
         )
         for index, interval in enumerate(result.intervals)
     )
-    timeline = RunTimeline(result.arms, bars, (), result.time_s, result.status)
+    waits = tuple(
+        Wait(w.arm, -index - 1, w.task, w.resource, w.rival, w.start_s, w.end_s)
+        for index, w in enumerate(result.waits)
+    )
+    timeline = RunTimeline(result.arms, bars, waits, result.time_s, result.status)
     title = (
         f"{result.condition.value}-arm trial, seed {result.seed}: {result.status} in "
         f"{result.time_s:.1f} s (lower bound {result.bound.bound_s:.1f} s)"

@@ -102,6 +102,25 @@ class Interval:
 
 
 @dataclass(frozen=True)
+class WaitInterval:
+    """A behaviour of ``arm`` kept waiting, ``start_s``..``end_s``: by the executive for an
+    object (``resource``: held by, or promised to, ``rival``), or by the world at a segment's
+    start or at the pizza's rim for the space over the pizza (``resource`` ``space over the
+    pizza``, ``rival`` what it waits for)."""
+
+    arm: str
+    task: str
+    resource: str
+    rival: str
+    start_s: float
+    end_s: float
+
+
+#: The resource of the world's waits for the space over the pizza.
+SHARED_SPACE = "space over the pizza"
+
+
+@dataclass(frozen=True)
 class TrialResult:
     """The outcome of one trial (see the module docstring); ``wall_s`` is not compared."""
 
@@ -116,6 +135,7 @@ class TrialResult:
     intervals: tuple[Interval, ...]
     bound: LowerBound
     failures: tuple[str, ...] = ()
+    waits: tuple[WaitInterval, ...] = ()
     wall_s: float = field(default=0.0, compare=False)
 
     @property
@@ -152,6 +172,7 @@ class TrialResult:
                 "held_object": self.bound.held_object,
             },
             "failures": list(self.failures),
+            "waits": [vars(w) for w in self.waits],
             "wall_s": self.wall_s,
         }
 
@@ -187,6 +208,17 @@ class TrialResult:
                 None if bound["held_object"] is None else str(bound["held_object"]),
             ),
             tuple(str(f) for f in data.get("failures", ())),
+            tuple(
+                WaitInterval(
+                    str(w["arm"]),
+                    str(w["task"]),
+                    str(w["resource"]),
+                    str(w["rival"]),
+                    float(w["start_s"]),
+                    float(w["end_s"]),
+                )
+                for w in data.get("waits", ())
+            ),
             float(data.get("wall_s", 0.0)),
         )
 
@@ -207,13 +239,20 @@ class _Recorder:
     spans: list[Span] = field(default_factory=list)
     intervals: list[Interval] = field(default_factory=list)
     waited: dict[int, float] = field(default_factory=dict)
+    world_waits: list[WaitInterval] = field(default_factory=list)
+    open_world_waits: dict[int, tuple[str, str, str, float]] = field(default_factory=dict)
+    timeline: Any = None
 
     def __post_init__(self) -> None:
+        from sas.viz.run_timeline import ReportTimeline
+
         for record in self.executive.wm.records():
             self._keep(record.id)
+        self.timeline = ReportTimeline(tuple(self.executive.arms))
 
     def add(self, report: CycleReport) -> None:
-        self._note_waits()
+        self.timeline.add(report)
+        self._note_waits(report.time_s)
         for allocation in report.allocated:
             self._keep(allocation.node_id)
         for ended in (*report.ended, *report.stopped):
@@ -229,18 +268,41 @@ class _Recorder:
                 spec.objects,
             )
 
-    def finish(self, time_s: float) -> None:
+    def finish(self, time_s: float, status: str) -> tuple[WaitInterval, ...]:
+        """Close what still runs; every wait of the run, in start order."""
         for node_id in list(self.running):
             self._close(node_id, time_s, "running")
+        for node_id in list(self.open_world_waits):
+            self._close_world_wait(node_id, time_s)
+        decided = self.timeline.finish(status, time_s).waits
+        waits = [
+            WaitInterval(w.arm, w.task, w.resource, w.rival, w.start_s, w.end_s)
+            for w in decided
+            if w.end_s > w.start_s
+        ]
+        waits += [w for w in self.world_waits if w.end_s > w.start_s]
+        return tuple(sorted(waits, key=lambda w: (w.start_s, w.arm, w.task)))
 
-    def _note_waits(self) -> None:
+    def _note_waits(self, time_s: float) -> None:
         behaviour_of = getattr(self.world, "behaviour", None)
         if behaviour_of is None:
             return
-        for node_id, (arm, *_) in self.running.items():
+        for node_id, (arm, task, *_) in self.running.items():
             behaviour = behaviour_of(arm)
-            if behaviour is not None and behaviour.spec.node_id == node_id:
-                self.waited[node_id] = float(getattr(behaviour, "waited_s", 0.0))
+            if behaviour is None or behaviour.spec.node_id != node_id:
+                continue
+            self.waited[node_id] = float(getattr(behaviour, "waited_s", 0.0))
+            blocker = getattr(behaviour, "waiting_for", None)
+            still = self.open_world_waits.get(node_id)
+            if still is not None and (blocker is None or blocker != still[2]):
+                self._close_world_wait(node_id, time_s)
+                still = None
+            if blocker is not None and still is None:
+                self.open_world_waits[node_id] = (arm, task, str(blocker), time_s)
+
+    def _close_world_wait(self, node_id: int, end_s: float) -> None:
+        arm, task, blocker, start_s = self.open_world_waits.pop(node_id)
+        self.world_waits.append(WaitInterval(arm, task, SHARED_SPACE, blocker, start_s, end_s))
 
     def _keep(self, node_id: int) -> None:
         from sas.wm.conditions import atoms
@@ -258,6 +320,8 @@ class _Recorder:
         )
 
     def _close(self, node_id: int, end_s: float, status: str) -> None:
+        if node_id in self.open_world_waits:
+            self._close_world_wait(node_id, end_s)
         arm, task, start_s, segment, objects = self.running.pop(node_id)
         waited_s = min(self.waited.pop(node_id, 0.0), end_s - start_s)
         if status != "failure":  # a failed attempt is no work the task needed
@@ -322,7 +386,7 @@ def run_trial(
 
     with video_recording(world, video):
         result = run_until_done(executive, dt_s, cycles, observe)
-    recorder.finish(result.time_s)
+    waits = recorder.finish(result.time_s, result.status.value)
     root = executive.alive.root_task
     bound = (
         lower_bound(recorder.nodes, recorder.spans, root, initial)
@@ -348,5 +412,6 @@ def run_trial(
         tuple(sorted(recorder.intervals, key=lambda i: (i.start_s, i.arm, i.task))),
         bound,
         failures,
+        waits,
         time.perf_counter() - started,
     )

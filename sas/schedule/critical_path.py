@@ -20,7 +20,9 @@ object: its holders) to the next job's units that take it (the take; its holders
 follows one order of each, so it takes at least the heaviest path of that order: the critical
 path is that of the order with the lightest one (orders whose edges close a cycle cannot happen
 and are skipped). With more than ``MAX_ORDERS`` orders the objects, then the capacities, are left
-out (a weaker bound, still a bound).
+out: a weaker bound, still a bound, but an order that no longer tells the jobs apart (the
+look-ahead then ties and leaves the object to contention). The chain names what was left out
+(``Chain.left_out``) and a :class:`ScheduleDegraded` warning says so.
 
 Two users: :mod:`sas.experiment.lower_bound` (measured durations of a finished run: the lower
 bound of Table I) and :mod:`sas.executive.lookahead` (estimated durations of the rest of a
@@ -32,12 +34,19 @@ from __future__ import annotations
 import graphlib
 import itertools
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
-#: At most this many orders are tried (one arm doing the pizza's 4 jobs: 4! hands x 4! pizza).
+#: At most this many orders are tried (7!). The pizza's are far fewer: one arm doing its 4 jobs
+#: has 4! orders of its hand times 4! of the pizza (576); two arms with 2 jobs each 2! x 2! x 4!
+#: (96). Eight jobs sharing one object (8! = 40320) already exceed it.
 MAX_ORDERS = 5040
+
+
+class ScheduleDegraded(UserWarning):
+    """More than :data:`MAX_ORDERS` orders: some sharings were left out of the critical path."""
 
 
 @dataclass(frozen=True)
@@ -60,6 +69,7 @@ class Chain:
 
     length: float
     units: tuple[int, ...]
+    left_out: tuple[str, ...] = ()
 
 
 def critical_path(
@@ -79,10 +89,18 @@ def critical_path(
     }
     facts_acyclic = _acyclic(after)
     best: Chain | None = None
-    for extra in _orders(ids, by_id, capacities, first or {}):
+    orders, left_out = _orders(ids, by_id, capacities, first or {})
+    if left_out:
+        warnings.warn(
+            f"critical path: more than {MAX_ORDERS} orders, so the sharing of "
+            f"{', '.join(left_out)} is left out (a weaker estimate that may not tell jobs apart)",
+            ScheduleDegraded,
+            stacklevel=2,
+        )
+    for extra in orders:
         path = _heaviest_path(ids, by_id, after, extra, facts_acyclic)
         if path is not None and (best is None or path.length < best.length):
-            best = path
+            best = Chain(path.length, path.units, left_out)
     return best
 
 
@@ -136,19 +154,23 @@ def _orders(
     by_id: Mapping[int, Unit],
     capacities: list[Sharing],
     first: Mapping[str, int],
-) -> list[Edges]:
-    """Extra edges for every order of the jobs in each sharing (module docstring)."""
+) -> tuple[list[Edges], tuple[str, ...]]:
+    """Extra edges for every order of the jobs in each sharing (module docstring), and the
+    sharings left out to stay within :data:`MAX_ORDERS`."""
     objects: list[Sharing] = []
     for name in sorted({o for i in ids for o in by_id[i].holds}):
         held = {i for i in ids if name in by_id[i].holds}
         parts = _parts(ids, by_id, held, held)
         if len(parts) > 1:
             objects.append((name, (), tuple(parts)))
-    sharings = capacities + objects
+    every = capacities + objects
+    sharings = every
     for fewer in (capacities, []):
         if math.prod(math.factorial(len(parts)) for _, _, parts in sharings) <= MAX_ORDERS:
             break
         sharings = fewer
+    kept = {name for name, _, _ in sharings}
+    left_out = tuple(name for name, _, _ in every if name not in kept)
     choices = [
         [
             (*fixed, *order)
@@ -165,7 +187,7 @@ def _orders(
                 for taker in next_part.takers:
                     extra.setdefault(taker, set()).update(before.givers)
         orders.append(extra)
-    return orders
+    return orders, left_out
 
 
 def _parts(

@@ -172,7 +172,7 @@ def _legend(figure: Figure, axes: object, colours: dict[str, str]) -> None:
             facecolor="none",
             edgecolor=WAIT_COLOUR,
             hatch="////",
-            label="waits for a contended object",
+            label="waits (for an object, or the space over the pizza)",
         )
     )
     figure.legend(

@@ -13,10 +13,13 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sas.errors import InputError
 from sas.trace.reader import read_header, read_lines
+
+if TYPE_CHECKING:
+    from sas.executive.report import CycleReport
 
 _RENAMED = re.compile(r"\b([A-Z][A-Za-z0-9]*)_[0-9]+\b")
 
@@ -167,6 +170,25 @@ class _Builder:
         bars = tuple(sorted(self.bars, key=lambda b: (b.start_s, b.node_id)))
         waits = tuple(sorted(self.waits, key=lambda w: (w.start_s, w.node_id)))
         return RunTimeline(self.arms, bars, waits, self.time_s, status)
+
+
+class ReportTimeline:
+    """The timeline built while a run goes, from each cycle's report (the trace line it makes),
+    for runs that write no trace (the trials of ``sas experiment``)."""
+
+    def __init__(self, arms: tuple[str, ...]) -> None:
+        self._builder = _Builder(arms)
+
+    def add(self, report: CycleReport) -> None:
+        """Take in one cycle."""
+        from sas.trace.format import cycle_line
+
+        self._builder.line(cycle_line(report))
+
+    def finish(self, status: str, end_s: float) -> RunTimeline:
+        """The timeline of the run, ended at ``end_s`` with ``status``."""
+        self._builder.time_s = end_s
+        return self._builder.finish(status)
 
 
 def timeline_of_lines(arms: tuple[str, ...], lines: Iterable[Mapping[str, Any]]) -> RunTimeline:

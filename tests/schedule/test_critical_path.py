@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+import math
+import warnings
+
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.schedule import Unit, critical_path
+from sas.schedule.critical_path import MAX_ORDERS, ScheduleDegraded
 
 f = frozenset
 
@@ -111,3 +116,19 @@ def test_the_best_order_is_the_best_of_the_orders_each_job_starts(units: list[Un
     firsts = [critical_path(units, facts, first={"pizza": job}) for job in holders]
     assert min(c.length for c in firsts if c is not None) == best.length
     assert all(c is None or c.length >= best.length for c in firsts)
+
+
+def test_beyond_max_orders_the_object_is_left_out_with_a_warning() -> None:
+    def pours(jobs: int) -> list[Unit]:
+        return [_unit(j, j, 1.0 + j, holds="pizza") for j in range(jobs)]
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        within = critical_path(pours(7), f())  # 7! = MAX_ORDERS orders: no warning
+    assert within is not None and within.left_out == ()
+    assert within.length == sum(1.0 + j for j in range(7))  # the pours one after another
+    with pytest.warns(ScheduleDegraded, match="sharing of pizza is left out"):
+        beyond = critical_path(pours(8), f())
+    assert beyond is not None and beyond.left_out == ("pizza",)
+    assert beyond.length == 8.0  # a weaker bound: the longest pour alone
+    assert math.factorial(7) == MAX_ORDERS
