@@ -49,12 +49,10 @@ class SharedAreaSettings:
     """``body_margin_m``: how close (m) to a spot's disc a link counts as over it (a link's
     radius); ``near_margin_m``: how close to it a segment's target must be for the segment to
     enter (a bottle whose rim is 5 cm from the pizza's: nearer ones are worked with the
-    forearm over the pizza; 0.10 m made pours wait for bottles that were no danger, +2.3 % of
-    the dual-arm time against +1.2 %, with no contact either way over dual seeds 0-39);
-    ``arrival_margin_m``: how close to it the hand of a holder comes before it pauses for an
-    arm over it (dual seeds 0, 1, 5, 60: 0.10 m, the bottle's reach ahead of the hand, cost
-    9.2 % of dual-arm time over the lower bound, 0 m 7.3 %, both without contacts; -0.03 m
-    let seed 60's pour touch the leaving upper arm)."""
+    forearm over the pizza); ``arrival_margin_m``: how close to it the hand of a holder comes
+    before it pauses for an arm over it (at the rim: pausing earlier costs time, later lets a
+    pour touch an upper arm leaving the pizza). How the margins were chosen, and on which
+    runs: docs/execution.md, *Where the settings come from*."""
 
     body_margin_m: float = 0.04
     near_margin_m: float = 0.08

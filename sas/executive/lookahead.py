@@ -7,7 +7,7 @@ cheese on the right, the tomato's pour is ready first and would win the pizza; b
 right arm, holding the oil, waits through the tomato's pour, pours, puts the oil back and only
 then takes the cheese, which has been free to go since the tomato was poured. Pouring the oil
 first lets the right arm put the oil back while the tomato is poured, so the cheese follows it at
-once (dual seed 4: 31.2 s against 28.3 s). Neither proximity nor the awaited depth can see this:
+once (measured in docs/execution.md). Neither proximity nor the awaited depth can see this:
 it depends on which arm will do the cheese.
 
 So an object named in a schema's ``uses`` is *promised* to one job (root step instance, such as

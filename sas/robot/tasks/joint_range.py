@@ -3,9 +3,10 @@
 Desired velocity ``gain * (clip(q, low + margin, high - margin) - q)`` on each joint of the
 arms that have a target: zero well inside the range, pulling back once a joint comes within
 ``margin_rad`` of a limit. Why: the one-step DLS follows the hand wherever the joints drift,
-and on a lift-and-carry to the far side (single-arm seeds 29 and 77) the drift ran the elbow
-into its stretched limit (0 rad, a singularity) together with the wrist and the torso pitch;
-the hand then fell 10-40 cm behind and the arm swung through the body. The pull back keeps
+and on a lift-and-carry to the far side the drift can run the elbow into its stretched limit
+(0 rad, a singularity) together with the wrist and the torso pitch; the hand then falls
+behind and the arm swings through the body (the runs this was found on: docs/execution.md,
+*Where the settings come from*). The pull back keeps
 room to follow; where the hands need a joint at its limit anyway, the IK saturates it
 (:mod:`sas.robot.ik`). The margin (0.3 rad) is below the home posture's distance from any
 limit (the elbow is 0.34 rad from fully bent), so the natural posture is left alone.
