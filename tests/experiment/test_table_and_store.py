@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -12,7 +13,7 @@ import pytest
 from sas.errors import InputError
 from sas.experiment.lower_bound import LowerBound
 from sas.experiment.store import ResultStore
-from sas.experiment.table import render_lines, table_one
+from sas.experiment.table import render_lines, render_modes, table_one
 from sas.experiment.trial import Condition, Interval, TrialResult
 
 
@@ -96,3 +97,39 @@ def test_a_folder_of_another_configuration_is_refused(tmp_path: Path) -> None:
     ResultStore(tmp_path, {"ltm_sha256": "abc"}).open()
     with pytest.raises(InputError, match="another configuration"):
         ResultStore(tmp_path, {"ltm_sha256": "def"}).open()
+
+
+def test_a_physical_failure_fails_a_retired_trial_and_results_json_gives_its_reason(
+    tmp_path: Path,
+) -> None:
+    good = _result(Condition.DUAL, 0, 20.0)
+    dropped = dataclasses.replace(
+        _result(Condition.DUAL, 1, 21.0), failures=("oil is on the floor (centre at z = 0.09 m)",)
+    )
+    assert good.success and not dropped.success
+    assert dropped.failure_reason == "oil is on the floor (centre at z = 0.09 m)"
+    assert TrialResult.from_data(dropped.to_data()) == dropped
+    row = table_one([good, dropped]).row(Condition.DUAL)
+    assert row is not None and row.successes == 1 and row.mean_s == 20.0
+    store = ResultStore(tmp_path, {"experiment": "test"})
+    store.open()
+    store.write_results([good, dropped], table_one([good, dropped]).to_data())
+    document = json.loads((tmp_path / "results.json").read_text())
+    assert document["failed"] == [
+        {"condition": "dual", "seed": 1, "reason": "oil is on the floor (centre at z = 0.09 m)"}
+    ]
+    rows = list(csv.DictReader((tmp_path / "results.csv").open()))
+    assert [r["failure"] for r in rows] == ["", "oil is on the floor (centre at z = 0.09 m)"]
+
+
+def test_both_modes_side_by_side() -> None:
+    single = _result(Condition.SINGLE, 0, 40.0)
+    planned = table_one([_result(Condition.DUAL, 0, 27.0), single])
+    contention = table_one([_result(Condition.DUAL, 0, 30.0), single])
+    lines = render_modes([("look-ahead", planned), ("contention only", contention)])
+    look_ahead, contention_only = lines[1], lines[2]
+    assert look_ahead.startswith("look-ahead") and "27.0" in look_ahead
+    assert f"{100 * (40 / 27 - 1):.2f} %" in look_ahead
+    assert contention_only.startswith("contention only") and "33.33 %" in contention_only
+    assert "11.11 %" in contention_only  # 30 s against its bound of 27 s
+    assert lines[3].startswith("single-arm") and "40.0" in lines[3]
