@@ -35,12 +35,14 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
+import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from sas.language.ast import Const, Term
 from sas.ltm import LTM, Method, term_str
-from sas.schedule.critical_path import Unit, critical_path
+from sas.schedule.critical_path import ScheduleDegraded, Unit, critical_path
 from sas.wm.alive import Alive
 from sas.wm.conditions import atoms, facts_made
 from sas.wm.node import NodeKind, NodeState, WMNode
@@ -49,7 +51,8 @@ from sas.world.workable import workable_arms
 #: Look-ahead lengths closer than this are a tie.
 TIE = 1e-9
 
-#: At most this many choices of instances for the steps not committed yet are tried.
+#: At most this many choices of instances for the steps not committed yet are tried (the pizza
+#: with two arms: 2^4 = 16); beyond it a :class:`ScheduleDegraded` warning says so.
 MAX_ASSIGNMENTS = 64
 
 _ENDED = (NodeState.DONE, NodeState.FAILED)
@@ -144,6 +147,14 @@ class Promises:
         facts = frozenset(self.alive.facts) - frozenset(
             fact for options in steps for job in options for fact in job.in_use
         )
+        choices = math.prod(len(options) for options in steps)
+        if choices > MAX_ASSIGNMENTS:
+            warnings.warn(
+                f"look-ahead for {obj}: {choices} choices of instances, only the first "
+                f"{MAX_ASSIGNMENTS} are tried (the estimate may miss the best one)",
+                ScheduleDegraded,
+                stacklevel=2,
+            )
         assignments = list(itertools.islice(itertools.product(*steps), MAX_ASSIGNMENTS))
         rests: list[tuple[float, _Job]] = []
         for job in rivals:

@@ -11,6 +11,7 @@ from sas.executive.lookahead import shared_objects
 from sas.executive.report import CycleReport
 from sas.ltm import load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
+from sas.schedule.critical_path import ScheduleDegraded
 from sas.testing import check_cycle
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
@@ -182,3 +183,20 @@ def test_on_a_divided_table_the_look_ahead_pours_in_the_faster_order(
         assert time_with <= time_without + 1e-9
     else:
         assert time_with <= time_without + 1e-9
+
+
+def test_a_look_ahead_over_too_many_choices_warns() -> None:
+    later = [f"c{k}" for k in range(4)]  # 4 steps not committed, on any of 3 arms: 81 choices
+    text = HAND_ON.replace("arms left, right.", "arms left, right, third.")
+    text = text.replace("objects pizza, a, b, c.", f"objects pizza, a, b, {', '.join(later)}.")
+    text = text.replace(
+        "(job(right,c), a.used)>,\n       a.used & b.used & c.used)",
+        ", ".join(f"(job(A,{c}), a.used)" for c in later) + ">, a.used & b.used)",
+    )
+    arms = ("left", "right", "third")
+    world = ScriptedWorld(arms, facts={f"{arm}.hand.free" for arm in arms})
+    ex = Executive(LTM.from_text(text, "t.schema"), world, ExecutiveConfig())
+    ex.cycle()
+    world.finish("left", add={"left.a.taken"}, remove={"left.hand.free"})
+    with pytest.warns(ScheduleDegraded, match="81 choices of instances, only the first 64"):
+        ex.cycle()
