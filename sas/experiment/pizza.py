@@ -21,11 +21,8 @@ from typing import Any
 from sas.cli.numbers import integer_in, number_in
 from sas.errors import InputError
 
-#: The synthetic teacher's seed used by default. The teacher's pre-grasp point (2 cm behind the
-#: bottle in world x, with +-1 cm jitter per axis) can bring a finger over the bottle's cap
-#: (the fingers clear a bottle by 12 mm): with seed 0 the tomato is approached 14 mm (left arm)
-#: and 17.5 mm (right arm) off its axis and gets tipped in the hand, so its pour misses the
-#: kitchen's pouring angle. Seed 2's approaches all pass within 8 mm (docs/execution.md).
+#: The synthetic teacher's seed used by default; why 2, and Table I over teacher seeds 0-4:
+#: docs/execution.md.
 TEACH_SEED = 2
 
 

@@ -18,7 +18,8 @@ class MujocoWorldSettings:
     shoulder, off the table), out of the working arm's way (held there in the world: resting in
     the torso's frame instead makes the IK lose both arms on far reaches). The hand rests at
     table height: 10 cm higher, the working forearm touched its fingers when it reached over
-    it for a bottle at the far side (single-arm seed 59). The controller's
+    it for a bottle at the far side (docs/execution.md, *Where the settings come from*). The
+    controller's
     ramp limits are raised above the teacher's hand speeds (the primitives are smooth: the ramp
     only guards against jumps), and one DLS iteration per control step is enough to track
     targets that move at most a centimetre a step (two give the same runs, 20 % slower).

@@ -195,7 +195,7 @@ def test_a_look_ahead_over_too_many_choices_warns() -> None:
     )
     arms = ("left", "right", "third")
     world = ScriptedWorld(arms, facts={f"{arm}.hand.free" for arm in arms})
-    ex = Executive(LTM.from_text(text, "t.schema"), world, ExecutiveConfig())
+    ex = Executive(ltm_from_text(text, "t.schema"), world, ExecutiveConfig())
     ex.cycle()
     world.finish("left", add={"left.a.taken"}, remove={"left.hand.free"})
     with pytest.warns(ScheduleDegraded, match="81 choices of instances, only the first 64"):

@@ -74,11 +74,11 @@ class _World:
 
 def test_a_segment_held_at_its_start_for_the_space_over_the_pizza_is_a_wait() -> None:
     from sas.executive import Executive, ExecutiveConfig
-    from sas.ltm import LTM
+    from sas.ltm import load_ltm
     from sas.world.factory import WorldRequest, make_world
     from sas.world.scene import load_scene
 
-    ltm = LTM.load(shipped_ltm("pizza.schema"))
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
     executive = Executive(
         ltm, make_world("symbolic", WorldRequest(ltm, scene, 0)), ExecutiveConfig()

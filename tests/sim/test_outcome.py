@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from sas.executive import Executive, ExecutiveConfig, run_until_done
-from sas.ltm import LTM
+from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.sim.layout import TABLE_Y_M
 from sas.sim.mujoco_world import MujocoWorld
@@ -21,7 +21,7 @@ from tests.experiment.learned_task import seed_with, teach_topping
 
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> LTM:
-    return LTM.load(teach_topping(tmp_path_factory.mktemp("learned"), seed=3))
+    return load_ltm(teach_topping(tmp_path_factory.mktemp("learned"), seed=3))
 
 
 def _world(ltm: LTM, seed: int) -> MujocoWorld:
