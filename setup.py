@@ -12,5 +12,8 @@ DATA_FOLDERS = {"grammar": "grammar", "ltm": "ltm", "robots": "robots"}
 setup(
     packages=find_packages(include=["sas", "sas.*"]) + [f"sas.assets.{n}" for n in DATA_FOLDERS],
     package_dir={f"sas.assets.{n}": folder for n, folder in DATA_FOLDERS.items()},
-    package_data={f"sas.assets.{n}": ["**/*"] for n in DATA_FOLDERS},
+    package_data={
+        **{f"sas.assets.{n}": ["**/*"] for n in DATA_FOLDERS},
+        "sas.web": ["static/*"],  # the browser view's page
+    },
 )

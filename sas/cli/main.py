@@ -31,6 +31,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "show",
     "run",
     "replay",
+    "serve",
     "teach",
     "wm",
     "timeline",

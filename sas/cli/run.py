@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 from sas.cli.lazy import LazyChoices
 from sas.cli.numbers import SEED
 from sas.cli.options import add_look_ahead_option
+from sas.cli.serve import ServedRun, add_server_options
 from sas.errors import InputError
 
 if TYPE_CHECKING:
@@ -67,6 +68,10 @@ def register(subparsers: Any) -> None:
         "--video", metavar="FILE.mp4", help="record the run (--world mujoco), 10 frames/s"
     )
     add_look_ahead_option(parser)
+    parser.add_argument(
+        "--serve", action="store_true", help="watch the run in a browser (see --host, --port)"
+    )
+    add_server_options(parser)
     parser.set_defaults(handler=run)
 
 
@@ -116,13 +121,14 @@ def run(args: argparse.Namespace) -> int:
     start_positions = dict(world.positions())
     dt_s = None if args.world == "symbolic" else executive.config.period_s
     recording = video_recording(world, args.video)
-    with recording, live_observer(executive, args.live, timeline.add) as observe:
+    header = trace_header(
+        executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
+    )
+    page = ServedRun(args, executive, world, header)
+    with page, recording, live_observer(executive, args.live, page.then(timeline.add)) as observe:
         if args.trace is None:
             result = run_until_done(executive, dt_s, args.max_cycles, observe)
         else:
-            header = trace_header(
-                executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
-            )
             writer = TraceWriter(args.trace, header)
             try:
                 with writer:
@@ -142,6 +148,7 @@ def run(args: argparse.Namespace) -> int:
                     )
                 raise
     _print(executive, scene, start_positions, timeline, result, args)
+    page.finished(result.status.value, result.reason or "")
     return 0 if result.status.value == "done" else 1
 
 

@@ -12,21 +12,12 @@ per second of simulated time keeps rendering short. :func:`video_recording` wrap
 from __future__ import annotations
 
 import contextlib
-import re
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 from sas.errors import InputError
-
-_SEGMENT = re.compile(r"^segment\((.*),\d+\)$")
-
-
-def subtask_of(task: str) -> str:
-    """The subtask a learned segment is part of (``segment(subtask(left,take,tomato),2)`` ->
-    ``subtask(left,take,tomato)``); any other task as it is."""
-    match = _SEGMENT.match(task)
-    return match.group(1) if match else task
+from sas.viz.overlay import subtask_of
 
 
 class VideoRecorder:

@@ -95,6 +95,45 @@ class ReplayWorld:
 _MALFORMED = (KeyError, TypeError, ValueError, AttributeError, IndexError)
 
 
+class Replayer:
+    """A fresh executive built from a trace header, fed recorded cycle lines one at a time.
+
+    :meth:`Trace.replay` drives one over a file; a viewer of a live run drives one over the
+    lines as they come (``source`` names them in messages).
+    """
+
+    def __init__(self, header: Mapping[str, Any], source: str) -> None:
+        self.source = source
+        try:
+            ltm = ltm_from_text(header["ltm_text"], f"{source}#ltm")
+            config = ExecutiveConfig.from_data(header["config"])
+            self.world = ReplayWorld(tuple(header["world_arms"]))
+            self.executive = Executive(ltm, self.world, config, header["task"])
+        except _MALFORMED as error:
+            raise InputError(f"{source}: malformed trace header: {error!r}") from error
+
+    def step(self, line: dict[str, Any]) -> CycleReport:
+        """Replay the recorded cycle ``line``: :class:`InputError` if it has the wrong shape,
+        :class:`TraceMismatchError` if it does otherwise than recorded."""
+        try:  # a line of the wrong shape fails somewhere in the cycle it feeds
+            self.world.load(line)
+            for target, factor in line.get("cues", ()):
+                self.executive.raise_magnitude(target, factor)
+            report = self.executive.cycle()
+            replayed = outputs_of(cycle_line(report))
+            recorded = outputs_of(line)
+        except _MALFORMED as error:
+            raise InputError(
+                f"{self.source}: malformed cycle line {line.get('cycle')!r}: {error!r}"
+            ) from error
+        if replayed != recorded:
+            raise TraceMismatchError(
+                f"{self.source}: cycle {line.get('cycle')} replays differently: "
+                f"{_difference(recorded, replayed)}"
+            )
+        return report
+
+
 class Trace:
     """A trace file opened for replay (:func:`load_trace`)."""
 
@@ -118,32 +157,9 @@ class Trace:
 
     def replay(self) -> Iterator[tuple[CycleReport, Executive]]:
         """Replay cycle after cycle, yielding each replayed report and the executive after it."""
-        header = self.header
-        try:
-            ltm = ltm_from_text(header["ltm_text"], f"{self.path}#ltm")
-            config = ExecutiveConfig.from_data(header["config"])
-            world = ReplayWorld(tuple(header["world_arms"]))
-            executive = Executive(ltm, world, config, header["task"])
-        except _MALFORMED as error:
-            raise InputError(f"{self.path}: malformed trace header: {error!r}") from error
+        replayer = Replayer(self.header, str(self.path))
         for line in self.cycle_lines():
-            try:  # a line of the wrong shape fails somewhere in the cycle it feeds
-                world.load(line)
-                for target, factor in line.get("cues", ()):
-                    executive.raise_magnitude(target, factor)
-                report = executive.cycle()
-                replayed = outputs_of(cycle_line(report))
-                recorded = outputs_of(line)
-            except _MALFORMED as error:
-                raise InputError(
-                    f"{self.path}: malformed cycle line {line.get('cycle')!r}: {error!r}"
-                ) from error
-            if replayed != recorded:
-                raise TraceMismatchError(
-                    f"{self.path}: cycle {line.get('cycle')} replays differently: "
-                    f"{_difference(recorded, replayed)}"
-                )
-            yield report, executive
+            yield replayer.step(line), replayer.executive
 
     def executive_at(self, cycle: int) -> Executive:
         """The replayed executive right after cycle ``cycle`` (0-based) ran."""

@@ -8,6 +8,7 @@ looks the same on every machine.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 from functools import lru_cache
 from typing import Any
@@ -16,6 +17,15 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.executive.report import CycleReport
+
+_SEGMENT = re.compile(r"^segment\((.*),\d+\)$")
+
+
+def subtask_of(task: str) -> str:
+    """The subtask a learned segment is part of (``segment(subtask(left,take,tomato),2)`` ->
+    ``subtask(left,take,tomato)``); any other task as it is."""
+    match = _SEGMENT.match(task)
+    return match.group(1) if match else task
 
 
 def caption_lines(time_s: float, running: Mapping[str, str | None]) -> list[str]:

@@ -97,12 +97,19 @@ def test_viz_needs_no_mujoco() -> None:
     assert not imports_of("viz") & {"robot", "sim"}
 
 
+def test_the_browser_view_needs_no_mujoco() -> None:
+    assert not imports_of("web") & {"robot", "sim", "cli"}
+
+
 def test_only_the_cli_and_experiments_import_the_cli() -> None:
     importers = {p for p in PACKAGES if p != "cli" and "cli" in imports_of(p)}
     assert importers <= {"experiment"}
 
 
 def test_the_command_loads_no_mujoco() -> None:
-    code = "import sys, sas.cli.main as m; m.build_parser(); print('mujoco' in sys.modules)"
+    code = (
+        "import sys, sas.cli.main as m; m.build_parser(); "
+        "print(sorted({'mujoco', 'aiohttp', 'sas.web.server'} & set(sys.modules)))"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "False"
+    assert done.stdout.strip() == "[]"

@@ -1,0 +1,355 @@
+// The page of `sas serve` and `sas run --serve`: plain JavaScript and SVG, no build step.
+// The server sends the working memory as changed rows; this file keeps the whole WM, draws
+// it (subtrees under merely allocated tasks folded), the Gantt chart, the decision log and a
+// node's history, and asks the server for other cycles.
+"use strict";
+
+const F = {}; // row field -> position, from the server's hello
+const view = {
+  live: false, follow: false, arms: [],
+  nodes: new Map(), // id -> row
+  children: new Map(), // id -> [child ids]
+  marks: { cycle: null, won: [], waits: {} },
+  cycle: 0, t: 0, lastCycle: 0,
+  opened: new Set(), closed: new Set(),
+  decisions: [], gantt: null, history: null,
+};
+let socket = null;
+
+const $ = (id) => document.getElementById(id);
+const esc = (text) => String(text).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" }[c]));
+
+// Python's format(x, ".3g"), so that labels read exactly as `sas replay` prints them.
+function g3(x) {
+  if (typeof x !== "number") return String(x);
+  if (x === 0) return "0";
+  const exp = Math.floor(Math.log10(Math.abs(Number(x.toPrecision(3)))));
+  if (exp < -4 || exp >= 3) {
+    const [mantissa, power] = x.toExponential(2).split("e");
+    const n = parseInt(power, 10);
+    return `${mantissa.replace(/\.?0+$/, "")}e${n < 0 ? "-" : "+"}${String(Math.abs(n)).padStart(2, "0")}`;
+  }
+  return String(Number(x.toFixed(Math.max(0, 2 - exp))));
+}
+const f3 = (x) => (typeof x === "number" ? x.toFixed(3) : String(x));
+const tf = (b) => (b ? "T" : "F");
+
+// A node's label as spans whose text is `sas replay`'s line for it (sas.cli.replay.node_label).
+function labelHtml(id, r) {
+  const parts = [`<span class="title" data-node="${id}">#${id} ${esc(r[F.task])}</span>`,
+    `<span class="state s-${r[F.state]}">[${r[F.state]}]</span>`];
+  if (r[F.kind] === "alternatives") parts.push("alternatives");
+  if (r[F.kind] !== "alive") {
+    parts.push(`rel=${tf(r[F.releaser])}`, `post=${tf(r[F.postcondition])}`, `μ=${g3(r[F.magnitude])}`);
+  }
+  if (r[F.emphasis] !== null) {
+    parts.push(`σ=${f3(r[F.stimulus])} λ=${f3(r[F.period_s])}s e=${f3(r[F.emphasis])}`);
+  }
+  if (r[F.held].length) parts.push(`holds ${esc(r[F.held].join(", "))}`);
+  if (r[F.failure]) parts.push(`failed: ${esc(r[F.failure])}`);
+  return parts.join("  ");
+}
+
+function markOf(id) {
+  if (view.marks.won.includes(id)) return ["won", "won"];
+  const waits = view.marks.waits[String(id)];
+  return waits ? ["waits", waits] : ["", ""];
+}
+
+function isOpen(id) {
+  if (view.opened.has(id)) return true;
+  if (view.closed.has(id)) return false;
+  const state = view.nodes.get(id)[F.state];
+  return state === "enabled" || state === "running";
+}
+
+function subtreeSize(id) {
+  let size = 0;
+  const stack = [...(view.children.get(id) || [])];
+  while (stack.length) {
+    const next = stack.pop();
+    size += 1;
+    stack.push(...(view.children.get(next) || []));
+  }
+  return size;
+}
+
+function rebuildChildren() {
+  view.children = new Map();
+  for (const [id, r] of view.nodes) {
+    const parent = r[F.parent];
+    if (parent === null) continue;
+    if (!view.children.has(parent)) view.children.set(parent, []);
+    view.children.get(parent).push(id);
+  }
+  for (const list of view.children.values()) list.sort((a, b) => a - b);
+}
+
+function nodeHtml(id, depth) {
+  const r = view.nodes.get(id);
+  const kids = view.children.get(id) || [];
+  const toggle = kids.length ? (isOpen(id) ? "▾" : "▸") : " ";
+  const [kind, text] = markOf(id);
+  return `<div class="node" data-id="${id}" style="padding-left:${depth * 14}px">` +
+    `<span class="toggle">${toggle}</span><span class="label">${labelHtml(id, r)}</span>` +
+    `<span class="mark ${kind}">${esc(text)}</span></div>`;
+}
+
+function drawTree() {
+  const roots = [...view.nodes.keys()].filter((id) => view.nodes.get(id)[F.parent] === null);
+  const html = [];
+  const stack = roots.map((id) => [id, 0]);
+  while (stack.length) {
+    const [id, depth] = stack.pop();
+    html.push(nodeHtml(id, depth));
+    const kids = view.children.get(id) || [];
+    if (!kids.length) continue;
+    if (isOpen(id)) {
+      for (let i = kids.length - 1; i >= 0; i--) stack.push([kids[i], depth + 1]);
+    } else {
+      html.push(`<div class="folded" style="padding-left:${(depth + 1) * 14}px">… ${subtreeSize(id)} nodes folded</div>`);
+    }
+  }
+  $("wm").innerHTML = html.join("");
+}
+
+// Rows whose change neither adds nor removes a node, nor changes a state (which folds), nor
+// comes with new contention marks, are patched in place; anything else redraws the tree.
+function applyWm(message) {
+  let redraw = message.removed.length > 0 || message.marks.cycle !== view.marks.cycle;
+  for (const id of message.removed) view.nodes.delete(id);
+  const patched = [];
+  for (const [key, row] of Object.entries(message.changed)) {
+    const id = Number(key);
+    const before = view.nodes.get(id);
+    if (!before || before[F.state] !== row[F.state]) redraw = true;
+    view.nodes.set(id, row);
+    patched.push(id);
+  }
+  view.marks = message.marks;
+  view.cycle = message.cycle;
+  view.t = message.t;
+  if (redraw) {
+    rebuildChildren();
+    drawTree();
+  } else {
+    for (const id of patched) {
+      const element = document.querySelector(`#wm .node[data-id="${id}"] .label`);
+      if (element) element.innerHTML = labelHtml(id, view.nodes.get(id));
+    }
+  }
+  showCycle();
+  drawGantt();
+}
+
+function showCycle() {
+  const slider = $("cycle");
+  slider.max = String(Math.max(view.lastCycle, view.cycle));
+  if (!dragging) slider.value = String(view.cycle);
+  const following = view.follow ? " · following the live run" : "";
+  $("cycle-label").textContent = `cycle ${view.cycle} · t=${view.t.toFixed(3)} s${following}`;
+}
+
+// ---------------------------------------------------------------- Gantt chart
+const PALETTE = ["#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
+
+function drawGantt() {
+  const g = view.gantt;
+  const svg = $("gantt");
+  if (!g) return;
+  const width = svg.clientWidth || 600;
+  const left = 50, right = 10, rowH = 40;
+  const height = 20 + rowH * g.arms.length;
+  svg.setAttribute("viewBox", `0 0 ${width} ${height}`);
+  svg.style.height = `${height}px`;
+  const end = Math.max(g.end_s, view.t, 1e-6);
+  const x = (s) => left + (s / end) * (width - left - right);
+  const colour = (group) => PALETTE[Math.max(0, g.groups.indexOf(group)) % PALETTE.length];
+  const parts = [];
+  g.arms.forEach((arm, i) => {
+    const y = 10 + i * rowH;
+    parts.push(`<text x="4" y="${y + 18}" font-size="12">${esc(arm)}</text>`);
+    for (const [barArm, node, task, group, start, stop, status] of g.bars) {
+      if (barArm !== arm) continue;
+      parts.push(`<rect class="bar" data-node="${node}" x="${x(start)}" y="${y}" width="${Math.max(1, x(stop) - x(start))}" height="${rowH - 14}" fill="${colour(group)}" stroke="${status === "failure" ? "#900" : "none"}"><title>${esc(task)} (${status}) ${start.toFixed(2)}–${stop.toFixed(2)} s</title></rect>`);
+    }
+    for (const [waitArm, node, task, resource, rival, start, stop] of g.waits) {
+      if (waitArm !== arm) continue;
+      parts.push(`<rect class="wait" data-node="${node}" x="${x(start)}" y="${y + rowH - 12}" width="${Math.max(1, x(stop) - x(start))}" height="6" fill="#c0392b"><title>${esc(task)} waits for ${esc(resource)} (held by ${esc(rival)}) ${start.toFixed(2)}–${stop.toFixed(2)} s</title></rect>`);
+    }
+  });
+  parts.push(`<line x1="${x(view.t)}" x2="${x(view.t)}" y1="0" y2="${height}" stroke="#000" stroke-dasharray="3 2"/>`);
+  parts.push(`<text x="${width - right}" y="${height - 2}" font-size="10" text-anchor="end">${end.toFixed(1)} s</text>`);
+  svg.innerHTML = parts.join("");
+}
+
+// ---------------------------------------------------------------- decisions
+function drawDecisions() {
+  const arm = $("filter-arm").value;
+  const node = $("filter-node").value.trim().replace(/^#/, "");
+  const shown = view.decisions.filter(([, , dArm, dNode, task]) =>
+    (!arm || dArm === arm) && (!node || String(dNode) === node || task.includes(node)));
+  const rows = shown.slice(-400).map(([cycle, t, dArm, dNode, , outcome, reason]) =>
+    `<tr class="${outcome}" data-cycle="${cycle}" data-node="${dNode}"><td>${cycle}</td><td>${t.toFixed(2)}</td><td>${esc(dArm)}</td><td>#${dNode}</td><td>${esc(reason)}</td></tr>`);
+  const more = shown.length > 400 ? `<tr><td colspan="5">… ${shown.length - 400} earlier</td></tr>` : "";
+  $("decisions").tBodies[0].innerHTML = more + rows.join("");
+}
+
+// ---------------------------------------------------------------- a node's history
+function drawHistory() {
+  const h = view.history;
+  if (!h) return;
+  $("history-title").textContent = `#${h.node} ${h.task}`;
+  const svg = $("history-plot");
+  const width = svg.clientWidth || 600, height = 110, pad = 8;
+  svg.setAttribute("viewBox", `0 0 ${width} ${height}`);
+  const end = Math.max(view.gantt ? view.gantt.end_s : 0, ...h.events.map((e) => e[1]), 1e-6);
+  const values = h.emphasis.map((p) => p[2]);
+  const top = Math.max(...values, 1e-6);
+  const x = (s) => pad + (s / end) * (width - 2 * pad);
+  const y = (e) => height - pad - (e / top) * (height - 2 * pad);
+  const parts = [];
+  if (h.emphasis.length) {
+    let path = "";
+    h.emphasis.forEach(([, t, e], i) => {
+      path += i === 0 ? `M${x(t)},${y(e)}` : `H${x(t)}V${y(e)}`;
+    });
+    path += `H${x(end)}`;
+    parts.push(`<path d="${path}" fill="none" stroke="#4e79a7" stroke-width="1.5"/>`);
+    parts.push(`<text x="${pad}" y="12" font-size="10">e ≤ ${top.toFixed(2)}</text>`);
+  }
+  for (const [, t, text] of h.events) {
+    const colour = /won/.test(text) ? "#1a7f1a" : /waits/.test(text) ? "#c0392b" : /fail/.test(text) ? "#900" : /retired/.test(text) ? "#2a6fb0" : "#999";
+    parts.push(`<line x1="${x(t)}" x2="${x(t)}" y1="${height - 14}" y2="${height}" stroke="${colour}" stroke-width="2"><title>${esc(text)}</title></line>`);
+  }
+  svg.innerHTML = parts.join("");
+  $("history-events").innerHTML = h.events.map(([cycle, t, text]) =>
+    `<li data-cycle="${cycle}">cycle ${cycle} · t=${t.toFixed(2)} s: ${esc(text)}</li>`).join("");
+}
+
+// ---------------------------------------------------------------- talking to the server
+function send(message) {
+  if (socket && socket.readyState === WebSocket.OPEN) socket.send(JSON.stringify(message));
+}
+
+let dragging = false;
+let pending = null;
+let lastAsked = 0;
+function goto(cycle) {
+  cycle = Math.max(0, Math.min(cycle, view.lastCycle));
+  view.follow = false;
+  pending = cycle;
+  const now = Date.now();
+  if (now - lastAsked >= 100) flush();
+  else setTimeout(flush, 100 - (now - lastAsked));
+}
+function flush() {
+  if (pending === null) return;
+  lastAsked = Date.now();
+  send({ type: "goto", cycle: pending });
+  pending = null;
+}
+
+function showError(text) {
+  const box = $("error");
+  box.hidden = !text;
+  box.textContent = text || "";
+}
+
+function handle(message) {
+  switch (message.type) {
+    case "hello":
+      message.fields.forEach((name, i) => { F[name] = i; });
+      view.live = message.live;
+      view.follow = message.live;
+      view.arms = message.arms;
+      $("source").textContent = `${message.live ? "live run" : "trace"} ${message.source} · ${message.task} · ${message.world} · seed ${message.seed}`;
+      $("follow").hidden = !message.live;
+      $("filter-arm").innerHTML = '<option value="">all</option>' + message.arms.map((a) => `<option>${esc(a)}</option>`).join("");
+      break;
+    case "wm":
+      applyWm(message);
+      break;
+    case "decisions":
+      view.decisions.push(...message.items);
+      drawDecisions();
+      break;
+    case "gantt":
+      view.gantt = message;
+      drawGantt();
+      break;
+    case "history":
+      view.history = message;
+      drawHistory();
+      break;
+    case "frame":
+      $("camera-panel").hidden = false;
+      $("camera").src = `/frame.jpg?n=${message.number}`;
+      break;
+    case "status": {
+      view.lastCycle = message.last_cycle;
+      const what = message.state === "running" ? `running · cycle ${message.last_cycle} · t=${message.t.toFixed(2)} s` : message.state;
+      $("status").textContent = `${what}${message.message ? ": " + message.message : ""}`;
+      $("status").dataset.state = message.state;
+      if (message.state === "error") showError(message.message);
+      else if (message.state !== "running" && message.state !== "done") showError(`the run ended ${message.state}${message.message ? ": " + message.message : ""}`);
+      showCycle();
+      break;
+    }
+    case "error":
+      showError(message.message);
+      break;
+  }
+}
+
+function connect() {
+  socket = new WebSocket(`ws://${location.host}/ws`);
+  socket.onmessage = (event) => handle(JSON.parse(event.data));
+  socket.onclose = () => {
+    $("status").textContent += " · disconnected";
+    $("status").dataset.connection = "closed";
+  };
+}
+
+// ---------------------------------------------------------------- controls
+$("cycle").addEventListener("input", (event) => { dragging = true; goto(Number(event.target.value)); });
+$("cycle").addEventListener("change", (event) => { dragging = false; goto(Number(event.target.value)); });
+$("first").onclick = () => goto(0);
+$("back").onclick = () => goto(view.cycle - 1);
+$("next").onclick = () => goto(view.cycle + 1);
+$("last").onclick = () => goto(view.lastCycle);
+$("follow").onclick = () => { view.follow = true; send({ type: "follow" }); };
+$("unfold").onclick = () => { view.closed.clear(); for (const id of view.nodes.keys()) view.opened.add(id); drawTree(); };
+$("refold").onclick = () => { view.opened.clear(); view.closed.clear(); drawTree(); };
+document.addEventListener("keydown", (event) => {
+  if (event.target.tagName === "INPUT" && event.target.type !== "range") return;
+  if (event.key === "ArrowLeft") { event.preventDefault(); goto(view.cycle - 1); }
+  if (event.key === "ArrowRight") { event.preventDefault(); goto(view.cycle + 1); }
+});
+$("wm").addEventListener("click", (event) => {
+  const node = event.target.closest(".node");
+  if (!node) return;
+  const id = Number(node.dataset.id);
+  if (event.target.classList.contains("toggle")) {
+    if (isOpen(id)) { view.opened.delete(id); view.closed.add(id); } else { view.closed.delete(id); view.opened.add(id); }
+    drawTree();
+  } else if (event.target.classList.contains("title")) {
+    send({ type: "history", node: id });
+  }
+});
+$("gantt").addEventListener("click", (event) => {
+  const node = event.target.dataset && event.target.dataset.node;
+  if (node !== undefined) send({ type: "history", node: Number(node) });
+});
+$("decisions").addEventListener("click", (event) => {
+  const row = event.target.closest("tr[data-cycle]");
+  if (row) goto(Number(row.dataset.cycle));
+});
+$("history-events").addEventListener("click", (event) => {
+  const item = event.target.closest("li[data-cycle]");
+  if (item) goto(Number(item.dataset.cycle));
+});
+$("filter-arm").onchange = drawDecisions;
+$("filter-node").oninput = drawDecisions;
+window.addEventListener("resize", () => { drawGantt(); drawHistory(); });
+connect();

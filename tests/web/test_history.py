@@ -1,0 +1,72 @@
+"""The page's rows and its per-cycle index agree with the WM's snapshots and with replay."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from sas.trace import load_trace
+from sas.trace.reader import read_header
+from sas.web import history
+from sas.web.rows import row_of_info, wm_rows
+from sas.web.session import trace_session
+from sas.web.views import Viewer
+
+
+def test_rows_equal_the_snapshot_at_every_cycle(pizza_trace: Path) -> None:
+    for _, executive in load_trace(pizza_trace).replay():
+        snapshot = executive.wm.snapshot()
+        assert wm_rows(executive.wm) == {info.id: row_of_info(info) for info in snapshot}
+
+
+def test_index_gives_every_cycle_in_any_order(pizza_trace: Path) -> None:
+    trace = load_trace(pizza_trace)
+    expected = [
+        {info.id: row_of_info(info) for info in executive.wm.snapshot()}
+        for _, executive in trace.replay()
+    ]
+    session = trace_session(pizza_trace)
+    for cycle in [*reversed(range(len(expected))), 3, 0, len(expected) - 1]:
+        assert session.index.rows_at(cycle) == expected[cycle]
+
+
+def test_checkpoints_and_changes_rebuild_every_cycle(
+    pizza_trace: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """With a checkpoint every 3 cycles, the pizza's cycles come from several checkpoints."""
+    monkeypatch.setattr(history, "CHECKPOINT_EVERY", 3)
+    expected = [
+        {info.id: row_of_info(info) for info in executive.wm.snapshot()}
+        for _, executive in load_trace(pizza_trace).replay()
+    ]
+    header = read_header(pizza_trace)
+    lines = [json.loads(t) for t in pizza_trace.read_text().splitlines()[1:-1]]
+    index = history.WMIndex(header, lines, "pizza")
+    index.advance(len(lines) - 1)
+    for cycle in [5, 0, 11, 2, 9, 3, 12, 1]:
+        assert index.rows_at(cycle) == expected[cycle]
+
+
+def test_a_viewer_is_sent_changes_only(pizza_trace: Path) -> None:
+    session = trace_session(pizza_trace)
+    viewer = Viewer(session)
+    first = viewer.wm(2, 0.0, session.index.rows_at(2))
+    again = viewer.wm(2, 0.0, session.index.rows_at(2))
+    step = viewer.wm(3, 0.0, session.index.rows_at(3))
+    assert len(first["changed"]) == len(session.index.rows_at(2))
+    assert again["changed"] == {} and again["removed"] == []
+    rows_2, rows_3 = session.index.rows_at(2), session.index.rows_at(3)
+    assert set(step["changed"]) == {str(i) for i, r in rows_3.items() if rows_2.get(i) != r}
+    assert set(step["removed"]) == set(rows_2) - set(rows_3)
+
+
+def test_history_of_a_node_follows_its_life(pizza_trace: Path) -> None:
+    session = trace_session(pizza_trace)
+    node = session.index.history(10)
+    texts = [text for _, _, text in node.events]
+    assert texts[0].startswith("allocated")
+    assert any("won" in text for text in texts)
+    assert texts[-1].startswith("retired")
+    assert node.emphasis and all(e > 0 for _, _, e in node.emphasis)
