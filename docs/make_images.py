@@ -6,11 +6,14 @@
   first cycle where one arm waited for the other (``sas wm``'s picture);
 - ``robot_frame.png``: a frame of the learned pizza running on the simulated robot in MuJoCo,
   captioned with each arm's current subtask (what a ``--video`` shows);
-- ``timeline.png``: that MuJoCo run's Gantt chart (``sas timeline``).
+- ``timeline.png``: that MuJoCo run's Gantt chart (``sas timeline``);
+- ``browser.png``: the page of ``sas serve`` for the symbolic pizza's trace (seed 2) at the
+  first cycle where one arm waited for the other, with the waiting node's history, screenshot
+  in headless Chromium (``/usr/bin/chromium``, driven by Playwright).
 
 The MuJoCo run uses a pizza taught to both arms by the synthetic teacher. Everything is seeded,
 so the pictures only change when the code does. Run ``python docs/make_images.py`` (about a
-minute).
+minute), or ``python docs/make_images.py browser wm`` for some of them.
 """
 
 from __future__ import annotations
@@ -40,7 +43,7 @@ from sas.viz.figure_io import new_figure, save_figure
 from sas.viz.gantt import draw_gantt
 from sas.viz.overlay import caption_lines, overlay_text
 from sas.viz.run_timeline import read_timeline
-from sas.viz.trace_frames import trace_frames
+from sas.viz.trace_frames import TraceFrame, trace_frames
 from sas.world.factory import WorldRequest, make_world
 from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
@@ -128,23 +131,66 @@ def pipeline(path: Path) -> None:
     save_figure(figure, path)
 
 
-def symbolic_wm(path: Path, folder: Path) -> None:
-    """The WM picture at the first cycle where an arm waited for an object."""
-    from sas.viz.wm_picture import draw_wm
-
+def symbolic_trace(folder: Path) -> Path:
+    """A trace of the shipped pizza in the symbolic world, seed 2."""
     trace_path = folder / "pizza.jsonl"
     executive = Executive(PIZZA, SymbolicWorld(SCENE, 2))
     with TraceWriter(trace_path, trace_header(executive, "symbolic", 2, SCENE)) as writer:
         writer.close(run_until_done(executive, on_report=writer.write))
+    return trace_path
+
+
+def first_object_wait(trace_path: Path) -> tuple[TraceFrame, int]:
+    """The frame of the first cycle where an arm waited for an object, and the waiting node."""
     for frame in trace_frames(load_trace(trace_path)):
-        if any(
-            not d.won and d.resource is not None and d.resource.kind is ResourceKind.OBJECT
-            for d in frame.decisions
-        ):
-            title = f"pizza, symbolic world, seed 2: cycle {frame.cycle}, t={frame.time_s:.2f} s"
-            save_figure(draw_wm(frame.snapshot, frame.marks, title, dpi=80), path)
-            return
+        for d in frame.decisions:
+            if not d.won and d.resource is not None and d.resource.kind is ResourceKind.OBJECT:
+                return frame, d.node_id
     raise RuntimeError("no arm waited for an object in the symbolic pizza")
+
+
+def symbolic_wm(path: Path, folder: Path) -> None:
+    """The WM picture at the first cycle where an arm waited for an object."""
+    from sas.viz.wm_picture import draw_wm
+
+    frame, _ = first_object_wait(symbolic_trace(folder))
+    title = f"pizza, symbolic world, seed 2: cycle {frame.cycle}, t={frame.time_s:.2f} s"
+    save_figure(draw_wm(frame.snapshot, frame.marks, title, dpi=80), path)
+
+
+def browser_view(path: Path, folder: Path) -> None:
+    """The page of ``sas serve`` at the first object wait, in headless Chromium."""
+    from playwright.sync_api import sync_playwright
+
+    from sas.web.server import WebServer
+    from sas.web.session import trace_session
+
+    trace_path = symbolic_trace(folder)
+    frame, waiting = first_object_wait(trace_path)
+    arguments = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
+    arguments += ["--disable-background-networking", "--disable-component-update"]
+    label = "k => document.getElementById('cycle-label').textContent.startsWith(`cycle ${k} `)"
+    with (
+        WebServer(trace_session(trace_path), port=0, log=lambda _: None) as server,
+        sync_playwright() as playwright,
+    ):
+        context = playwright.chromium.launch_persistent_context(
+            str(folder / "chromium"),
+            executable_path="/usr/bin/chromium",
+            headless=True,
+            args=[*arguments, "--disable-quic", "--disable-sync"],
+            viewport={"width": 1600, "height": 820},
+        )
+        page = context.new_page()
+        page.goto(server.url)
+        page.wait_for_function(label, arg=0)
+        page.locator("#cycle").fill(str(frame.cycle))
+        page.wait_for_function(label, arg=frame.cycle)
+        page.click("#unfold")
+        page.click(f'#wm .node[data-id="{waiting}"] .title')
+        page.wait_for_selector("#history-events li")
+        page.screenshot(path=str(path))
+        context.close()
 
 
 def terminal_png(path: Path, renderable: RenderableType, columns: int = 120) -> None:
@@ -234,13 +280,20 @@ def robot_run(frame_path: Path, timeline_path: Path, folder: Path) -> None:
 
 
 def main() -> int:
+    chosen = set(sys.argv[1:]) or {"pipeline", "wm", "live", "robot", "browser"}
     IMAGES.mkdir(exist_ok=True)
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch)
-        pipeline(IMAGES / "pipeline.png")
-        symbolic_wm(IMAGES / "wm.png", folder)
-        live_view(IMAGES / "live.png", folder)
-        robot_run(IMAGES / "robot_frame.png", IMAGES / "timeline.png", folder)
+        if "pipeline" in chosen:
+            pipeline(IMAGES / "pipeline.png")
+        if "wm" in chosen:
+            symbolic_wm(IMAGES / "wm.png", folder)
+        if "live" in chosen:
+            live_view(IMAGES / "live.png", folder)
+        if "robot" in chosen:
+            robot_run(IMAGES / "robot_frame.png", IMAGES / "timeline.png", folder)
+        if "browser" in chosen:
+            browser_view(IMAGES / "browser.png", folder)
     for name in sorted(p.name for p in IMAGES.glob("*.png")):
         print(f"docs/images/{name}")
     return 0

@@ -10,8 +10,6 @@ bindings), so that a 10,000-node WM can be sampled while it runs; it equals
 
 from __future__ import annotations
 
-import math
-
 from sas.wm.node import NodeInfo
 from sas.wm.table import NONE
 from sas.wm.tree import WorkingMemory
@@ -33,24 +31,15 @@ Row = tuple[
     str | None,
 ]
 
-#: Names of a row's fields, in order (the page reads rows by these positions).
-ROW_FIELDS = (
-    "parent",
-    "kind",
-    "task",
-    "state",
-    "releaser",
-    "postcondition",
-    "magnitude",
-    "stimulus",
-    "period_s",
-    "emphasis",
-    "held",
-    "failure",
-    "arm",
-)
-
 Rows = dict[int, Row]
+
+#: What the page is sent of a node: parent, state, task and its line as ``sas replay`` prints
+#: it. Values are sent as text the eye reads (μ to 3 digits, σ, λ, e to 3 decimals), so a
+#: change too small to see is not sent.
+PageRow = tuple[int | None, str, str, str]
+
+#: Names of a page row's fields, in order.
+PAGE_FIELDS = ("parent", "state", "task", "label")
 
 
 def row_of_info(info: NodeInfo) -> Row:
@@ -102,9 +91,25 @@ def wm_rows(wm: WorkingMemory) -> Rows:
     return rows
 
 
-def json_row(row: Row) -> list[object]:
-    """A row as JSON data: a list, non-finite floats as strings (JSON has none)."""
-    return [
-        value if not isinstance(value, float) or math.isfinite(value) else str(value)
-        for value in row
-    ]
+def row_label(node_id: int, row: Row) -> str:
+    """The node's line exactly as ``sas replay`` prints it (:func:`sas.cli.replay.node_label`)."""
+    _, kind, task, state, releaser, postcondition, mu, sigma, period, emphasis = row[:10]
+    parts = [f"#{node_id} {task}", f"[{state}]"]
+    if kind == "alternatives":
+        parts.append("alternatives")
+    if kind != "alive":
+        parts.append(f"rel={'T' if releaser else 'F'}")
+        parts.append(f"post={'T' if postcondition else 'F'}")
+        parts.append(f"μ={mu:.3g}")
+    if emphasis is not None:
+        parts.append(f"σ={sigma:.3f} λ={period:.3f}s e={emphasis:.3f}")
+    if row[10]:
+        parts.append("holds " + ", ".join(row[10]))
+    if row[11]:
+        parts.append(f"failed: {row[11]}")
+    return "  ".join(parts)
+
+
+def page_rows(rows: Rows) -> dict[int, PageRow]:
+    """The page's rows of ``rows``."""
+    return {node: (row[0], row[3], row[2], row_label(node, row)) for node, row in rows.items()}

@@ -3,9 +3,11 @@
 :class:`WebServer` runs on its own thread so that a live run goes on in the caller's; it binds
 127.0.0.1 unless told otherwise, and a port already in use is an :class:`InputError`. Each page
 gets a :class:`~sas.web.views.Viewer` and is brought up to date at most :data:`UPDATE_HZ` times
-a second; going to a cycle or asking a node's history replays on one worker thread, off the
-event loop. A page that goes away, a broken trace or a failed run is one line in the terminal
-and a message on the page, never a traceback. Only files inside ``static/`` are served.
+a second (less when an update takes long to make: the server keeps to a third of the time, so
+that a live run is not slowed down much); going to a cycle or asking a node's history replays
+on one worker thread, off the event loop. A page that goes away, a broken trace or a failed
+run is one line in the terminal and a message on the page, never a traceback. Only files
+inside ``static/`` are served.
 """
 
 from __future__ import annotations
@@ -179,7 +181,9 @@ class WebServer:
         )
 
     async def _socket(self, request: web.Request) -> web.StreamResponse:
-        socket = web.WebSocketResponse(heartbeat=10.0)
+        # Uncompressed: compressing a 10,000-node WM costs more than sending it to this
+        # machine, and a page closed in the middle of a compressed send left a stray task.
+        socket = web.WebSocketResponse(heartbeat=10.0, compress=False)
         await socket.prepare(request)
         viewer = Viewer(self.session)
         self.watching += 1
@@ -204,9 +208,11 @@ class WebServer:
     async def _push(self, socket: web.WebSocketResponse, viewer: Viewer) -> None:
         try:
             while not socket.closed:
+                started = time.perf_counter()
                 for message in viewer.catch_up():
                     await self._send(socket, message)
-                await asyncio.sleep(1.0 / UPDATE_HZ)
+                spent = time.perf_counter() - started
+                await asyncio.sleep(max(1.0 / UPDATE_HZ - spent, 2 * spent))
         except ConnectionError:
             return
 

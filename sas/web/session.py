@@ -133,7 +133,9 @@ def trace_session(path: str | Path) -> Session:
 
 class LiveFeed:
     """The run's ``on_report`` feeding a session: every cycle's line, and the WM's rows at most
-    ``rows_hz`` times a second of wall time (and at the first and the last cycle)."""
+    ``rows_hz`` times a second of wall time (and at the first and the last cycle); less often
+    when reading the rows takes long (a large WM), so that it takes at most a fifth of the run's
+    time."""
 
     def __init__(
         self,
@@ -150,11 +152,14 @@ class LiveFeed:
         self.clock = clock
         self.samples = 0
         self._sampled_at = -float("inf")
+        self._gap_s = self.period_s
 
     def __call__(self, report: Any) -> None:
         self.session.add_line(cycle_line(report))
         now = self.clock()
-        if now - self._sampled_at >= self.period_s or report.outcome.value != "running":
+        if now - self._sampled_at >= self._gap_s or report.outcome.value != "running":
             self._sampled_at = now
             self.samples += 1
-            self.session.publish_rows(report.cycle, report.time_s, wm_rows(self.executive.wm))
+            rows = wm_rows(self.executive.wm)
+            self._gap_s = max(self.period_s, 4 * (self.clock() - now))
+            self.session.publish_rows(report.cycle, report.time_s, rows)

@@ -12,7 +12,7 @@ from typing import Any
 from sas.contention.resources import Resource, ResourceKind
 from sas.viz.run_timeline import timeline_of_lines
 from sas.web.history import NodeHistory
-from sas.web.rows import ROW_FIELDS, Rows, json_row
+from sas.web.rows import PAGE_FIELDS, PageRow, Rows, page_rows
 from sas.web.session import Session, Status
 
 Message = dict[str, Any]
@@ -26,7 +26,7 @@ class Viewer:
         self.session = session
         self.follow = session.live
         self.cycle = 0
-        self._rows: Rows = {}
+        self._rows: dict[int, PageRow] = {}
         self._lines_read = 0
         self._gantt_lines = -1
         self._status: Status | None = None
@@ -49,15 +49,16 @@ class Viewer:
             "world": header.get("world"),
             "seed": header.get("seed"),
             "arms": list(self.session.arms),
-            "fields": list(ROW_FIELDS),
+            "fields": list(PAGE_FIELDS),
         }
 
     def wm(self, cycle: int, time_s: float, rows: Rows) -> Message:
         """The WM of ``cycle`` as the changes from what this page has."""
         sent = self._rows
-        changed = {str(i): json_row(row) for i, row in rows.items() if sent.get(i) != row}
-        removed = [i for i in sent if i not in rows]
-        self._rows = rows
+        shown = page_rows(rows)
+        changed = {str(i): row for i, row in shown.items() if sent.get(i) != row}
+        removed = [i for i in sent if i not in shown]
+        self._rows = shown
         self.cycle = cycle
         return {
             "type": "wm",

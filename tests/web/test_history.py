@@ -7,10 +7,11 @@ from pathlib import Path
 
 import pytest
 
+from sas.cli.replay import node_label
 from sas.trace import load_trace
 from sas.trace.reader import read_header
 from sas.web import history
-from sas.web.rows import row_of_info, wm_rows
+from sas.web.rows import row_label, row_of_info, wm_rows
 from sas.web.session import trace_session
 from sas.web.views import Viewer
 
@@ -19,6 +20,13 @@ def test_rows_equal_the_snapshot_at_every_cycle(pizza_trace: Path) -> None:
     for _, executive in load_trace(pizza_trace).replay():
         snapshot = executive.wm.snapshot()
         assert wm_rows(executive.wm) == {info.id: row_of_info(info) for info in snapshot}
+
+
+def test_page_lines_are_sas_replays(pizza_trace: Path) -> None:
+    for _, executive in load_trace(pizza_trace).replay():
+        rows = wm_rows(executive.wm)
+        for info in executive.wm.snapshot():
+            assert row_label(info.id, rows[info.id]) == node_label(info)
 
 
 def test_index_gives_every_cycle_in_any_order(pizza_trace: Path) -> None:

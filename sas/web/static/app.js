@@ -9,49 +9,33 @@ const view = {
   live: false, follow: false, arms: [],
   nodes: new Map(), // id -> row
   children: new Map(), // id -> [child ids]
-  marks: { cycle: null, won: [], waits: {} },
+  marks: { cycle: null, won: new Set(), waits: {} },
   cycle: 0, t: 0, lastCycle: 0,
   opened: new Set(), closed: new Set(),
   decisions: [], gantt: null, history: null,
 };
 let socket = null;
+// How long the page takes to take in the WM's changes (read by benchmarks/bench_web.py).
+window.sasStats = { updates: 0, rowsChanged: 0, totalMs: 0, maxMs: 0 };
 
 const $ = (id) => document.getElementById(id);
 const esc = (text) => String(text).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" }[c]));
 
-// Python's format(x, ".3g"), so that labels read exactly as `sas replay` prints them.
-function g3(x) {
-  if (typeof x !== "number") return String(x);
-  if (x === 0) return "0";
-  const exp = Math.floor(Math.log10(Math.abs(Number(x.toPrecision(3)))));
-  if (exp < -4 || exp >= 3) {
-    const [mantissa, power] = x.toExponential(2).split("e");
-    const n = parseInt(power, 10);
-    return `${mantissa.replace(/\.?0+$/, "")}e${n < 0 ? "-" : "+"}${String(Math.abs(n)).padStart(2, "0")}`;
-  }
-  return String(Number(x.toFixed(Math.max(0, 2 - exp))));
-}
-const f3 = (x) => (typeof x === "number" ? x.toFixed(3) : String(x));
-const tf = (b) => (b ? "T" : "F");
-
-// A node's label as spans whose text is `sas replay`'s line for it (sas.cli.replay.node_label).
+// A node's line as spans whose text is `sas replay`'s line for it (the server writes it).
 function labelHtml(id, r) {
-  const parts = [`<span class="title" data-node="${id}">#${id} ${esc(r[F.task])}</span>`,
-    `<span class="state s-${r[F.state]}">[${r[F.state]}]</span>`];
-  if (r[F.kind] === "alternatives") parts.push("alternatives");
-  if (r[F.kind] !== "alive") {
-    parts.push(`rel=${tf(r[F.releaser])}`, `post=${tf(r[F.postcondition])}`, `μ=${g3(r[F.magnitude])}`);
+  const title = `#${id} ${r[F.task]}`;
+  const state = `  [${r[F.state]}]`;
+  let rest = r[F.label].slice(title.length);
+  let html = `<span class="title" data-node="${id}">${esc(title)}</span>`;
+  if (rest.startsWith(state)) {
+    html += `  <span class="state s-${r[F.state]}">[${esc(r[F.state])}]</span>`;
+    rest = rest.slice(state.length);
   }
-  if (r[F.emphasis] !== null) {
-    parts.push(`σ=${f3(r[F.stimulus])} λ=${f3(r[F.period_s])}s e=${f3(r[F.emphasis])}`);
-  }
-  if (r[F.held].length) parts.push(`holds ${esc(r[F.held].join(", "))}`);
-  if (r[F.failure]) parts.push(`failed: ${esc(r[F.failure])}`);
-  return parts.join("  ");
+  return html + esc(rest);
 }
 
 function markOf(id) {
-  if (view.marks.won.includes(id)) return ["won", "won"];
+  if (view.marks.won.has(id)) return ["won", "won"];
   const waits = view.marks.waits[String(id)];
   return waits ? ["waits", waits] : ["", ""];
 }
@@ -95,51 +79,76 @@ function nodeHtml(id, depth) {
     `<span class="mark ${kind}">${esc(text)}</span></div>`;
 }
 
-function drawTree() {
+// The tree is drawn as a window of fixed-height lines over the flattened visible nodes, so
+// that a 10,000-node WM costs the page only the lines in view.
+const LINE_PX = 18;
+let flat = []; // visible lines in order: [id, depth] for a node, [id, depth, count] for a fold
+
+function flatten() {
   const roots = [...view.nodes.keys()].filter((id) => view.nodes.get(id)[F.parent] === null);
-  const html = [];
+  flat = [];
   const stack = roots.map((id) => [id, 0]);
   while (stack.length) {
     const [id, depth] = stack.pop();
-    html.push(nodeHtml(id, depth));
+    flat.push([id, depth]);
     const kids = view.children.get(id) || [];
     if (!kids.length) continue;
     if (isOpen(id)) {
       for (let i = kids.length - 1; i >= 0; i--) stack.push([kids[i], depth + 1]);
     } else {
-      html.push(`<div class="folded" style="padding-left:${(depth + 1) * 14}px">… ${subtreeSize(id)} nodes folded</div>`);
+      flat.push([id, depth + 1, subtreeSize(id)]);
     }
   }
-  $("wm").innerHTML = html.join("");
 }
 
-// Rows whose change neither adds nor removes a node, nor changes a state (which folds), nor
-// comes with new contention marks, are patched in place; anything else redraws the tree.
+function drawWindow() {
+  const box = $("wm");
+  const first = Math.max(0, Math.floor(box.scrollTop / LINE_PX) - 100);
+  const last = Math.min(flat.length, first + Math.ceil((box.clientHeight || 800) / LINE_PX) + 200);
+  const html = [`<div style="height:${first * LINE_PX}px"></div>`];
+  for (const [id, depth, folded] of flat.slice(first, last)) {
+    html.push(folded === undefined ? nodeHtml(id, depth)
+      : `<div class="folded" style="padding-left:${depth * 14}px">… ${folded} nodes folded</div>`);
+  }
+  html.push(`<div style="height:${(flat.length - last) * LINE_PX}px"></div>`);
+  $("wm-lines").innerHTML = html.join("");
+}
+
+function drawTree() {
+  flatten();
+  drawWindow();
+}
+
+// Changes that neither add nor remove a node nor change a state (which folds) only redraw
+// the lines in view; others flatten the tree again first.
 function applyWm(message) {
-  let redraw = message.removed.length > 0 || message.marks.cycle !== view.marks.cycle;
+  const started = performance.now();
+  let restructure = message.removed.length > 0;
   for (const id of message.removed) view.nodes.delete(id);
-  const patched = [];
+  let changed = 0;
   for (const [key, row] of Object.entries(message.changed)) {
     const id = Number(key);
     const before = view.nodes.get(id);
-    if (!before || before[F.state] !== row[F.state]) redraw = true;
+    if (!before || before[F.state] !== row[F.state]) restructure = true;
     view.nodes.set(id, row);
-    patched.push(id);
+    changed += 1;
   }
-  view.marks = message.marks;
+  view.marks = { cycle: message.marks.cycle, won: new Set(message.marks.won), waits: message.marks.waits };
   view.cycle = message.cycle;
   view.t = message.t;
-  if (redraw) {
+  if (restructure) {
     rebuildChildren();
-    drawTree();
-  } else {
-    for (const id of patched) {
-      const element = document.querySelector(`#wm .node[data-id="${id}"] .label`);
-      if (element) element.innerHTML = labelHtml(id, view.nodes.get(id));
-    }
+    flatten();
   }
+  drawWindow();
   showCycle();
   drawGantt();
+  const spent = performance.now() - started;
+  const stats = window.sasStats;
+  stats.updates += 1;
+  stats.rowsChanged += changed;
+  stats.totalMs += spent;
+  stats.maxMs = Math.max(stats.maxMs, spent);
 }
 
 function showCycle() {
@@ -351,5 +360,11 @@ $("history-events").addEventListener("click", (event) => {
 });
 $("filter-arm").onchange = drawDecisions;
 $("filter-node").oninput = drawDecisions;
-window.addEventListener("resize", () => { drawGantt(); drawHistory(); });
+window.addEventListener("resize", () => { drawWindow(); drawGantt(); drawHistory(); });
+let scrolled = false;
+$("wm").addEventListener("scroll", () => {
+  if (scrolled) return;
+  scrolled = true;
+  requestAnimationFrame(() => { scrolled = false; drawWindow(); });
+});
 connect();
