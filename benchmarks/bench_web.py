@@ -36,7 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_wm import BenchWorld, bench_ltm_text
 
 from sas.executive import Executive
-from sas.ltm import LTM
+from sas.ltm import ltm_from_text
 from sas.trace import load_trace, trace_header
 from sas.web.rows import wm_rows
 from sas.web.server import WebServer
@@ -58,7 +58,7 @@ CHROMIUM_ARGS = [
 
 def bench_executive() -> tuple[Executive, BenchWorld]:
     world = BenchWorld(TASKS)
-    executive = Executive(LTM.from_text(bench_ltm_text(TASKS), "<bench>"), world)
+    executive = Executive(ltm_from_text(bench_ltm_text(TASKS), "<bench>"), world)
     for _ in range(3):
         executive.cycle()
         world.advance(0.01)

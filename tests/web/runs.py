@@ -13,7 +13,7 @@ from contextlib import contextmanager
 from typing import Any
 
 from sas.executive import Executive, ExecutiveConfig, run_until_done
-from sas.ltm import LTM
+from sas.ltm import load_ltm
 from sas.trace import trace_header
 from sas.web.session import LiveFeed, Session
 from sas.world.factory import WorldRequest, make_world
@@ -24,7 +24,7 @@ from tests.web.conftest import PIZZA, ROOT, environment
 def slow_pizza(seed: int = 2, pause_s: float = 0.15) -> tuple[Session, Any]:
     """A live session of the symbolic pizza and a thread that runs it, ``pause_s`` a cycle
     (the symbolic world is too quick to watch otherwise); start the thread to run it."""
-    ltm = LTM.load(PIZZA)
+    ltm = load_ltm(PIZZA)
     scene = load_scene(ROOT / "ltm" / "pizza.scene.toml")
     world = make_world("symbolic", WorldRequest(ltm, scene, seed, None))
     executive = Executive(ltm, world, ExecutiveConfig())

@@ -72,6 +72,12 @@ def test_a_port_in_use_is_a_clear_error(busy_port: int, pizza_trace: Path) -> No
         assert "Traceback" not in run.stderr
 
 
+def test_a_port_out_of_range_is_a_usage_error(pizza_trace: Path) -> None:
+    run = sas(["serve", str(pizza_trace), "--port", "70000"])
+    assert run.returncode == 2
+    assert "must be between 0 and 65535, not 70000" in run.stderr
+
+
 def test_another_host_must_be_asked_for_and_gets_a_warning(pizza_trace: Path) -> None:
     logs: list[str] = []
     with WebServer(trace_session(pizza_trace), port=0, log=logs.append) as server:
