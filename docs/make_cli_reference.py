@@ -28,6 +28,10 @@ of date.
 Exit statuses: 0 success; 1 the task failed or got stuck (`sas run`), or diagnostics were found
 (`sas check`); 2 bad input or usage (one message on stderr, no traceback; `--debug` shows it);
 130 interrupted.
+
+Environment: `MUJOCO_GL`, MuJoCo's OpenGL platform, defaults to `egl` (offscreen rendering with
+no display: videos and pictures); set it to another platform (`MUJOCO_GL=glfw`) to override.
+The `sas` command sets it at its entry (`sas/cli/main.py`), before MuJoCo is imported.
 """
 
 

@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 from pathlib import Path
 from typing import Any
 
@@ -79,7 +78,6 @@ class _WMSnapshot:
 
 
 def run(args: argparse.Namespace) -> int:
-    os.environ.setdefault("MUJOCO_GL", "egl")  # before MuJoCo is first imported
     from rich.console import Console
 
     from sas.experiment.figure import write_bar_chart, write_gantt

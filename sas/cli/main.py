@@ -5,6 +5,11 @@ Each sub-command lives in its own module ``sas.cli.<name>`` exposing
 parsed arguments returning the exit status). Modules import heavy dependencies (MuJoCo,
 Pinocchio) inside their handlers so that ``sas --help`` and ``sas check`` stay fast.
 
+``MUJOCO_GL`` (MuJoCo's OpenGL platform, fixed when MuJoCo is first imported) is set here and
+nowhere else in sas: to :data:`DEFAULT_MUJOCO_GL` (``egl``, offscreen rendering without a
+display) unless the environment already names one (``MUJOCO_GL=glfw sas run ...`` for a window
+system). A program that uses the library directly and renders sets it itself.
+
 Exit statuses: 0 success, 1 diagnostics found (``sas check``), 2 bad input or usage. A
 :class:`~sas.errors.SasError`, or an :class:`OSError` (the file system refused a read or a write),
 is printed as one message without a traceback unless ``--debug``. Ctrl-C exits 130 and SIGTERM
@@ -16,6 +21,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
+import os
 import signal
 import sys
 import threading
@@ -23,6 +29,10 @@ from collections.abc import Iterator, Sequence
 from types import FrameType
 
 from sas.errors import SasError, escape_controls
+
+#: MuJoCo's OpenGL platform unless the environment names one: EGL renders offscreen (videos,
+#: pictures) with no display; osmesa does not work on the machines sas was built on.
+DEFAULT_MUJOCO_GL = "egl"
 
 #: Sub-command modules, in the order ``sas --help`` lists them.
 COMMAND_MODULES: tuple[str, ...] = (
@@ -78,6 +88,7 @@ def _sigterm_as_interrupt() -> Iterator[None]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``sas`` command and return its exit status."""
+    os.environ.setdefault("MUJOCO_GL", DEFAULT_MUJOCO_GL)
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

@@ -15,7 +15,6 @@ the executor uses near bottles), and it runs a few IK iterations per frame.
 from __future__ import annotations
 
 import contextlib
-import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -55,7 +54,6 @@ def follow_in_mujoco(
     """Drive the MuJoCo robot's ``arm`` through the hand poses ``positions_m`` (n, 3) and
     ``rotations`` (n, 3, 3) at ``times_s``; ``grips`` by sample index closes (True) or opens
     (False) its gripper, in order; ``objects_m`` are the objects' starting positions."""
-    os.environ.setdefault("MUJOCO_GL", "egl")
     from sas.robot.controller import ControllerSettings, WholeBodyController
     from sas.sim.kitchen import KitchenSim
     from sas.sim.render import VideoWriter

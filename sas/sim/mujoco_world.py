@@ -26,10 +26,6 @@ counted every control step (:mod:`sas.sim.contacts`).
 
 from __future__ import annotations
 
-import os
-
-os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco's first import: it picks GL then
-
 from collections.abc import Callable, Mapping
 from functools import partial
 

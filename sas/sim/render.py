@@ -1,7 +1,8 @@
 """Offscreen rendering of a MuJoCo scene to frames, PNG files and MP4/GIF videos.
 
-MuJoCo renders offscreen here through EGL (``MUJOCO_GL=egl``, set before MuJoCo's first
-import; osmesa does not work on this machine). Shadows and reflections are switched off: with
+MuJoCo renders offscreen here through EGL (``MUJOCO_GL=egl``, which the ``sas`` command sets
+unless the environment names another, before MuJoCo's first import: :mod:`sas.cli.main`;
+osmesa does not work on this machine). Shadows and reflections are switched off: with
 them a 640x480 frame costs several times more on software OpenGL (about 20-40 ms without).
 Videos are written by imageio (``imageio-ffmpeg`` for MP4, Pillow for GIF) to a temporary file
 renamed into place when the writer closes, so a reader never sees half a video.
