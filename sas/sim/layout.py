@@ -10,12 +10,12 @@ central one, with the pizza, is shared.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
+from sas.world.scene import Area
 
 #: Height of the table top (m).
 TABLE_TOP_Z_M = 0.75
@@ -39,24 +39,10 @@ MIN_BOTTLE_SEPARATION_M = 0.10
 MIN_PIZZA_GAP_M = 0.02
 
 
-@dataclass(frozen=True)
-class Area:
-    """A rectangle on the table: ``x_m`` and ``y_m`` are (low, high) in metres."""
-
-    name: str
-    x_m: tuple[float, float]
-    y_m: tuple[float, float]
-
-    def contains(self, position_m: FloatArray) -> bool:
-        """Whether the (x, y) of ``position_m`` lies inside the area."""
-        x, y = float(position_m[0]), float(position_m[1])
-        return self.x_m[0] <= x <= self.x_m[1] and self.y_m[0] <= y <= self.y_m[1]
-
-
 AREAS: Mapping[str, Area] = {
-    "left": Area("left", (0.35, 0.55), (0.20, 0.45)),
-    "central": Area("central", (0.35, 0.55), (-0.12, 0.12)),
-    "right": Area("right", (0.35, 0.55), (-0.45, -0.20)),
+    "left": Area("left", (0.35, 0.20), (0.55, 0.45)),
+    "central": Area("central", (0.35, -0.12), (0.55, 0.12)),
+    "right": Area("right", (0.35, -0.45), (0.55, -0.20)),
 }
 
 
@@ -94,7 +80,11 @@ def draw_object_positions(
         positions[name] = np.array([xy[0], xy[1], resting_height_m(name)])
     if PIZZA not in positions:
         positions[PIZZA] = np.array(
-            [rng.uniform(*central.x_m), rng.uniform(*central.y_m), resting_height_m(PIZZA)]
+            [
+                rng.uniform(central.min_m[0], central.max_m[0]),
+                rng.uniform(central.min_m[1], central.max_m[1]),
+                resting_height_m(PIZZA),
+            ]
         )
     for bottle in BOTTLES:
         if bottle in positions:
@@ -105,7 +95,11 @@ def draw_object_positions(
         area = AREAS[side]
         for _ in range(max_tries):
             candidate = np.array(
-                [rng.uniform(*area.x_m), rng.uniform(*area.y_m), resting_height_m(bottle)]
+                [
+                    rng.uniform(area.min_m[0], area.max_m[0]),
+                    rng.uniform(area.min_m[1], area.max_m[1]),
+                    resting_height_m(bottle),
+                ]
             )
             if not overlaps(bottle, candidate, positions, MIN_BOTTLE_SEPARATION_M, MIN_PIZZA_GAP_M):
                 positions[bottle] = candidate

@@ -27,8 +27,8 @@ def table_targets(draw: st.DrawFn) -> tuple[str, HandTarget]:
     """A hand pose over a work area: side grasp facing away from the robot, at a drawn height."""
     arm = draw(st.sampled_from(["left", "right"]))
     area = AREAS[draw(st.sampled_from(sorted(AREAS)))]
-    x = draw(st.floats(*area.x_m))
-    y = draw(st.floats(*area.y_m))
+    x = draw(st.floats(area.min_m[0], area.max_m[0]))
+    y = draw(st.floats(area.min_m[1], area.max_m[1]))
     z = draw(st.floats(TABLE_TOP_Z_M + BOTTLE_HEIGHT_M / 2, TABLE_TOP_Z_M + 0.35))
     shoulder_y = 0.1081 if arm == "left" else -0.1081
     rotation = side_grasp_rotation(np.array([x, y - shoulder_y, 0.0]))
