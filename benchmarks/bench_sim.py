@@ -39,13 +39,12 @@ def _teach(folder: Path) -> Path:
 def _run(schema: Path, seed: int) -> tuple[float, float, float, int]:
     """Simulated s, wall s, CPU s and physics steps of one dual-arm run."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
-    from sas.experiment.pizza import scene_of
     from sas.ltm import load_ltm
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene
+    from sas.world.scene import load_scene, scene_path_for
 
     ltm = load_ltm(schema)
-    world = make_world("mujoco", WorldRequest(ltm, load_scene(scene_of(schema)), seed, None))
+    world = make_world("mujoco", WorldRequest(ltm, load_scene(scene_path_for(schema)), seed, None))
     executive = Executive(ltm, world, ExecutiveConfig())
     wall, cpu = time.perf_counter(), time.process_time()
     result = run_until_done(executive, executive.config.period_s, 40_000)

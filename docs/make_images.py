@@ -37,7 +37,7 @@ from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import write_png
 from sas.sim.video import subtask_of
-from sas.teaching.synthetic_ltm import teach_synthetic_ltm
+from sas.teaching.teach import teach_synthetic_ltm
 from sas.trace import TraceWriter, load_trace, trace_header
 from sas.viz.figure_io import new_figure, save_figure
 from sas.viz.gantt import draw_gantt

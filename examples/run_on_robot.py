@@ -31,7 +31,7 @@ from sas.resources import shipped_ltm
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import VideoWriter
 from sas.sim.video import subtask_of
-from sas.teaching.synthetic_ltm import teach_synthetic_ltm
+from sas.teaching.teach import teach_synthetic_ltm
 from sas.trace import TraceWriter, trace_header
 from sas.viz.overlay import caption_lines, overlay_text
 from sas.world.factory import WorldRequest, make_world

@@ -81,9 +81,10 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from sas.experiment.figure import write_bar_chart, write_gantt
-    from sas.experiment.pizza import learned_ltm, scene_of
     from sas.experiment.table import render_lines, render_modes, table_one
     from sas.experiment.trial import Condition, TrialConfig, run_trial
+    from sas.teaching.teach import teach_pizza
+    from sas.world.scene import scene_path_for
 
     if args.seed < 0 or args.teach_seed < 0:
         raise InputError("--seed and --teach-seed must not be negative")
@@ -91,8 +92,8 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     console.rule("[bold]1. teaching both arms (synthetic teacher)")
-    schema = learned_ltm(out, args.teach_seed)
-    config = TrialConfig(str(schema), str(scene_of(schema)), look_ahead=args.look_ahead)
+    schema = teach_pizza(out, args.teach_seed)
+    config = TrialConfig(str(schema), str(scene_path_for(schema)), look_ahead=args.look_ahead)
     mode = _mode_name(config.look_ahead)
     console.rule(f"[bold]2. executing with both arms in MuJoCo ({mode})")
     snapshot = _WMSnapshot()

@@ -75,22 +75,6 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(handler=run)
 
 
-def scene_path_for(schema_file: Path, scene: str | None) -> Path:
-    """The scene file of a run: ``--scene``, else FILE's sibling, else the shipped one."""
-    from sas.resources import shipped_ltm
-
-    if scene is not None:
-        return Path(scene)
-    name = schema_file.name.removesuffix(".schema") + ".scene.toml"
-    sibling = schema_file.with_name(name)
-    if sibling.is_file():
-        return sibling
-    shipped = shipped_ltm(name)
-    if shipped.is_file():
-        return shipped
-    raise InputError(f"no scene file {name} next to {schema_file} or shipped; pass --scene")
-
-
 def run(args: argparse.Namespace) -> int:
     from sas.executive import CycleReport, Executive, ExecutiveConfig, run_until_done
     from sas.executive.timeline import Timeline
@@ -101,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.trace import TraceWriter, trace_header
     from sas.viz.live import live_observer
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene
+    from sas.world.scene import load_scene, scene_path_for
 
     if args.max_cycles < 1:
         raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")

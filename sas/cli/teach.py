@@ -104,30 +104,20 @@ def run(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from sas.executive.root import check_task
-    from sas.io.atomic import check_writable, write_atomic
     from sas.language.parser import parse_task
-    from sas.ltm import load_ltm
-    from sas.ltm.learned import load_learned_ltm
     from sas.resources import shipped_ltm
     from sas.teaching.arm_manager import SegmentationConfig
-    from sas.teaching.learned_ltm import write_learned_ltm
+    from sas.teaching.teach import open_base, prepare_output, write_taught
 
     console = Console()
     base_path = Path(args.ltm) if args.ltm else shipped_ltm("pizza.schema")
-    base = load_ltm(base_path)
-    parameters = load_learned_ltm(base_path)[1] if base.primitives else {}
+    base, parameters = open_base(base_path)
     task = parse_task(args.task)
     check_task(base, task)
     out = Path(args.out or "learned.schema")
     if args.out is None and (out.exists() or out.is_symlink()):
         raise InputError(f"{out} exists: pass --out {out} to replace it, or another --out")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except FileExistsError as error:
-        raise InputError(f"cannot write {out}: {out.parent} is a file, not a folder") from error
-    except OSError as error:
-        raise InputError(f"cannot write {out}: {error.strerror}") from error
-    check_writable(out)
+    prepare_output(out)
     segmentation = SegmentationConfig(args.radius, args.hysteresis)
     if args.synthetic:
         if args.demo or args.events:
@@ -141,12 +131,7 @@ def run(args: argparse.Namespace) -> int:
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
         outcomes = [_recorded(args, base, task, segmentation, console)]
-    write_learned_ltm(out, base, [o.teaching for o in outcomes], parameters)
-    scene = base_path.with_name(base_path.name.removesuffix(".schema") + ".scene.toml")
-    if scene.is_file():
-        target = out.with_name(out.name.removesuffix(".schema") + ".scene.toml")
-        if target.resolve() != scene.resolve():
-            write_atomic(target, scene.read_bytes())
+    write_taught(out, base_path, base, outcomes, parameters)
     for outcome in outcomes:
         _summary(outcome, console, args.verbose)
     if args.video and not args.follow:
@@ -172,38 +157,17 @@ def _progress(console: Any, label: str) -> tuple[Any, Any]:
     return bar, bar.add_task(label, total=None)
 
 
-def _teach(
-    args: argparse.Namespace,
-    base: Any,
-    task: Any,
-    arm: str,
-    mvnx: Path,
-    events: Path,
-    scene: Any,
-    segmentation: Any,
-    console: Any,
-    label: str,
-) -> Any:
-    from sas.teaching.events import check_cue_names, read_events
-    from sas.teaching.mvnx import read_mvnx
-    from sas.teaching.pipeline import teach_arm
+def _teach(base: Any, task: Any, demonstration: Any, segmentation: Any, console: Any) -> Any:
+    from sas.teaching.teach import teach_demonstration
 
-    capture = read_mvnx(mvnx)
-    source = label.removeprefix("teaching ")
-    commands = read_events(events, base.arms)
-    check_cue_names(commands, base.objects, _task_names(base), str(events))
-    bar, handle = _progress(console, label)
+    bar, handle = _progress(console, f"teaching {demonstration.source}")
     with bar:
-        return teach_arm(
+        return teach_demonstration(
             base,
             task,
-            arm,
-            capture,
-            commands,
-            scene,
-            segmentation=segmentation,
+            demonstration,
+            segmentation,
             progress=lambda done, total: bar.update(handle, completed=done, total=total),
-            source=source,
         )
 
 
@@ -212,23 +176,13 @@ def _recorded(
 ) -> Any:
     from sas.teaching.plan import pizza_teaching_scene
     from sas.teaching.scene import read_scene
+    from sas.teaching.teach import recorded_demonstration
 
     if args.arm not in base.arms:
         raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")
     scene = read_scene(args.scene) if args.scene else pizza_teaching_scene(args.arm)
-    label = f"teaching {args.arm} from {Path(args.demo).name}"
-    return _teach(
-        args,
-        base,
-        task,
-        args.arm,
-        Path(args.demo),
-        Path(args.events),
-        scene,
-        segmentation,
-        console,
-        label,
-    )
+    demonstration = recorded_demonstration(args.arm, args.demo, args.events, scene)
+    return _teach(base, task, demonstration, segmentation, console)
 
 
 def _scripts_given(args: argparse.Namespace) -> bool:
@@ -245,8 +199,7 @@ def _synthetic(
     args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
 ) -> list[Any]:
     from sas.teaching.scene import read_scene
-    from sas.teaching.script import parse_script, pizza_script
-    from sas.teaching.synthetic import teach_synthetic
+    from sas.teaching.teach import check_scripts, synthetic_demonstration
 
     arms = list(base.arms) if args.arms == "both" else [args.arms]
     for arm in arms:
@@ -256,38 +209,14 @@ def _synthetic(
         if getattr(args, f"script_{arm}") is not None and arm not in arms:
             raise InputError(f"--script-{arm} given but the teacher demonstrates {args.arms}")
     scripts = {arm: _script_of(args, arm) for arm in arms}
-    for script in scripts.values():  # bad steps and unknown objects before any demonstration
-        named = [step.object for step in parse_script(script or pizza_script()) if step.object]
-        unknown = sorted({name for name in named if name not in base.objects})
-        if unknown:
-            raise InputError(
-                f"the {'script' if script else 'default script (the whole pizza)'} names "
-                f"{', '.join(unknown)}, not an object of the LTM (objects: "
-                f"{', '.join(base.objects)}): give --script with the steps of {args.task}"
-            )
+    check_scripts(base, scripts, args.task)
     scene = read_scene(args.scene) if args.scene else None
     outcomes = []
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
         for k, arm in enumerate(arms):
-            demo = teach_synthetic(
-                arm, folder, seed=args.seed + k, script=scripts[arm], scene=scene
-            )
-            label = f"teaching {arm} (synthetic teacher, seed {args.seed + k})"
-            outcomes.append(
-                _teach(
-                    args,
-                    base,
-                    task,
-                    arm,
-                    demo.mvnx_path,
-                    demo.events_path,
-                    demo.scene,
-                    segmentation,
-                    console,
-                    label,
-                )
-            )
+            demonstration = synthetic_demonstration(arm, folder, args.seed + k, scripts[arm], scene)
+            outcomes.append(_teach(base, task, demonstration, segmentation, console))
     return outcomes
 
 
@@ -369,20 +298,3 @@ def _summary(outcome: Any, console: Any, verbose: bool) -> None:
     if verbose:
         for decision in outcome.decisions:
             console.print(decision.reason, markup=False)
-
-
-def _task_names(ltm: Any) -> set[str]:
-    """The names a task cue may use: the functors and constants of the LTM's tasks."""
-    from sas.language.ast import Compound, Const
-
-    names: set[str] = set()
-    pending = [s.head for s in ltm.schemas] + [i.task for s in ltm.schemas for i in s.body]
-    pending += [p.task for p in ltm.primitives]
-    while pending:
-        term = pending.pop()
-        if isinstance(term, Const):
-            names.add(term.name)
-        elif isinstance(term, Compound):
-            names.add(term.functor)
-            pending.extend(term.args)
-    return names

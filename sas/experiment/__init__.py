@@ -1,4 +1,5 @@
 """Experiments: trials as pure functions of (config, seed), Table I, local and Ray backends.
 
-Experiments are found by name in :mod:`sas.experiment.registry` (``sas experiment NAME``).
+Each experiment is a library module (:mod:`sas.experiment.pizza`, :mod:`sas.experiment.faults`);
+its sub-command ``sas experiment NAME`` lives in :mod:`sas.cli` and calls it.
 """

@@ -15,7 +15,7 @@ from sas.language.parser import parse_task
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
 from sas.sim.layout import AREAS, draw_object_positions
-from sas.teaching.synthetic_ltm import teach_synthetic_ltm
+from sas.teaching.teach import teach_synthetic_ltm
 
 
 def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed: int = 0) -> Path:

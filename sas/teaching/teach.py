@@ -1,0 +1,221 @@
+"""Teaching a learned LTM end to end, as ``sas teach`` does, for the CLI, experiments and tests.
+
+Each arm's demonstration (an MVNX recording and its events, or the synthetic teacher's) goes
+the real way: retargeting, online segmentation, learning and binding (:func:`teach_arm`). The
+sessions are merged into one learned LTM on top of the task's LTM (abstract, or learned: then
+it is extended and keeps what was not retaught), written atomically with its sidecar, and the
+task's scene file is copied beside it so that ``sas run`` finds it. Nothing here prints: the
+caller shows progress through ``progress`` and reports the returned outcomes.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from sas.errors import InputError
+from sas.executive.root import check_task
+from sas.io.atomic import check_writable, write_atomic
+from sas.language.ast import Compound, Const, Term
+from sas.language.parser import parse_task
+from sas.ltm import LTM, load_ltm
+from sas.ltm.learned import load_learned_ltm
+from sas.primitives.base import Primitive as MotionPrimitive
+from sas.resources import shipped_ltm
+from sas.teaching.arm_manager import SegmentationConfig
+from sas.teaching.events import check_cue_names, read_events
+from sas.teaching.learned_ltm import write_learned_ltm
+from sas.teaching.mvnx import read_mvnx
+from sas.teaching.pipeline import SessionOutcome, teach_arm
+from sas.teaching.scene import TeachingScene
+from sas.teaching.script import parse_script, pizza_script
+from sas.teaching.synthetic import teach_synthetic
+from sas.world.scene import scene_sibling
+
+#: Reports a session's progress: (samples done, samples in all).
+Progress = Callable[[int, int], None]
+
+
+@dataclass(frozen=True)
+class Demonstration:
+    """One arm's demonstration: its MVNX and events files, where the objects stood, and the
+    name the learned file gives it (``left (synthetic teacher, seed 2)``)."""
+
+    arm: str
+    mvnx_path: Path
+    events_path: Path
+    scene: TeachingScene
+    source: str
+
+
+def open_base(ltm_path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]:
+    """The LTM taught on top of, and its learned parameters (none for an abstract LTM)."""
+    base = load_ltm(ltm_path)
+    parameters = load_learned_ltm(ltm_path)[1] if base.primitives else {}
+    return base, parameters
+
+
+def prepare_output(out: str | Path) -> None:
+    """Make ``out``'s folder and check that the learned LTM can be written there, before any
+    demonstration is taught (:class:`InputError` if not)."""
+    target = Path(out)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except FileExistsError as error:
+        raise InputError(
+            f"cannot write {target}: {target.parent} is a file, not a folder"
+        ) from error
+    except OSError as error:
+        raise InputError(f"cannot write {target}: {error.strerror}") from error
+    check_writable(target)
+
+
+def check_scripts(base: LTM, scripts: Mapping[str, str | None], task_text: str) -> None:
+    """:class:`InputError` if a script (None: the whole pizza) has a bad step or names an object
+    the LTM does not declare, before any demonstration is made."""
+    for script in scripts.values():
+        named = [step.object for step in parse_script(script or pizza_script()) if step.object]
+        unknown = sorted({name for name in named if name not in base.objects})
+        if unknown:
+            raise InputError(
+                f"the {'script' if script else 'default script (the whole pizza)'} names "
+                f"{', '.join(unknown)}, not an object of the LTM (objects: "
+                f"{', '.join(base.objects)}): give --script with the steps of {task_text}"
+            )
+
+
+def synthetic_demonstration(
+    arm: str,
+    folder: str | Path,
+    seed: int,
+    script: str | None = None,
+    scene: TeachingScene | None = None,
+) -> Demonstration:
+    """The synthetic teacher demonstrates ``script`` (None: the whole pizza) with ``arm``,
+    writing its files into ``folder``."""
+    session = teach_synthetic(arm, folder, seed=seed, script=script, scene=scene)
+    return Demonstration(
+        arm,
+        session.mvnx_path,
+        session.events_path,
+        session.scene,
+        f"{arm} (synthetic teacher, seed {seed})",
+    )
+
+
+def recorded_demonstration(
+    arm: str, mvnx_path: str | Path, events_path: str | Path, scene: TeachingScene
+) -> Demonstration:
+    """A recorded demonstration of ``arm`` (an Xsens MVNX file and the teacher's events)."""
+    mvnx = Path(mvnx_path)
+    return Demonstration(arm, mvnx, Path(events_path), scene, f"{arm} from {mvnx.name}")
+
+
+def teach_demonstration(
+    base: LTM,
+    task: Term,
+    demonstration: Demonstration,
+    segmentation: SegmentationConfig | None = None,
+    progress: Progress | None = None,
+) -> SessionOutcome:
+    """One arm's session on ``demonstration``: segments learned and bound to ``task``. A cue
+    naming no object or task of ``base`` is an :class:`InputError` before the session starts."""
+    capture = read_mvnx(demonstration.mvnx_path)
+    commands = read_events(demonstration.events_path, base.arms)
+    check_cue_names(commands, base.objects, task_names(base), str(demonstration.events_path))
+    return teach_arm(
+        base,
+        task,
+        demonstration.arm,
+        capture,
+        commands,
+        demonstration.scene,
+        segmentation=segmentation,
+        progress=progress,
+        source=demonstration.source,
+    )
+
+
+def task_names(ltm: LTM) -> set[str]:
+    """The names a task cue may use: the functors and constants of the LTM's tasks."""
+    names: set[str] = set()
+    pending = [s.head for s in ltm.schemas] + [i.task for s in ltm.schemas for i in s.body]
+    pending += [p.task for p in ltm.primitives]
+    while pending:
+        term = pending.pop()
+        if isinstance(term, Const):
+            names.add(term.name)
+        elif isinstance(term, Compound):
+            names.add(term.functor)
+            pending.extend(term.args)
+    return names
+
+
+def write_taught(
+    out: str | Path,
+    base_path: str | Path,
+    base: LTM,
+    outcomes: Sequence[SessionOutcome],
+    parameters: Mapping[str, MotionPrimitive] | None = None,
+) -> LTM:
+    """Merge the sessions into the learned LTM ``out`` on top of ``base`` (read from
+    ``base_path``, with its learned ``parameters``), and copy the task's scene beside it."""
+    ltm = write_learned_ltm(out, base, [outcome.teaching for outcome in outcomes], parameters)
+    scene = scene_sibling(base_path)
+    if scene.is_file():
+        target = scene_sibling(out)
+        if target.resolve() != scene.resolve():
+            write_atomic(target, scene.read_bytes())
+    return ltm
+
+
+def teach_pizza(folder: str | Path, teach_seed: int) -> Path:
+    """The learned pizza in ``folder`` (``learned.schema``), taught by the synthetic teacher
+    with both arms (seeds ``teach_seed``, ``teach_seed + 1``) if it is not there yet: what
+    ``sas teach --synthetic --seed teach_seed`` writes."""
+    schema = Path(folder) / "learned.schema"
+    if schema.is_file():
+        return schema
+    base_path = shipped_ltm("pizza.schema")
+    base, parameters = open_base(base_path)
+    task = parse_task("pizza")
+    check_task(base, task)
+    prepare_output(schema)
+    with tempfile.TemporaryDirectory() as scratch:
+        outcomes = [
+            teach_demonstration(base, task, synthetic_demonstration(arm, scratch, teach_seed + k))
+            for k, arm in enumerate(base.arms)
+        ]
+    write_taught(schema, base_path, base, outcomes, parameters)
+    return schema
+
+
+def teach_synthetic_ltm(
+    base: LTM,
+    task: Term,
+    arms: Sequence[str],
+    folder: str | Path,
+    *,
+    seed: int = 0,
+    script: str | None = None,
+) -> Path:
+    """Teach ``task`` of ``base`` to ``arms`` (teacher seeds ``seed``, ``seed + 1``, ...) from
+    ``script`` (default: the whole pizza); write ``folder/learned.schema`` and return its path."""
+    folder = Path(folder)
+    teachings = []
+    for k, arm in enumerate(arms):
+        demo = teach_synthetic(arm, folder, seed=seed + k, script=script)
+        outcome = teach_arm(
+            base,
+            task,
+            arm,
+            read_mvnx(demo.mvnx_path),
+            read_events(demo.events_path, base.arms),
+            demo.scene,
+        )
+        teachings.append(outcome.teaching)
+    schema = folder / "learned.schema"
+    write_learned_ltm(schema, base, teachings)
+    return schema
