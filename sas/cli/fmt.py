@@ -44,7 +44,7 @@ def canonical_text(text: str, file: str) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sas.language.parser import read_source
+    from sas.language.source import read_source
 
     status = 0
     unreadable = False

@@ -18,6 +18,11 @@
 A cycle is a function of the WM and what it read, so a trace of the inputs replays it exactly
 (:mod:`sas.trace`). When nothing changed, steps 3 and 4 are skipped: their result could not
 differ.
+
+Longer than 400 lines on purpose: the four steps of one cycle read top to bottom in the
+paper's order, and they share the executive's per-cycle state (what was read, the slots of the
+behaviour table, the decisions); the look-ahead, the report, the root task and the run loop are
+modules of their own.
 """
 
 from __future__ import annotations

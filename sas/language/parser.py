@@ -26,7 +26,6 @@ from typing import Any
 from lark import Lark, Token, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from lark.lexer import PatternStr
 
-from sas.io.reading import MAX_SCHEMA_BYTES, read_bounded
 from sas.language.ast import (
     And,
     ArmsDecl,
@@ -53,6 +52,7 @@ from sas.language.ast import (
     Var,
 )
 from sas.language.errors import SchemaSyntaxError
+from sas.language.source import read_source
 from sas.resources import grammar_text
 
 #: Words of the language that cannot be used as names (constants or functors).
@@ -411,33 +411,6 @@ def parse_text(text: str, file: str = "<string>") -> SchemaFile:
 def parse_task(text: str, file: str = "<task>") -> Term:
     """Parse a task on its own (``add(left,tomato)``); SchemaSyntaxError if it is not one."""
     return default_parser().parse_task(text, file)
-
-
-def decode_source(data: bytes, file: str) -> str:
-    """UTF-8 text of a file's bytes (a leading BOM dropped); a located error if not UTF-8."""
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        before = data[: error.start]
-        line = before.count(b"\n") + 1
-        line_start = before.rfind(b"\n") + 1
-        column = len(before[line_start:].decode("utf-8", errors="replace")) + 1
-        line_end = data.find(b"\n", error.start)
-        raw_line = data[line_start : line_end if line_end >= 0 else len(data)]
-        raise SchemaSyntaxError(
-            f"file is not valid UTF-8 (byte 0x{data[error.start]:02x})",
-            file,
-            line,
-            column,
-            raw_line.decode("utf-8", errors="replace").rstrip("\r"),
-        ) from None
-    return text.removeprefix("\ufeff")
-
-
-def read_source(path: str | Path) -> str:
-    """Text of a ``.schema`` file; InputError if it cannot be read, is no regular file or is
-    larger than :data:`~sas.io.reading.MAX_SCHEMA_BYTES`; a located error if not UTF-8."""
-    return decode_source(read_bounded(path, MAX_SCHEMA_BYTES, ""), str(path))
 
 
 def parse_file(path: str | Path) -> SchemaFile:

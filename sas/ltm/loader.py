@@ -17,7 +17,8 @@ from pathlib import Path
 from sas.errors import InputError
 from sas.language.ast import Include, SchemaFile
 from sas.language.errors import SchemaSyntaxError
-from sas.language.parser import parse_text, read_source
+from sas.language.parser import parse_text
+from sas.language.source import read_source
 from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines, from_syntax_error
 
 

@@ -29,7 +29,8 @@ import pinocchio as pin
 from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
-from sas.robot.ik import HandTarget, IKReport, IKSettings, WholeBodyIK
+from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
+from sas.robot.ik_report import IKReport
 from sas.robot.model import JointMap, RobotModel, norm
 
 

@@ -38,9 +38,10 @@ import pinocchio as pin
 
 from sas.arrays import FloatArray, IntArray
 from sas.errors import SasError
+from sas.robot.ik_report import ArmError, IKReport, IKResult, worst_error
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel, norm
-from sas.robot.tasks.base import NullSpaceTask, TaskViolation
+from sas.robot.tasks.base import NullSpaceTask
 from sas.robot.tasks.elbow_sphere import ElbowSphereTask
 from sas.robot.tasks.joint_range import JointRangeTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
@@ -82,46 +83,6 @@ class IKSettings:
     max_iterations: int = 300
     restarts: int = 6
     restart_seed: int = 0
-
-
-@dataclass(frozen=True)
-class ArmError:
-    """Remaining error of one hand: position (m) and orientation (rad, 0 if rotation is free)."""
-
-    position_m: float
-    orientation_rad: float
-
-
-@dataclass(frozen=True)
-class IKReport:
-    """Outcome of an IK solve or control step.
-
-    ``errors`` maps each active arm to its remaining error; ``violations`` lists secondary
-    tasks that do not hold at the result; ``converged`` means all errors within tolerance.
-    """
-
-    errors: Mapping[str, ArmError]
-    violations: tuple[TaskViolation, ...]
-    converged: bool
-    iterations: int
-
-    def describe(self) -> str:
-        """One line for messages and logs."""
-        parts = [
-            f"{arm}: {error.position_m * 1000:.1f} mm, {np.rad2deg(error.orientation_rad):.1f} deg"
-            for arm, error in self.errors.items()
-        ]
-        state = "converged" if self.converged else "NOT converged"
-        broken = "; ".join(str(v) for v in self.violations) or "no task violated"
-        return f"IK {state} after {self.iterations} iterations ({', '.join(parts)}); {broken}"
-
-
-@dataclass(frozen=True)
-class IKResult:
-    """Configuration (Pinocchio order) reached by a solve, with its report."""
-
-    q: FloatArray
-    report: IKReport
 
 
 class WholeBodyIK:
@@ -311,7 +272,7 @@ class WholeBodyIK:
         for _attempt in range(self.settings.restarts + 1):
             result = self._attempt(start, targets, limit)
             total += result.report.iterations
-            if best is None or _worst_error(result.report) < _worst_error(best.report):
+            if best is None or worst_error(result.report) < worst_error(best.report):
                 best = result
             if result.report.converged and not result.report.violations:
                 best = result
@@ -385,13 +346,6 @@ class WholeBodyIK:
                 rows.append(jacobian[3:])
                 errors.append(angular)
         return np.vstack(rows), np.concatenate(errors)
-
-
-def _worst_error(report: IKReport) -> float:
-    """Largest hand error of a report, orientation weighted as 0.1 m per rad."""
-    return max(
-        (e.position_m + 0.1 * e.orientation_rad for e in report.errors.values()), default=0.0
-    )
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:

@@ -26,6 +26,10 @@ A behaviour fails (status FAILURE with a reason) when its arm is disabled
 (:meth:`SymbolicWorld.disable_arm`), when its target lies in an area the arm does not reach, when
 the scene does not say what its verb does, or when its subject is in the other hand; a closing
 action fails when it ends (:meth:`SymbolicWorld._closing_failure`).
+
+Longer than 400 lines on purpose: the World protocol, the verbs' effects and the fault hooks
+(disable an arm, move an object, set a fact) all read and change one state (hands, holdings,
+facts, the reported changes), which a split would have to hand around between modules.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""docs/architecture.md is true to the code: its packages, paths, entry points, import rules."""
+"""docs/architecture.md is true to the code: its packages, paths, entry points, import rules
+(no cycles, the layer order, the module size), with no exception list."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import networkx as nx
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -32,21 +34,63 @@ def table_rows() -> dict[str, str]:
     return dict(rows)
 
 
-def imports_of(package: str) -> set[str]:
-    """The sas packages imported by any module of ``package`` (itself excluded)."""
+def module_name(path: Path) -> str:
+    """``sas/ltm/checks.py`` -> ``sas.ltm.checks``; a package's ``__init__.py`` is the package."""
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {module_name(p): p for p in (ROOT / "sas").rglob("*.py")}
+
+
+def imported_modules(name: str) -> set[str]:
+    """The sas modules that module ``name`` imports anywhere in its source (inside functions
+    too): ``from sas.a import b`` imports ``sas.a`` and, if it is one, the module ``sas.a.b``."""
+    path = MODULES[name]
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found = set()
-    for path in (ROOT / "sas" / package).rglob("*.py"):
-        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            names = []
-            if isinstance(node, ast.ImportFrom) and node.module:
-                names = [node.module]
-            elif isinstance(node, ast.Import):
-                names = [alias.name for alias in node.names]
-            for name in names:
-                parts = name.split(".")
-                if parts[0] == "sas" and len(parts) > 1 and parts[1] != package:
-                    found.add(parts[1])
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        targets = []
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")[: len(package.split(".")) - node.level + 1]
+                base = ".".join(anchor + ([node.module] if node.module else []))
+            targets = [base] + [f"{base}.{alias.name}" for alias in node.names]
+        elif isinstance(node, ast.Import):
+            targets = [alias.name for alias in node.names]
+        found.update(t for t in targets if t in MODULES and t != name)
     return found
+
+
+def unit_of(module: str) -> str:
+    """The package (``sas.ltm.checks`` -> ``ltm``) or top-level module (``errors``) of a
+    module; ``sas`` itself for ``sas/__init__.py``."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "sas"
+
+
+MODULE_GRAPH = nx.DiGraph()
+for _name in MODULES:
+    MODULE_GRAPH.add_node(_name)
+    MODULE_GRAPH.add_edges_from((_name, target) for target in imported_modules(_name))
+UNIT_GRAPH = nx.DiGraph()
+UNIT_GRAPH.add_nodes_from(unit_of(m) for m in MODULES)
+UNIT_GRAPH.add_edges_from(
+    (unit_of(a), unit_of(b)) for a, b in MODULE_GRAPH.edges if unit_of(a) != unit_of(b)
+)
+
+
+def imports_of(package: str) -> set[str]:
+    """The sas packages (and top-level modules) imported by any module of ``package``."""
+    return set(UNIT_GRAPH.successors(package))
+
+
+def layers() -> dict[str, int]:
+    """Package (or top-level module) -> its layer, from the table of *Import rules*."""
+    rules = DOC[DOC.index("## Import rules") :]
+    rows = re.findall(r"^\s*\| (\d+) \| (.*?) \|$", rules, re.M)
+    return {name: int(layer) for layer, names in rows for name in re.findall(r"`(\w+)`", names)}
 
 
 def test_every_package_is_listed_and_exists() -> None:
@@ -101,9 +145,46 @@ def test_the_browser_view_needs_no_mujoco() -> None:
     assert not imports_of("web") & {"robot", "sim", "cli"}
 
 
-def test_only_the_cli_and_experiments_import_the_cli() -> None:
-    importers = {p for p in PACKAGES if p != "cli" and "cli" in imports_of(p)}
-    assert importers <= {"experiment"}
+def test_nothing_but_the_cli_imports_the_cli() -> None:
+    assert {p for p in PACKAGES if p != "cli" and "cli" in imports_of(p)} == set()
+
+
+def test_no_import_cycle_between_packages() -> None:
+    assert list(nx.simple_cycles(UNIT_GRAPH)) == []
+
+
+def test_no_import_cycle_between_modules() -> None:
+    cycles = [sorted(c) for c in nx.strongly_connected_components(MODULE_GRAPH) if len(c) > 1]
+    assert cycles == []
+
+
+def test_every_package_and_top_level_module_has_a_layer() -> None:
+    units = set(UNIT_GRAPH.nodes) - {"sas"}
+    assert set(layers()) == units
+
+
+def test_imports_go_down_the_layers_only() -> None:
+    layer = layers()
+    upward = sorted(
+        f"{unit_of(a)} ({layer[unit_of(a)]}) imports {b} ({layer[unit_of(b)]})"
+        for a, b in MODULE_GRAPH.edges
+        if unit_of(a) != unit_of(b)
+        and unit_of(a) != "sas"
+        and layer[unit_of(b)] >= layer[unit_of(a)]
+    )
+    assert upward == []
+
+
+def test_the_package_root_imports_nothing_of_sas() -> None:
+    assert imported_modules("sas") == set()
+
+
+@pytest.mark.parametrize("module", sorted(MODULES))
+def test_a_module_is_at_most_400_lines_or_says_why(module: str) -> None:
+    text = MODULES[module].read_text(encoding="utf-8")
+    lines = text.count("\n")
+    docstring = ast.get_docstring(ast.parse(text)) or ""
+    assert lines <= 400 or re.search(r"\b400 lines\b", docstring), f"{module}: {lines} lines"
 
 
 def test_the_command_loads_no_mujoco() -> None:

@@ -16,8 +16,9 @@ from hypothesis import strategies as st
 from sas.errors import SasError
 from sas.language.ast import SchemaFile
 from sas.language.errors import SchemaSyntaxError
-from sas.language.parser import MAX_NESTING, decode_source, parse_text
+from sas.language.parser import MAX_NESTING, parse_text
 from sas.language.printer import statement_str
+from sas.language.source import decode_source
 from sas.ltm import LTM, SchemaCheckError, load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
 from tests.language.strategies import schema_files, statements

@@ -24,7 +24,8 @@ from sas.language.ast import (
     Var,
 )
 from sas.language.errors import SchemaSyntaxError
-from sas.language.parser import KEYWORDS, MAX_NESTING, decode_source, parse_task, parse_text
+from sas.language.parser import KEYWORDS, MAX_NESTING, parse_task, parse_text
+from sas.language.source import decode_source
 
 EQ3 = (
     "schema(add(A,O), <(subtask(A,take,O), A.hand.free), (subtask(A,pour,O), A.O.taken)>, "

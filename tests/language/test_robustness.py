@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 
 from sas.errors import SasError
 from sas.language.errors import SchemaSyntaxError
-from sas.language.parser import decode_source, parse_text
+from sas.language.parser import parse_text
+from sas.language.source import decode_source
 from sas.ltm import SchemaCheckError, ltm_from_text
 from sas.resources import shipped_ltm
 
