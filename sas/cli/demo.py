@@ -1,7 +1,7 @@
 """``sas demo [--out DIR] [--fast]``: the whole story on the shipped pizza task, in a few minutes.
 
 1. **Teach** both arms with the shipped synthetic teacher (``sas teach --synthetic --seed``
-   ``TEACH_SEED``, see :mod:`sas.experiment.pizza`): a demonstration per arm, retargeted,
+   ``TEACH_SEED``, see :mod:`sas.teaching`): a demonstration per arm, retargeted,
    segmented, learned and bound to the pizza task.
 2. **Execute** the learned task with both arms on the simulated robot (MuJoCo), the scene drawn
    from ``--seed``, while recording a video at 10 frames per simulated second with each arm's
@@ -27,7 +27,7 @@ from typing import Any
 from sas.cli.numbers import SEED
 from sas.cli.options import add_look_ahead_option
 from sas.errors import InputError
-from sas.experiment.pizza import TEACH_SEED
+from sas.teaching import TEACH_SEED
 
 
 def register(subparsers: Any) -> None:

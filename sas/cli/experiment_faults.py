@@ -18,8 +18,8 @@ from sas.errors import InputError
 
 def register(parser: argparse.ArgumentParser) -> None:
     """Options and handler of ``sas experiment faults``."""
-    from sas.experiment.pizza import TEACH_SEED
     from sas.faults import FaultKind
+    from sas.teaching import TEACH_SEED
     from sas.world.factory import world_names
 
     parser.add_argument("--trials", type=int, default=10, help="seeds per fault kind (N, 10)")

@@ -19,7 +19,7 @@ from sas.errors import InputError
 def register(parser: argparse.ArgumentParser) -> None:
     """Options and handler of ``sas experiment pizza``."""
     from sas.cli.options import add_look_ahead_option
-    from sas.experiment.pizza import TEACH_SEED
+    from sas.teaching import TEACH_SEED
 
     parser.add_argument(
         "--trials",

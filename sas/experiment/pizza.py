@@ -26,10 +26,6 @@ from sas.ltm.learned import sidecar_path
 from sas.resources import shipped_ltm
 from sas.world.scene import scene_path_for
 
-#: The synthetic teacher's seed used by default; why 2, and Table I over teacher seeds 0-4:
-#: docs/execution.md.
-TEACH_SEED = 2
-
 #: The conditions of ``--conditions``.
 CONDITIONS: dict[str, tuple[Condition, ...]] = {
     "both": (Condition.DUAL, Condition.SINGLE),

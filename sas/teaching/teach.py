@@ -24,6 +24,7 @@ from sas.ltm import LTM, load_ltm
 from sas.ltm.learned import load_learned_ltm
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.resources import shipped_ltm
+from sas.teaching import TEACH_SEED
 from sas.teaching.arm_manager import SegmentationConfig
 from sas.teaching.events import check_cue_names, read_events
 from sas.teaching.learned_ltm import write_learned_ltm
@@ -171,7 +172,7 @@ def write_taught(
     return ltm
 
 
-def teach_pizza(folder: str | Path, teach_seed: int) -> Path:
+def teach_pizza(folder: str | Path, teach_seed: int = TEACH_SEED) -> Path:
     """The learned pizza in ``folder`` (``learned.schema``), taught by the synthetic teacher
     with both arms (seeds ``teach_seed``, ``teach_seed + 1``) if it is not there yet: what
     ``sas teach --synthetic --seed teach_seed`` writes."""
