@@ -16,9 +16,7 @@ expected tokens and the source line.
 
 from __future__ import annotations
 
-import dataclasses
 import functools
-import re
 import threading
 from pathlib import Path
 from typing import Any
@@ -52,7 +50,7 @@ from sas.language.ast import (
     Var,
 )
 from sas.language.errors import SchemaSyntaxError
-from sas.language.source import read_source
+from sas.language.source import end_position, read_source, source_line, through_final_dot
 from sas.resources import grammar_text
 
 #: Words of the language that cannot be used as names (constants or functors).
@@ -262,46 +260,6 @@ class _AstBuilder:
         return Atom(tuple(parts), self._join(parts[0].span, parts[-1].span))
 
 
-def _through_final_dot(statements: tuple[Statement, ...], text: str) -> tuple[Statement, ...]:
-    """The statements with their spans extended to their final ``.`` (the grammar drops it), so
-    that a comment written before the ``.`` is known to lie inside its statement."""
-    line_starts = [0]
-    line_starts += [match.end() for match in re.finditer("\n", text)]
-    extended: list[Statement] = []
-    for statement in statements:
-        span = statement.span
-        if span is None:
-            extended.append(statement)
-            continue
-        index = line_starts[span.end_line - 1] + span.end_column
-        line = span.end_line
-        while index < len(text) and text[index] != ".":
-            if text[index] == "%":
-                index = text.find("\n", index)
-                index = len(text) if index < 0 else index
-                continue
-            if text[index] == "\n":
-                line += 1
-            index += 1
-        if index < len(text):
-            column = index - line_starts[line - 1] + 1
-            span = Span(span.file, span.line, span.column, line, column)
-            statement = dataclasses.replace(statement, span=span)
-        extended.append(statement)
-    return tuple(extended)
-
-
-def _source_line(text: str, line: int) -> str:
-    lines = text.split("\n")
-    return lines[line - 1].rstrip("\r") if 1 <= line <= len(lines) else ""
-
-
-def _end_position(text: str) -> tuple[int, int]:
-    """1-based line and column just after the last character of ``text``."""
-    last_newline = text.rfind("\n")
-    return text.count("\n") + 1, len(text) - last_newline
-
-
 class SchemaParser:
     """A reusable parser of ``.schema`` text (builds the LALR tables once).
 
@@ -326,7 +284,7 @@ class SchemaParser:
         with self._lock:
             statements: tuple[Statement, ...] = self._parse(text, file, "start")
             comments = tuple(self._builder.comments)
-        return SchemaFile(file, _through_final_dot(statements, text), comments)
+        return SchemaFile(file, through_final_dot(statements, text), comments)
 
     def parse_task(self, text: str, file: str = "<task>") -> Term:
         """Parse a task written on its own, such as ``add(left,tomato)`` or ``pizza``."""
@@ -344,7 +302,7 @@ class SchemaParser:
                 file,
                 problem.line,
                 problem.column,
-                _source_line(text, problem.line),
+                source_line(text, problem.line),
             ) from None
         except UnexpectedInput as error:
             raise self._syntax_error(error, text, file) from None
@@ -372,7 +330,7 @@ class SchemaParser:
             if token.type == "VAR" and "NAME" in expected and "VAR" not in expected:
                 hint = " (tasks, functors and constants start with a lowercase letter)"
             if token.type == "$END":
-                line, column = _end_position(text.rstrip())
+                line, column = end_position(text.rstrip())
                 what = "end of file"
             else:
                 line, column = token.line or 1, token.column or 1
@@ -383,7 +341,7 @@ class SchemaParser:
             position = error.pos_in_stream or 0
             what = f"character {text[position : position + 1]!r}"
         else:
-            line, column = _end_position(text)
+            line, column = end_position(text)
             what = "end of file"
         expected.discard("WS")
         expected.discard("COMMENT")
@@ -394,7 +352,7 @@ class SchemaParser:
                 words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
             )
         message += hint
-        return SchemaSyntaxError(message, file, line, column, _source_line(text, line), words)
+        return SchemaSyntaxError(message, file, line, column, source_line(text, line), words)
 
 
 @functools.cache

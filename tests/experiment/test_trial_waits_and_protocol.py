@@ -8,15 +8,8 @@ from pathlib import Path
 import pytest
 
 from sas.executive.report import CycleInputs, CycleReport
-from sas.experiment.trial import (
-    SHARED_SPACE,
-    Condition,
-    Protocol,
-    TrialConfig,
-    TrialResult,
-    _Recorder,
-    run_trial,
-)
+from sas.experiment.recording import SHARED_SPACE, Recorder
+from sas.experiment.trial import Condition, Protocol, TrialConfig, TrialResult, run_trial
 from sas.resources import shipped_ltm
 from sas.sim.layout import AREAS, BOTTLES, draw_object_positions
 from sas.viz.run_timeline import read_timeline
@@ -84,7 +77,7 @@ def test_a_segment_held_at_its_start_for_the_space_over_the_pizza_is_a_wait() ->
         ltm, make_world("symbolic", WorldRequest(ltm, scene, 0)), ExecutiveConfig()
     )
     world = _World()
-    recorder = _Recorder(executive, world)
+    recorder = Recorder(executive, world)
     recorder.running[7] = ("right", "segment(subtask(right,take,oil),0)", 1.0, True, ("oil",))
     world.running["right"] = _Behaviour(_Spec(7))
     for cycle, (t, blocker) in enumerate([(1.0, None), (1.5, "left"), (2.0, "left"), (2.5, None)]):
