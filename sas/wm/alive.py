@@ -33,8 +33,10 @@ the inputs, enabling and commitment in this module):
   does not hold (a pour that poured nothing). At most ``max_restarts`` times per task; then the
   task fails with the reason.
 
-Conditions are re-evaluated incrementally: only nodes that read a changed fact, nodes that read
-``done(...)`` after a retirement, and nodes whose parent changed state.
+Conditions are re-evaluated incrementally: each distinct releaser and postcondition is compiled
+once and its truth updated when a fact or ``done(...)`` it reads changes
+(:mod:`sas.wm.condition_index`); only nodes whose condition's truth changed, and nodes whose
+parent changed state, are re-evaluated.
 """
 
 from __future__ import annotations
@@ -69,12 +71,11 @@ class Alive(Allocation, Retirement):
 
     def apply_facts(self, added: Iterable[str], removed: Iterable[str]) -> None:
         """Take in changed facts; nodes that read them are re-evaluated by :meth:`settle`."""
-        for fact in added:
-            self.facts.add(fact)
-            self._touch(self._readers.get(fact, ()))
+        added, removed = tuple(added), tuple(removed)
+        self.facts.update(added)
+        self.facts.difference_update(removed)
+        self._touch(self.conditions.facts_changed((*added, *removed)))
         for fact in removed:
-            self.facts.discard(fact)
-            self._touch(self._readers.get(fact, ()))
             self._lost_check.update(self._achieved_readers.get(fact, ()))
 
     def started(self, node_id: int) -> None:
@@ -197,10 +198,10 @@ class Alive(Allocation, Retirement):
             return
         parent = self.wm.record_map[node.parent] if node.parent is not None else None
         parent_active = parent is None or parent.state in ACTIVE
-        facts, retired = self.facts, self.retired
-        node.releaser_holds = node.releaser_test(facts, retired)
-        test = node.postcondition_test
-        node.postcondition_holds = test is not None and test(facts, retired)
+        value = self.conditions.value
+        node.releaser_holds = value[node.releaser_slot]
+        post = node.postcondition_slot
+        node.postcondition_holds = post != NONE and value[post]
         suppressed = node.group is not None and self.committed.get(node.group, node.id) != node.id
         active = parent_active and (node.releaser_holds or node.engaged) and not suppressed
         if active and node.postcondition_holds:

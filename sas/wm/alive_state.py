@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from sas.attention.config import AttentionConfig
 from sas.language.ast import Condition, Term
 from sas.ltm import LTM, Method
+from sas.wm.condition_index import ConditionIndex
 from sas.wm.node import NodeKind, NodeState
 from sas.wm.tree import WorkingMemory
 
@@ -80,6 +81,7 @@ class AliveState:
         self.objects: tuple[str, ...] = ltm.objects
         self._object_index = {name: i for i, name in enumerate(self.objects)}
         self._arm_index = {name: i for i, name in enumerate(arms)}
+        self._named = frozenset(ltm.arms) | frozenset(ltm.objects)
         self.facts: set[str] = set()
         self.retired: dict[str, Term] = {}
         self.outcome = RunOutcome.RUNNING
@@ -91,8 +93,8 @@ class AliveState:
         self.cues: dict[str, float] = {}
         self.magnitudes_stale = True
         self.events = AliveEvents()
-        self._readers: defaultdict[str, set[int]] = defaultdict(set)
-        self._done_readers: set[int] = set()
+        #: The distinct releasers and postconditions of the WM, their truth and their readers.
+        self.conditions = ConditionIndex(self.facts, self.retired)
         self._methods: dict[int, Method | None] = {}
         self._alternatives: dict[int, Candidates] = {}
         self._heap: list[tuple[int, int]] = []

@@ -11,11 +11,10 @@ from collections.abc import Iterable
 
 from sas.contention.resources import Resource
 from sas.language.ast import Compound, Condition, Const, Term, TrueCond, Var
-from sas.ltm import LTM, Method, substitute, term_str
+from sas.ltm import Method, substitute, term_str
 from sas.ltm.unify import variables
 from sas.wm.alive_state import AliveState, Candidates
 from sas.wm.awaited import Step, awaited_depths
-from sas.wm.conditions import atoms, reads_done
 from sas.wm.node import NodeKind, WMNode
 from sas.wm.table import NONE
 from sas.world.protocol import BehaviourSpec
@@ -111,13 +110,9 @@ class Allocation(AliveState):
         functor = node.term.functor if isinstance(node.term, Compound) else node.task
         node.weight = self.attention.weight(node.task, functor)
         node.cue = self.cues.get(node.task, 1.0)
-        for condition in (node.releaser, node.postcondition):
-            if condition is None:
-                continue
-            for atom in atoms(condition):
-                self._readers[atom].add(node.id)
-            if reads_done(condition):
-                self._done_readers.add(node.id)
+        node.releaser_slot = self.conditions.add(node.id, node.releaser)
+        if node.postcondition is not None:
+            node.postcondition_slot = self.conditions.add(node.id, node.postcondition)
         self.events.allocated.append((node.id, node.parent, node.kind, node.task))
         self.magnitudes_stale = True
         self._touch((node.id,))
@@ -137,7 +132,7 @@ class Allocation(AliveState):
         else:
             uses = [o for o in self._object_names(method.uses if method else ()) if o in objects]
             target = uses[0] if uses else (objects[0] if objects else None)
-            action = _verb(term, self.ltm)
+            action = _verb(term, self._named)
         postcondition = node.postcondition if node.postcondition is not None else TrueCond()
         if arm is not None:
             node.spec = BehaviourSpec(
@@ -185,14 +180,15 @@ class Allocation(AliveState):
             child.awaited = depth
 
 
-def _verb(term: Term, ltm: LTM) -> str:
-    """A leaf's action verb: its first constant argument that is no arm or object, else its name.
+def _verb(term: Term, named: frozenset[str]) -> str:
+    """A leaf's action verb: its first constant argument not ``named`` (the LTM's arms and
+    objects), else its name.
 
     ``subtask(left,take,tomato)`` -> ``take``; ``take(left,tomato)`` -> ``take``.
     """
     if isinstance(term, Compound):
         for arg in term.args:
-            if isinstance(arg, Const) and arg.name not in ltm.arms and arg.name not in ltm.objects:
+            if isinstance(arg, Const) and arg.name not in named:
                 return arg.name
         return term.functor
     return term_str(term)

@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 
 from sas.contention.resources import Resource
 from sas.language.ast import Condition, Term
-from sas.wm.conditions import Predicate, compile_condition
 from sas.world.protocol import BehaviourSpec
 
 
@@ -80,14 +79,8 @@ class WMNode:
     resources: tuple[Resource, ...] = ()
     holding: bool = False
     children: list[int] = field(default_factory=list)
-    releaser_test: Predicate = field(init=False)
-    postcondition_test: Predicate | None = field(init=False)
-
-    def __post_init__(self) -> None:
-        self.releaser_test = compile_condition(self.releaser)
-        self.postcondition_test = (
-            None if self.postcondition is None else compile_condition(self.postcondition)
-        )
+    releaser_slot: int = -1
+    postcondition_slot: int = -1
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ class Retirement(AliveState):
             done.state = NodeState.DONE
             self.events.retired.append((done.id, done.task, done.postcondition))
         self.retired[node.task] = node.term
-        self._touch(self._done_readers)
+        self._touch(self.conditions.retired_changed())
         if top.id == self.root_task:
             self.outcome = RunOutcome.DONE
         parent = self.wm[top.parent] if top.parent is not None else None
@@ -158,11 +158,9 @@ class Retirement(AliveState):
             if record.holding and record.arm is not None:
                 self.events.stop.append((record.id, record.arm, record.task))
                 self._release(record)
-            for condition in (record.releaser, record.postcondition):
-                if condition is not None:
-                    for atom in atoms(condition):
-                        self._readers[atom].discard(node_id)
-            self._done_readers.discard(node_id)
+            for slot in (record.releaser_slot, record.postcondition_slot):
+                if slot != NONE:
+                    self.conditions.remove(node_id, slot)
             self._forget_achieved(node_id)
             self._restarts.pop(node_id, None)
             self._methods.pop(node_id, None)
