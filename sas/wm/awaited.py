@@ -42,9 +42,13 @@ def awaited_depths(steps: Sequence[Step]) -> tuple[int, ...]:
     """The awaited depth of every step (see the module docstring), in the order given."""
     makes = [facts_made(s.postconditions) for s in steps]
     reads = [frozenset(atoms(s.releaser)) for s in steps]
+    readers: dict[str, list[int]] = {}
+    for j, read in enumerate(reads):
+        for atom in read:
+            readers.setdefault(atom, []).append(j)
     waiters = [
-        tuple(j for j in range(len(steps)) if j != i and makes[i] & reads[j])
-        for i in range(len(steps))
+        tuple(sorted({j for atom in made for j in readers.get(atom, ()) if j != i}))
+        for i, made in enumerate(makes)
     ]
     known: dict[int, int] = {}
 
