@@ -86,9 +86,11 @@ class Executive:
         self._object_index = {name: i for i, name in enumerate(self.objects)}
         self._hands_m = np.zeros((max(len(self.arms), 1), 3))
         self._objects_m = np.full((max(len(self.objects), 1), 3), np.nan)
-        self._hand_facts = {
-            f"{arm}.{obj}.taken": (arm, obj) for arm in self.arms for obj in self.objects
-        }
+        #: Per behaviour slot, its target's position (NaN: no target or not seen yet), and the
+        #: (table layout, object moves) it was worked out for.
+        self._targets_m = np.zeros((0, 3))
+        self._targets_for = (-1, -1)
+        self._object_moves = 0
         self._in_hand: dict[str, str] = {}
         self._running: dict[str, int] = {}
         self._held_running: dict[Resource, Holder] = {}
@@ -202,22 +204,23 @@ class Executive:
         removed = tuple(sorted(changes.facts_removed))
         self.alive.apply_facts(added, removed)
         for fact in removed:
-            if fact in self._hand_facts:
-                self._in_hand.pop(self._hand_facts[fact][1], None)
+            taken = self._hand_fact(fact)
+            if taken is not None:
+                self._in_hand.pop(taken[1], None)
         for fact in added:
-            if fact in self._hand_facts:
-                arm, obj = self._hand_facts[fact]
-                self._in_hand[obj] = arm
+            taken = self._hand_fact(fact)
+            if taken is not None:
+                self._in_hand[taken[1]] = taken[0]
         positions = self._read_positions(changes.positions_m)
         ended: list[Ended] = []
         statuses: list[tuple[str, BehaviourStatus, str]] = []
-        for arm in self.arms:
-            node_id = self._running.get(arm)
-            if node_id is None:
-                continue
-            status = world.status(arm)
-            if status is BehaviourStatus.RUNNING:
-                continue
+        status_of, still = world.status, BehaviourStatus.RUNNING
+        stopped = [
+            (self._arm_order[arm], arm, node_id, status)
+            for arm, node_id in self._running.items()
+            if (status := status_of(arm)) is not still
+        ]
+        for _, arm, node_id, status in sorted(stopped):
             reason = world.failure_reason(arm) if status is BehaviourStatus.FAILURE else ""
             statuses.append((arm, status, reason))
             self._release(arm)
@@ -234,20 +237,40 @@ class Executive:
         inputs = CycleInputs(time_s, added, removed, positions, tuple(statuses), cues)
         return inputs, ended
 
+    def _hand_fact(self, fact: str) -> tuple[str, str] | None:
+        """(arm, object) of an ``<arm>.<object>.taken`` fact of this run's arms and objects."""
+        parts = fact.split(".")
+        if (
+            len(parts) == 3
+            and parts[2] == "taken"
+            and parts[0] in self._arm_order
+            and parts[1] in self._object_index
+        ):
+            return parts[0], parts[1]
+        return None
+
     def _read_positions(self, moved: Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:
         """Copy moved hands and objects into the position arrays; return them as read (the
         world hands over fresh arrays, shape (3,), that it does not change afterwards)."""
         if not moved:
             return {}
         arm_order, object_index = self._arm_order, self._object_index
-        hands = [(arm_order[n], p) for n, p in moved.items() if n in arm_order]
+        hand_rows, hands, object_rows, objects = [], [], [], []
+        for name, position in moved.items():
+            row = arm_order.get(name)
+            if row is not None:
+                hand_rows.append(row)
+                hands.append(position)
+            else:
+                row = object_index.get(name)
+                if row is not None:
+                    object_rows.append(row)
+                    objects.append(position)
         if hands:
-            rows, values = zip(*hands, strict=True)
-            self._hands_m[list(rows)] = np.asarray(values, dtype=float)
-        objects = [(object_index[n], p) for n, p in moved.items() if n in object_index]
+            self._hands_m[hand_rows] = np.asarray(hands, dtype=float)
         if objects:
-            rows, values = zip(*objects, strict=True)
-            self._objects_m[list(rows)] = np.asarray(values, dtype=float)
+            self._objects_m[object_rows] = np.asarray(objects, dtype=float)
+            self._object_moves += 1
         return dict(moved)
 
     def _stop_dropped(self) -> list[Ended]:
@@ -266,14 +289,25 @@ class Executive:
     def _attend(self) -> None:
         """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once."""
         table = self.wm.table
-        hands = self._hands_m[table.arm]
-        has_target = table.target != NONE
-        targets = np.where(has_target[:, None], self._objects_m[np.maximum(table.target, 0)], hands)
-        distance = np.nan_to_num(distances_m(hands, targets), nan=0.0)
+        hands = self._hands_m.take(table.arm, axis=0)
+        # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
+        distance = np.fmax(distances_m(hands, self._target_positions()), 0.0)
         config = self.config.attention
-        table.stimulus[:] = stimulus(distance, config.distance_scale_m)
-        table.period_s[:] = period_s(table.stimulus, table.running, config)
-        table.emphasis[:] = emphasis(table.magnitude, table.period_s)
+        table.stimulus = stimulus(distance, config.distance_scale_m)
+        table.period_s = period_s(table.stimulus, table.running, config)
+        table.emphasis = emphasis(table.magnitude, table.period_s)
+
+    def _target_positions(self) -> np.ndarray:
+        """Per behaviour slot, its target's position (NaN rows: no target), kept until a slot
+        changes hands or an object moves."""
+        table = self.wm.table
+        key = (table.layout, self._object_moves)
+        if key != self._targets_for:
+            targets = self._objects_m.take(np.maximum(table.target, 0), axis=0)
+            targets[table.target == NONE] = np.nan
+            self._targets_m = targets
+            self._targets_for = key
+        return self._targets_m
 
     # ------------------------------------------------------------------- contention
 

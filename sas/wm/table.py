@@ -24,6 +24,9 @@ class BehaviourTable:
       competes this cycle);
     - ``blocker``: node id of the running behaviour that last kept it waiting for its arm
       (NONE if none), used to record a waiting decision only when its reason changes.
+
+    ``layout`` counts the changes of which behaviour holds which slot (so of ``arm`` and
+    ``target``): what is derived from them may be kept until it changes.
     """
 
     def __init__(self, capacity: int = 64) -> None:
@@ -38,6 +41,7 @@ class BehaviourTable:
         self.candidate = np.zeros(capacity, dtype=bool)
         self.blocker = np.full(capacity, NONE, dtype=np.int64)
         self._free: list[int] = list(range(capacity - 1, -1, -1))
+        self.layout = 0
 
     @property
     def capacity(self) -> int:
@@ -53,6 +57,7 @@ class BehaviourTable:
         if not self._free:
             self._grow()
         slot = self._free.pop()
+        self.layout += 1
         self.node[slot] = node_id
         self.arm[slot] = arm
         self.target[slot] = target
@@ -67,6 +72,7 @@ class BehaviourTable:
 
     def remove(self, slot: int) -> None:
         """Free ``slot``, the slot is reused by a later :meth:`add`."""
+        self.layout += 1
         self.node[slot] = NONE
         self.running[slot] = False
         self.candidate[slot] = False
