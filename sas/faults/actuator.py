@@ -11,6 +11,7 @@ symbolic world never loads MuJoCo).
 from __future__ import annotations
 
 import importlib
+import sys
 from collections.abc import Callable
 from typing import Protocol, cast
 
@@ -73,9 +74,11 @@ def actuator_for(world: World) -> FaultActuator:
         entry = ACTUATORS.get(f"{cls.__module__}.{cls.__qualname__}")
         if entry is not None:
             module_name, function_name = entry.split(":")
+            # an attribute name made afresh would stay in CPython's type attribute cache
+            # (keyed by the name's address) after the run: the soak's slow memory growth
             factory = cast(
                 Callable[[World], FaultActuator],
-                getattr(importlib.import_module(module_name), function_name),
+                getattr(importlib.import_module(module_name), sys.intern(function_name)),
             )
             return factory(world)
     kinds = ", ".join(ACTUATORS)
