@@ -22,7 +22,7 @@ from sas.language.ast import (
     TrueCond,
     Var,
 )
-from sas.ltm import LTM, term_str
+from sas.ltm import ltm_from_text, term_str
 from sas.testing import GeneratedTask, WorldEvent, apply_event, generated_tasks, world_events
 from sas.testing.reference import plain_conditions
 from sas.trace.format import cycle_line
@@ -149,7 +149,7 @@ def _run(
     task: GeneratedTask, seed: int, events: list[WorldEvent]
 ) -> list[tuple[dict[str, object], object]]:
     """Per cycle: the trace line and the WM snapshot."""
-    ltm = LTM.from_text(task.ltm_text, "<generated>")
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
     world = SymbolicWorld(task.scene, seed)
     executive = Executive(ltm, world, ExecutiveConfig(), task.task)
     pending = list(events)
