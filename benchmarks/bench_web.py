@@ -105,9 +105,14 @@ def live(seconds: float, browser: bool) -> None:
     session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
     feed = LiveFeed(session, executive)
     fed = cycles_per_s(executive, world, seconds, feed)
+    session.watching = 1  # as the server says when a page is open
+    watched = cycles_per_s(executive, world, seconds, feed)
+    session.watching = 0
     print(f"live, {nodes} nodes, every hand moving every cycle")
-    print(f"  cycles/s alone {alone:8.1f}   with the page's feed {fed:8.1f}", end="")
-    print(f"   ratio {fed / alone:.2f}")
+    print(
+        f"  cycles/s alone {alone:.1f}; with the page's feed, no page {fed:.1f} "
+        f"(ratio {fed / alone:.2f}), a page watching {watched:.1f} (ratio {watched / alone:.2f})"
+    )
     rows_s = mean_s(lambda: wm_rows(executive.wm), 5)
     snapshot_s = mean_s(executive.wm.snapshot, 3)
     print(

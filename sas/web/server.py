@@ -36,6 +36,9 @@ STATIC = Path(__file__).resolve().parent / "static"
 #: Most updates a page gets per second.
 UPDATE_HZ = 10.0
 
+#: Cycles of a trace replayed into the index at a time while no page asks for anything.
+WARM_UP_CYCLES = 200
+
 #: Hosts that only this machine reaches.
 LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
@@ -151,9 +154,22 @@ class WebServer:
         self._stopped = asyncio.Event()
         self._loop = loop
         self._started.set()
+        warming = asyncio.create_task(self._warm_up())
         await self._stopped.wait()
+        warming.cancel()
         await runner.shutdown()
         await runner.cleanup()
+
+    async def _warm_up(self) -> None:
+        """Replay a recorded trace into the index in steps of :data:`WARM_UP_CYCLES`, between
+        which a page's requests are served, so that later requests find it ready."""
+        if self.session.live:
+            return
+        with contextlib.suppress(SasError):  # a broken trace says so when a page asks
+            for cycle in range(
+                WARM_UP_CYCLES, len(self.session.lines) + WARM_UP_CYCLES, WARM_UP_CYCLES
+            ):
+                await self._replayed(self.session.index.advance, cycle)
 
     def _app(self) -> web.Application:
         app = web.Application()
@@ -187,6 +203,7 @@ class WebServer:
         await socket.prepare(request)
         viewer = Viewer(self.session)
         self.watching += 1
+        self.session.watching = self.watching
         self.log(f"a page opened ({self.watching} watching)")
         pushing = asyncio.create_task(self._push(socket, viewer))
         try:
@@ -202,6 +219,7 @@ class WebServer:
         finally:
             pushing.cancel()
             self.watching -= 1
+            self.session.watching = self.watching
             self.log(f"a page closed ({self.watching} watching)")
         return socket
 

@@ -54,6 +54,8 @@ class Session:
         self._live_rows: LiveRows | None = None
         self._frame: tuple[int, bytes] | None = None
         self.version = 0
+        #: How many pages watch (set by the server): a live WM is sampled only while one does.
+        self.watching = 0
 
     @property
     def arms(self) -> tuple[str, ...]:
@@ -132,10 +134,10 @@ def trace_session(path: str | Path) -> Session:
 
 
 class LiveFeed:
-    """The run's ``on_report`` feeding a session: every cycle's line, and the WM's rows at most
-    ``rows_hz`` times a second of wall time (and at the first and the last cycle); less often
-    when reading the rows takes long (a large WM), so that it takes at most a fifth of the run's
-    time."""
+    """The run's ``on_report`` feeding a session: every cycle's line, and while a page watches
+    the WM's rows at most ``rows_hz`` times a second of wall time, less often when reading them
+    takes long (a large WM: at most a fifth of the run's time); the rows of the last cycle
+    always."""
 
     def __init__(
         self,
@@ -157,9 +159,11 @@ class LiveFeed:
     def __call__(self, report: Any) -> None:
         self.session.add_line(cycle_line(report))
         now = self.clock()
-        if now - self._sampled_at >= self._gap_s or report.outcome.value != "running":
-            self._sampled_at = now
-            self.samples += 1
-            rows = wm_rows(self.executive.wm)
-            self._gap_s = max(self.period_s, 4 * (self.clock() - now))
-            self.session.publish_rows(report.cycle, report.time_s, rows)
+        ended = report.outcome.value != "running"
+        if not ended and (not self.session.watching or now - self._sampled_at < self._gap_s):
+            return
+        self._sampled_at = now
+        self.samples += 1
+        rows = wm_rows(self.executive.wm)
+        self._gap_s = max(self.period_s, 4 * (self.clock() - now))
+        self.session.publish_rows(report.cycle, report.time_s, rows)

@@ -78,3 +78,41 @@ def test_history_of_a_node_follows_its_life(pizza_trace: Path) -> None:
     assert any("won" in text for text in texts)
     assert texts[-1].startswith("retired")
     assert node.emphasis and all(e > 0 for _, _, e in node.emphasis)
+
+
+def test_a_served_trace_is_replayed_before_a_page_asks(pizza_trace: Path) -> None:
+    import time
+
+    from sas.web.server import WebServer
+
+    session = trace_session(pizza_trace)
+    with WebServer(session, port=0, log=lambda _: None):
+        deadline = time.monotonic() + 20
+        while session.index.indexed < len(session.lines) and time.monotonic() < deadline:
+            time.sleep(0.05)
+    assert session.index.indexed == len(session.lines)
+
+
+def test_a_live_wm_is_sampled_only_while_a_page_watches(pizza_trace: Path) -> None:
+    from sas.executive import Executive, run_until_done
+    from sas.ltm import load_ltm
+    from sas.trace import trace_header
+    from sas.web.session import LiveFeed, Session
+    from sas.world.scene import load_scene
+    from sas.world.symbolic import SymbolicWorld
+    from tests.web.conftest import PIZZA, ROOT
+
+    scene = load_scene(ROOT / "ltm" / "pizza.scene.toml")
+    samples = []
+    for watching in (0, 1):
+        executive = Executive(load_ltm(PIZZA), SymbolicWorld(scene, 2))
+        session = Session(trace_header(executive, "symbolic", 2, scene), "live", live=True)
+        session.watching = watching
+        lines = session.lines  # a clock a second ahead at every cycle (a cycle line each)
+        feed = LiveFeed(session, executive, clock=lambda lines=lines: float(len(lines)))
+        result = run_until_done(executive, on_report=feed)
+        assert len(session.lines) == result.cycles
+        assert session.live_rows is not None and session.live_rows.cycle == result.cycles - 1
+        samples.append(feed.samples)
+    assert samples[0] == 1  # the last cycle only
+    assert samples[1] == result.cycles  # a second between cycles: every one is sampled
