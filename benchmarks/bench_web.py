@@ -101,13 +101,16 @@ def chromium() -> Iterator[Any]:
 def live(seconds: float, browser: bool) -> None:
     executive, world = bench_executive()
     nodes = len(executive.wm)
-    alone = cycles_per_s(executive, world, seconds, None)
     session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
     feed = LiveFeed(session, executive)
-    fed = cycles_per_s(executive, world, seconds, feed)
-    session.watching = 1  # as the server says when a page is open
-    watched = cycles_per_s(executive, world, seconds, feed)
-    session.watching = 0
+    rates: dict[str, list[float]] = {"alone": [], "no page": [], "watching": []}
+    for _ in range(3):  # interleaved, the medians: the machine is noisy
+        rates["alone"].append(cycles_per_s(executive, world, seconds / 3, None))
+        rates["no page"].append(cycles_per_s(executive, world, seconds / 3, feed))
+        session.watching = 1  # as the server says when a page is open
+        rates["watching"].append(cycles_per_s(executive, world, seconds / 3, feed))
+        session.watching = 0
+    alone, fed, watched = (statistics.median(rates[key]) for key in rates)
     print(f"live, {nodes} nodes, every hand moving every cycle")
     print(
         f"  cycles/s alone {alone:.1f}; with the page's feed, no page {fed:.1f} "
