@@ -10,7 +10,7 @@ const view = {
   nodes: new Map(), // id -> row
   children: new Map(), // id -> [child ids]
   marks: { cycle: null, won: new Set(), waits: {} },
-  cycle: 0, t: 0, lastCycle: 0,
+  cycle: 0, t: 0, lastCycle: 0, shown: false,
   opened: new Set(), closed: new Set(),
   decisions: [], gantt: null, history: null,
 };
@@ -136,6 +136,7 @@ function applyWm(message) {
   view.marks = { cycle: message.marks.cycle, won: new Set(message.marks.won), waits: message.marks.waits };
   view.cycle = message.cycle;
   view.t = message.t;
+  view.shown = true;
   if (restructure) {
     rebuildChildren();
     flatten();
@@ -155,6 +156,7 @@ function showCycle() {
   const slider = $("cycle");
   slider.max = String(Math.max(view.lastCycle, view.cycle));
   if (!dragging) slider.value = String(view.cycle);
+  if (!view.shown) return; // no WM yet: say no cycle
   const following = view.follow ? " · following the live run" : "";
   $("cycle-label").textContent = `cycle ${view.cycle} · t=${view.t.toFixed(3)} s${following}`;
 }
