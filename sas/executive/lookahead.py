@@ -18,7 +18,10 @@ So an object named in a schema's ``uses`` is *promised* to one job (root step in
   other arm takes the pizza;
 * when it is free, promised to nobody, and the jobs that need it next are engaged (started) on
   two or more arms, the look-ahead estimates the rest of the task with each of them first and
-  promises it to the one with the shortest rest. On a tie, contention decides as before.
+  promises it to the one with the shortest rest. On a tie, contention decides as before;
+* all or none: the step that gets a promise gets every shared object it holds, and a job whose
+  step needs a shared object promised to another job is no rival. Split promises would be
+  hold-and-wait, and two steps each needing both of two objects would never start.
 
 The rest of the task is the root's steps that have not retired, each done by its committed
 instance, or else by one of its instances whose arm may work at its objects (a world that divides
@@ -140,7 +143,11 @@ class Promises:
         rivals = [
             job
             for job in (options[0] for options in steps if len(options) == 1)
-            if job.node is not None and job.node.engaged and job.arm and job.first_holding(obj)
+            if job.node is not None
+            and job.node.engaged
+            and job.arm
+            and job.first_holding(obj)
+            and self._may_hold_all(job, obj, promised)
         ]
         if len({job.arm for job in rivals}) < 2:
             return None
@@ -176,8 +183,28 @@ class Promises:
         step = best.first_holding(obj)
         assert step is not None
         promise = Promise(obj, best.id, best.arm or "", best.task, step, why)
+        for other in sorted(self._shared_of(best, step) - {obj}):
+            self._promises[other] = dataclasses.replace(
+                promise, obj=other, why=f"{why} (its {step} needs {obj} and {other})"
+            )
         self._promises[obj] = promise
         return promise
+
+    def _shared_of(self, job: _Job, step: str) -> frozenset[str]:
+        """The shared objects that ``job``'s step ``step`` holds."""
+        return next((u.holds & self.shared for u in job.units if u.task == step), frozenset())
+
+    def _may_hold_all(self, job: _Job, obj: str, promised: Mapping[str, Promise]) -> bool:
+        """Whether none of the other shared objects that ``job``'s first step holding ``obj``
+        needs is promised to another job: a promise gives a step all its shared objects or
+        none, so no job waits for one while keeping another (no hold-and-wait)."""
+        step = job.first_holding(obj)
+        assert step is not None
+        return all(
+            promised[other].job == job.id
+            for other in self._shared_of(job, step) - {obj}
+            if other in promised
+        )
 
     # ------------------------------------------------------------------ the rest of the task
 

@@ -108,3 +108,15 @@ def test_same_seed_same_trace(task: GeneratedTask, seed: int) -> None:
         return collected
 
     assert lines() == lines()
+
+
+def test_the_look_ahead_never_splits_the_shared_objects_of_one_step_across_jobs() -> None:
+    """Step 5 (o3, using o0) and step 6 (o0, using o3) each need both shared objects: promised
+    one to each job, neither could start (STUCK before; shrunk by Hypothesis)."""
+    objects = ((0, None), (0, None), (0, None), (0, None), (3, None), (3, 0), (0, 3), (0, None))
+    steps = tuple(StepPlan(obj, uses, (), False, 0.0) for obj, uses in objects)
+    parts = ((4,), (0, 1, 2, 6, 7), (3, 5))
+    plan = TaskPlan(4, parts, steps, ((), (), ()), (False, False, True))
+    for arms in (("left", "right"), ("left",), ("right",)):
+        result = run_checked(build_task(plan), 0, arms)
+        assert result.status is RunStatus.DONE, (arms, result)
