@@ -38,22 +38,13 @@ from bench_wm import BenchWorld, bench_ltm_text
 from sas.executive import Executive
 from sas.ltm import ltm_from_text
 from sas.trace import load_trace, trace_header
+from sas.web.chromium import CHROMIUM_PATH, HEADLESS_ARGS
 from sas.web.rows import wm_rows
 from sas.web.server import WebServer
 from sas.web.session import LiveFeed, Session, trace_session
 from sas.web.views import Viewer
 
 TASKS = 909
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 
 
 def bench_executive() -> tuple[Executive, BenchWorld]:
@@ -89,7 +80,7 @@ def chromium() -> Iterator[Any]:
 
     with tempfile.TemporaryDirectory() as profile, sync_playwright() as playwright:
         context = playwright.chromium.launch_persistent_context(
-            profile, executable_path="/usr/bin/chromium", headless=True, args=CHROMIUM_ARGS
+            profile, executable_path=CHROMIUM_PATH, headless=True, args=list(HEADLESS_ARGS)
         )
         context.set_default_timeout(60_000)
         try:

@@ -162,13 +162,12 @@ def browser_view(path: Path, folder: Path) -> None:
     """The page of ``sas serve`` at the first object wait, in headless Chromium."""
     from playwright.sync_api import sync_playwright
 
+    from sas.web.chromium import CHROMIUM_PATH, HEADLESS_ARGS
     from sas.web.server import WebServer
     from sas.web.session import trace_session
 
     trace_path = symbolic_trace(folder)
     frame, waiting = first_object_wait(trace_path)
-    arguments = ["--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
-    arguments += ["--disable-background-networking", "--disable-component-update"]
     label = "k => document.getElementById('cycle-label').textContent.startsWith(`cycle ${k} `)"
     with (
         WebServer(trace_session(trace_path), port=0, log=lambda _: None) as server,
@@ -176,9 +175,9 @@ def browser_view(path: Path, folder: Path) -> None:
     ):
         context = playwright.chromium.launch_persistent_context(
             str(folder / "chromium"),
-            executable_path="/usr/bin/chromium",
+            executable_path=CHROMIUM_PATH,
             headless=True,
-            args=[*arguments, "--disable-quic", "--disable-sync"],
+            args=list(HEADLESS_ARGS),
             viewport={"width": 1600, "height": 820},
         )
         page = context.new_page()

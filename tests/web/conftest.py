@@ -18,19 +18,10 @@ from typing import Any
 
 import pytest
 
+from sas.web.chromium import CHROMIUM_PATH, HEADLESS_ARGS
+
 ROOT = Path(__file__).resolve().parents[2]
 PIZZA = ROOT / "ltm" / "pizza.schema"
-CHROMIUM = os.environ.get("SAS_CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-]
 #: Seconds a page is given to show what a test waits for.
 PAGE_TIMEOUT_MS = 20_000
 
@@ -50,12 +41,12 @@ def browser() -> Iterator[Any]:
         from playwright.sync_api import sync_playwright
     except ImportError as error:
         missing(f"the browser tests need {error.name} (pip install -e '.[test]')")
-    if not (Path(CHROMIUM).is_file() or shutil.which(CHROMIUM)):
-        missing(f"no Chromium at {CHROMIUM} (apt-get install chromium)")
+    if not (Path(CHROMIUM_PATH).is_file() or shutil.which(CHROMIUM_PATH)):
+        missing(f"no Chromium at {CHROMIUM_PATH} (apt-get install chromium)")
     profile = tempfile.mkdtemp(prefix="sas-chromium-")
     with sync_playwright() as playwright:
         context = playwright.chromium.launch_persistent_context(
-            profile, executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS
+            profile, executable_path=CHROMIUM_PATH, headless=True, args=list(HEADLESS_ARGS)
         )
         context.set_default_timeout(PAGE_TIMEOUT_MS)
         try:
