@@ -17,13 +17,13 @@ plain evaluator: ``tests/wm/test_condition_index.py``).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Mapping
 from collections.abc import Set as AbstractSet
 
 import numpy as np
 
 from sas.language.ast import And, Atom, Condition, Done, Not, Or, Term, TrueCond
-from sas.wm.conditions import Predicate, atom_key, compile_condition, holds
+from sas.wm.conditions import Predicate, atom_key, compile_condition, holds, inputs
 
 #: Inputs a truth table may have: the table of a condition is one 64-bit word (2**6 bits).
 MAX_INPUTS = 6
@@ -36,23 +36,9 @@ def inputs_of(condition: Condition) -> tuple[Input, ...]:
     """The distinct inputs a condition reads, in reading order (atoms with a variable never
     hold, so they are no input)."""
     found: dict[Input, None] = {}
-    for key in _inputs(condition):
+    for key in inputs(condition):
         found.setdefault(key, None)
     return tuple(found)
-
-
-def _inputs(condition: Condition) -> Iterator[Input]:
-    if isinstance(condition, Atom):
-        key = atom_key(condition)
-        if key is not None:
-            yield key
-    elif isinstance(condition, Done):
-        yield condition
-    elif isinstance(condition, Not):
-        yield from _inputs(condition.operand)
-    elif isinstance(condition, And | Or):
-        for operand in condition.operands:
-            yield from _inputs(operand)
 
 
 def truth_table(condition: Condition, inputs: tuple[Input, ...]) -> int:

@@ -86,17 +86,24 @@ def _never(facts: AbstractSet[str], retired: Mapping[str, Term]) -> bool:
     return False
 
 
-def atoms(condition: Condition) -> Iterator[str]:
-    """The ground atoms a condition reads (its truth can change only when one of them does)."""
+def inputs(condition: Condition) -> Iterator[str | Done]:
+    """What a condition reads, in reading order: its ground atoms and its ``done(...)`` terms."""
     if isinstance(condition, Atom):
         key = atom_key(condition)
         if key is not None:
             yield key
+    elif isinstance(condition, Done):
+        yield condition
     elif isinstance(condition, Not):
-        yield from atoms(condition.operand)
+        yield from inputs(condition.operand)
     elif isinstance(condition, And | Or):
         for operand in condition.operands:
-            yield from atoms(operand)
+            yield from inputs(operand)
+
+
+def atoms(condition: Condition) -> Iterator[str]:
+    """The ground atoms a condition reads (its truth can change only when one of them does)."""
+    return (key for key in inputs(condition) if isinstance(key, str))
 
 
 def made_true(condition: Condition) -> Iterator[str]:
