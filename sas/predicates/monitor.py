@@ -1,0 +1,104 @@
+"""The facts of a physical state: every binding grounded on the world's arms, objects and
+areas, tested now, or over time for a binding with ``for_s`` or ``latched``.
+
+A world calls :meth:`FactMonitor.update` as its time advances (the MuJoCo kitchen after every
+physics step, the teaching world at every sample) and :meth:`FactMonitor.facts` when it is
+asked for its facts. A timed fact becomes true once its test has held for ``for_s`` without a
+break (measured by the elapsed times ``update`` is given, with a nanosecond's slack for their
+rounding); a latched one then stays true, another one is false again as soon as its test fails.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+
+from sas.predicates.binding import FactBinding, FactBindings
+from sas.predicates.library import RoleKind
+from sas.predicates.state import PhysicalState
+
+#: Slack on ``for_s``: a sum of time steps may fall short of it by rounding.
+TIME_SLACK_S = 1e-9
+
+
+@dataclass(frozen=True)
+class GroundFact:
+    """A binding with every variable given a value: its fact and its roles' names."""
+
+    fact: str
+    binding: FactBinding
+    of: Mapping[str, str]
+
+    def holds(self, state: PhysicalState) -> bool:
+        return self.binding.predicate.test(state, self.of, self.binding.params)
+
+
+def ground(
+    bindings: FactBindings, arms: Iterable[str], objects: Iterable[str], areas: Iterable[str]
+) -> tuple[GroundFact, ...]:
+    """Every ground fact of ``bindings`` over these names (one object never fills two roles)."""
+    domain = {
+        RoleKind.ARM: tuple(arms),
+        RoleKind.OBJECT: tuple(objects),
+        RoleKind.AREA: tuple(areas),
+    }
+    found: list[GroundFact] = []
+    for binding in bindings:
+        kinds = binding.role_kinds()
+        variables = binding.template.variables
+        for values in itertools.product(*(domain[kinds[v]] for v in variables)):
+            value_of = dict(zip(variables, values, strict=True))
+            of = {role: value_of[v] if is_var else v for role, is_var, v in binding.fillers}
+            objects_named = [of[r] for r, k in binding.predicate.roles if k is RoleKind.OBJECT]
+            if len(set(objects_named)) == len(objects_named):
+                found.append(GroundFact(binding.template.ground(value_of), binding, of))
+    return tuple(found)
+
+
+class FactMonitor:
+    """The facts of one world's state over its run (see the module docstring)."""
+
+    def __init__(
+        self,
+        bindings: FactBindings,
+        arms: Iterable[str],
+        objects: Iterable[str],
+        areas: Iterable[str] = (),
+    ) -> None:
+        self.ground_facts = ground(bindings, arms, objects, areas)
+        self._instant = tuple(g for g in self.ground_facts if not g.binding.timed)
+        self._timed = tuple(g for g in self.ground_facts if g.binding.timed)
+        self._held_s: dict[str, float] = {}
+        self._true: set[str] = set()
+        self._latched: set[str] = set()
+
+    def update(self, state: PhysicalState, elapsed_s: float) -> list[GroundFact]:
+        """Advance the timed facts by ``elapsed_s`` of ``state``; those that became true."""
+        became: list[GroundFact] = []
+        for item in self._timed:
+            fact = item.fact
+            if fact in self._latched:
+                continue
+            if not item.holds(state):
+                self._held_s.pop(fact, None)
+                self._true.discard(fact)
+                continue
+            held_s = self._held_s.get(fact, 0.0) + elapsed_s
+            self._held_s[fact] = held_s
+            if held_s >= item.binding.for_s - TIME_SLACK_S and fact not in self._true:
+                self._true.add(fact)
+                became.append(item)
+                if item.binding.latched:
+                    self._latched.add(fact)
+        return became
+
+    def facts(self, state: PhysicalState) -> frozenset[str]:
+        """The facts that hold now: the untimed ones tested on ``state``, the timed ones as the
+        last :meth:`update` left them."""
+        now = {g.fact for g in self._instant if g.holds(state)}
+        return frozenset(now | self._true)
+
+    def true_timed(self) -> frozenset[str]:
+        """The timed facts true now."""
+        return frozenset(self._true)

@@ -1,0 +1,156 @@
+"""Fact bindings: strict reading, hand facts, and the monitor grounding them over time."""
+
+from __future__ import annotations
+
+import math
+import tomllib
+
+import numpy as np
+import pytest
+
+from sas.errors import InputError
+from sas.io.typed import Fields
+from sas.predicates import FactMonitor, Geometry, Snapshot, read_bindings
+
+PIZZA_LIKE = """
+[facts."{A}.hand.free"]
+predicate = "hand_free"
+
+[facts."{A}.{O}.taken"]
+predicate = "held"
+
+[facts."{O}.used"]
+predicate = "poured_onto"
+onto = "pizza"
+tilt_deg = 100.0
+spout_m = 0.11
+over_m = 0.12
+for_s = 1.0
+latched = true
+
+[facts."{O}.in.{C}"]
+predicate = "inside"
+container = "{C}"
+"""
+
+
+def bindings(text: str):  # type: ignore[no-untyped-def]
+    return read_bindings(Fields(tomllib.loads(text), "scene.toml").table("facts"))
+
+
+def test_roles_are_filled_from_keys_and_then_from_the_variables_in_order() -> None:
+    read = {b.template.text: b for b in bindings(PIZZA_LIKE)}
+    assert read["{A}.{O}.taken"].fillers == (("arm", True, "A"), ("object", True, "O"))
+    assert read["{O}.used"].fillers == (("object", True, "O"), ("onto", False, "pizza"))
+    assert read["{O}.used"].params == {"tilt_deg": 100.0, "spout_m": 0.11, "over_m": 0.12}
+    assert read["{O}.used"].for_s == 1.0 and read["{O}.used"].latched
+    assert read["{O}.in.{C}"].fillers == (("object", True, "O"), ("container", True, "C"))
+    assert bindings(PIZZA_LIKE).shapes[:2] == ((None, "hand", "free"), (None, None, "taken"))
+
+
+def test_hand_facts_come_from_the_held_and_hand_free_bindings() -> None:
+    hands = bindings(PIZZA_LIKE).hand_facts
+    assert hands.holding_fact("left", "tomato") == "left.tomato.taken"
+    assert hands.held_in("right.oil.taken") == ("right", "oil")
+    assert hands.held_in("oil.used") is None and hands.held_in("a.b.c.taken") is None
+    assert hands.free_fact("left") == "left.hand.free"
+    assert hands.is_free_fact("right.hand.free") and not hands.is_free_fact("right.hand.full")
+    other = bindings('[facts."{A}.holds.{O}"]\npredicate = "held"\n').hand_facts
+    assert other.held_in("left.holds.cup") == ("left", "cup") and other.free_fact("left") is None
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            '[facts."{O}.x"]\npredicate = "hold"',
+            "facts.'{O}.x'.predicate: must be one of at_origin",
+        ),
+        (
+            '[facts."{O}.x"]\npredicate = "near"\ndistance = 1.0',
+            "unknown key distance (known: distance_m, for_s, latched, object, other, predicate)",
+        ),
+        ('[facts."{O}.x"]\npredicate = "near"\nother = "{B}"', "{B} is not a variable of {O}.x"),
+        ('[facts."{O}.x"]\npredicate = "near"', "nothing fills other"),
+        ('[facts."{O}.{B}.{C}"]\npredicate = "near"', "variable {C} fills no role of near"),
+        (
+            '[facts."{O}.x"]\npredicate = "near"\nother = "b"\ndistance_m = -1.0',
+            "distance_m: must be in [0, 10]",
+        ),
+        (
+            '[facts."{O}.x"]\npredicate = "near"\nother = "b"\ndistance_m = nan',
+            "must be a finite number",
+        ),
+        ('[facts."{O}..x"]\npredicate = "near"', "is no fact shape"),
+        (
+            '[facts."{A}.{O}.x"]\npredicate = "held"\narm = "{O}"\nobject = "{O}"',
+            "variable {A} fills no role",
+        ),
+        ('[facts."{A}.x"]\npredicate = "on"\nobject = "{A}"\nsupport = "{A}"', None),
+    ],
+)
+def test_a_malformed_binding_names_its_key_path_and_the_valid_names(
+    text: str, message: str | None
+) -> None:
+    if message is None:
+        assert len(bindings(text)) == 1  # one variable may fill two roles of one kind
+        return
+    with pytest.raises(InputError) as error:
+        bindings(text)
+    assert str(error.value).startswith("scene.toml: facts.")
+    assert message in str(error.value)
+
+
+def tilted(deg: float) -> np.ndarray:
+    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def test_the_monitor_grounds_every_binding_and_times_the_pour() -> None:
+    state = Snapshot(
+        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.3, 0.84])},
+        arms=("left", "right"),
+        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
+    )
+    monitor = FactMonitor(bindings(PIZZA_LIKE), state.arms, state.objects)
+    assert monitor.facts(state) == {"left.hand.free", "right.hand.free"}
+    state.holding["left"] = "tomato"
+    state.positions["tomato"] = np.array([0.45, 0.04, 0.9])
+    state.rotations["tomato"] = tilted(112.0)
+    assert monitor.update(state, 0.6) == []
+    state.rotations["tomato"] = tilted(20.0)  # a break: the time starts again
+    monitor.update(state, 0.1)
+    state.rotations["tomato"] = tilted(112.0)
+    monitor.update(state, 0.6)
+    assert "tomato.used" not in monitor.facts(state)
+    became = monitor.update(state, 0.4)
+    assert [g.fact for g in became] == ["tomato.used"]
+    assert became[0].of == {"object": "tomato", "onto": "pizza"}
+    state.holding.clear()  # latched: still used after the release
+    monitor.update(state, 0.1)
+    assert monitor.facts(state) == {"left.hand.free", "right.hand.free", "tomato.used"}
+
+
+def test_a_cup_carried_into_a_bin_is_in_the_bin_once_it_is_there() -> None:
+    """A demonstration-like sequence of poses: grasp, carry over the bin, lower, release."""
+    state = Snapshot(
+        {"cup": np.array([0.40, 0.30, 0.80]), "bin": np.array([0.45, -0.30, 0.81])},
+        arms=("left",),
+        geometries={
+            "cup": Geometry.cylinder(0.03, 0.10),
+            "bin": Geometry.container((0.3, 0.2, 0.12), 0.01),
+        },
+    )
+    monitor = FactMonitor(bindings(PIZZA_LIKE), state.arms, state.objects)
+    seen = []
+    path = [
+        np.array([0.40, 0.30, 0.80]) + k / 10 * np.array([0.05, -0.60, 0.10]) for k in range(11)
+    ]
+    path += [np.array([0.45, -0.30, 0.90 - k * 0.01]) for k in range(9)]
+    state.holding["left"] = "cup"
+    for point in path:
+        state.positions["cup"] = point
+        seen.append("cup.in.bin" in monitor.facts(state))
+    state.holding.clear()
+    assert not any(seen[:11]) and seen[-1]
+    assert "cup.in.bin" in monitor.facts(state) and "bin.in.cup" not in monitor.facts(state)
