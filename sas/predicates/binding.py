@@ -191,6 +191,22 @@ class FactBindings:
         return HandFacts(holding, free)
 
 
+def bindings_to_data(bindings: FactBindings) -> dict[str, dict[str, object]]:
+    """The bindings as the ``[facts]`` table's data (inverse of :func:`read_bindings`)."""
+    data: dict[str, dict[str, object]] = {}
+    for binding in bindings:
+        table: dict[str, object] = {"predicate": binding.predicate.name}
+        for role, is_variable, value in binding.fillers:
+            table[role] = f"{{{value}}}" if is_variable else value
+        table.update({k: v for k, v in binding.params.items() if v is not None})
+        if binding.for_s:
+            table["for_s"] = binding.for_s
+        if binding.latched:
+            table["latched"] = True
+        data[binding.template.text] = table
+    return data
+
+
 def read_bindings(facts: Fields) -> FactBindings:
     """The bindings of a scene's ``[facts]`` table (every key checked: an unknown predicate,
     role or parameter is an :class:`~sas.errors.InputError` naming its key path and the valid

@@ -47,6 +47,9 @@ def ground(
     for binding in bindings:
         kinds = binding.role_kinds()
         variables = binding.template.variables
+        role_kind = dict(binding.predicate.roles)
+        if any(not v and c not in domain[role_kind[r]] for r, v, c in binding.fillers):
+            continue
         for values in itertools.product(*(domain[kinds[v]] for v in variables)):
             value_of = dict(zip(variables, values, strict=True))
             of = {role: value_of[v] if is_var else v for role, is_var, v in binding.fillers}

@@ -6,12 +6,12 @@ between that hand and that bottle is activated with the relative pose they have 
 (so the bottle does not jump), and the bottle stops colliding with the robot; closing far from
 every bottle grasps nothing; opening deactivates the weld and the bottle falls under gravity.
 
-Pouring: a held bottle whose axis is tilted more than ``pour_angle_deg`` from upright, with its
-mouth over the pizza disc (and above it), pours; after ``pour_duration_s`` of uninterrupted
-pouring its topping is used, and the pizza shows the topping's coloured disc.
-
-Facts (strings, as the executive reads them): ``<arm>.hand.free`` when the arm holds nothing,
-``<arm>.<bottle>.taken`` while it holds that bottle, ``<bottle>.used`` once poured.
+Facts (strings, as the executive reads them) come from the scene's fact bindings evaluated on
+the physics (:mod:`sas.predicates`, on :class:`~sas.sim.physical_state.BodyState`): the pizza
+scene's ``<arm>.hand.free`` when the arm holds nothing, ``<arm>.<bottle>.taken`` while it holds
+that bottle, ``<bottle>.used`` once poured. A pour (``poured_onto``) is a held bottle tilted at
+least ``tilt_deg`` from upright with its mouth over the pizza disc (and above it) for ``for_s``
+without a break; when one becomes true the pizza shows the topping's coloured disc.
 """
 
 from __future__ import annotations
@@ -25,32 +25,47 @@ import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.resources import robot_file
+from sas.predicates import FactBindings, FactMonitor, Geometry
+from sas.resources import robot_file, shipped_ltm
 from sas.robot.description import RobotDescription, rodyman
 from sas.sim.layout import (
+    AREAS,
     BOTTLE_HEIGHT_M,
-    BOTTLE_MOUTH_OFFSET_M,
+    BOTTLE_RADIUS_M,
     BOTTLES,
     PIZZA,
+    PIZZA_HALF_THICKNESS_M,
     PIZZA_RADIUS_M,
     draw_object_positions,
     on_table,
     overlaps,
 )
+from sas.sim.physical_state import BodyState
 from sas.sim.render import SceneRenderer
+from sas.world.scene import load_scene
 
 #: Collision bits: robot geoms have contype 2; movable objects accept it (conaffinity 3).
 _OBJECT_CONAFFINITY = 3
 _HELD_CONAFFINITY = 1
 
 
+#: The kitchen's objects' shapes, as the predicates see them.
+GEOMETRIES: Mapping[str, Geometry] = {
+    PIZZA: Geometry.plate(PIZZA_RADIUS_M, 2 * PIZZA_HALF_THICKNESS_M),
+    **{bottle: Geometry.cylinder(BOTTLE_RADIUS_M, BOTTLE_HEIGHT_M) for bottle in BOTTLES},
+}
+
+
+def pizza_facts() -> FactBindings:
+    """The shipped pizza scene's fact bindings (the kitchen's default)."""
+    return load_scene(shipped_ltm("pizza.scene.toml")).facts
+
+
 @dataclass(frozen=True)
 class KitchenSettings:
-    """Thresholds of grasping and pouring (see the module docstring)."""
+    """Threshold of grasping (see the module docstring)."""
 
     grasp_tolerance_m: float = 0.03
-    pour_angle_deg: float = 100.0
-    pour_duration_s: float = 1.0
 
 
 class Pose(NamedTuple):
@@ -75,6 +90,7 @@ class KitchenSim:
         data: mujoco.MjData,
         robot: RobotDescription,
         settings: KitchenSettings,
+        facts: FactBindings | None = None,
     ) -> None:
         self.model = model
         self.data = data
@@ -98,9 +114,22 @@ class KitchenSim:
             arm.name: [model.actuator(a).id for a in arm.gripper_actuators] for arm in robot.arms
         }
         self._held: dict[str, str] = {}
-        self._pouring_s: dict[str, float] = {}
+        self._origins: dict[str, FloatArray] = {}
         self._used: set[str] = set()
         self._renderers: dict[tuple[int, int], SceneRenderer] = {}
+        objects = (PIZZA, *BOTTLES)
+        self.state = BodyState(
+            model,
+            data,
+            {name: self._body[name] for name in objects},
+            GEOMETRIES,
+            robot.arm_names,
+            self._held,
+            self._origins,
+            AREAS,
+        )
+        self.fact_bindings = pizza_facts() if facts is None else facts
+        self.monitor = FactMonitor(self.fact_bindings, robot.arm_names, objects, AREAS)
 
     @classmethod
     def build(
@@ -109,6 +138,7 @@ class KitchenSim:
         seed: int = 0,
         robot: RobotDescription | None = None,
         settings: KitchenSettings | None = None,
+        facts: FactBindings | None = None,
     ) -> KitchenSim:
         """The kitchen with objects at ``object_positions`` (drawn from ``seed`` if ``None``).
 
@@ -116,6 +146,7 @@ class KitchenSim:
         which the object rests on the table. Missing objects are drawn from ``seed`` around the
         given ones; objects off the table or overlapping are an :class:`InputError`. The robot
         (default: sas's RoDyMan-like one) starts in its home posture, holding targets there.
+        ``facts``: the fact bindings (default: the shipped pizza scene's).
         """
         description = robot or rodyman()
         positions = draw_object_positions(seed, fixed_m=object_positions)
@@ -129,7 +160,7 @@ class KitchenSim:
             spec.body(name).pos = position
         model = spec.compile()
         data = mujoco.MjData(model)
-        kitchen = cls(model, data, description, settings or KitchenSettings())
+        kitchen = cls(model, data, description, settings or KitchenSettings(), facts)
         kitchen._go_home()
         return kitchen
 
@@ -144,9 +175,14 @@ class KitchenSim:
         return float(self.data.time)
 
     def step(self, n: int = 1) -> None:
-        """Advance the physics by ``n`` steps, then update pouring over the elapsed time."""
+        """Advance the physics by ``n`` steps, then the timed facts over the elapsed time."""
         mujoco.mj_step(self.model, self.data, nstep=n)
-        self._update_pouring(n * self.dt_s)
+        for became in self.monitor.update(self.state, n * self.dt_s):
+            if became.binding.predicate.name == "poured_onto":
+                poured = became.of["object"]
+                self._used.add(poured)
+                if poured in self._topping_geom:
+                    self.model.geom_rgba[self._topping_geom[poured], 3] = 1.0
 
     def set_gripper(self, arm: str, closed: bool) -> str | None:
         """Close or open ``arm``'s gripper; returns the bottle it now holds (``None`` if empty).
@@ -172,16 +208,12 @@ class KitchenSim:
 
     @property
     def used(self) -> frozenset[str]:
-        """Toppings poured on the pizza so far."""
+        """Objects poured so far (a ``poured_onto`` fact became true)."""
         return frozenset(self._used)
 
     def facts(self) -> frozenset[str]:
         """The symbolic state read from the physics (see the module docstring)."""
-        facts = {f"{bottle}.used" for bottle in self._used}
-        for arm in self.robot.arm_names:
-            bottle = self._held.get(arm)
-            facts.add(f"{arm}.hand.free" if bottle is None else f"{arm}.{bottle}.taken")
-        return frozenset(facts)
+        return self.monitor.facts(self.state)
 
     def positions(self) -> dict[str, FloatArray]:
         """World positions (3,) m of the hands (by arm name) and of the objects (by name)."""
@@ -261,6 +293,7 @@ class KitchenSim:
         self.model.eq_data[weld, 6:10] = relative_quat
         self.data.eq_active[weld] = 1
         self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _HELD_CONAFFINITY
+        self._origins[bottle] = self.data.xpos[body].copy()
         self._held[arm] = bottle
 
     def _release(self, arm: str) -> None:
@@ -269,27 +302,6 @@ class KitchenSim:
             return
         self.data.eq_active[self._weld[(arm, bottle)]] = 0
         self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _OBJECT_CONAFFINITY
-        self._pouring_s.pop(bottle, None)
-
-    def _update_pouring(self, elapsed_s: float) -> None:
-        pizza = self.data.xpos[self._body[PIZZA]]
-        for bottle in self._held.values():
-            if bottle in self._used:
-                continue
-            body = self._body[bottle]
-            axis = self.data.xmat[body].reshape(3, 3)[:, 2]
-            mouth = self.data.xpos[body] + BOTTLE_MOUTH_OFFSET_M * axis
-            over_pizza = (
-                np.linalg.norm(mouth[:2] - pizza[:2]) <= PIZZA_RADIUS_M and mouth[2] > pizza[2]
-            )
-            tilted = self.bottle_tilt_rad(bottle) >= np.deg2rad(self.settings.pour_angle_deg)
-            if not (over_pizza and tilted):
-                self._pouring_s.pop(bottle, None)
-                continue
-            self._pouring_s[bottle] = self._pouring_s.get(bottle, 0.0) + elapsed_s
-            if self._pouring_s[bottle] >= self.settings.pour_duration_s - 1e-9:
-                self._used.add(bottle)
-                self.model.geom_rgba[self._topping_geom[bottle], 3] = 1.0
 
 
 def _kitchen_spec(robot: RobotDescription) -> mujoco.MjSpec:

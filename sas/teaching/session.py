@@ -119,7 +119,7 @@ def run_session(
     total = len(times)
     report_every = max(1, round(capture.frame_rate_hz))
     for sample in range(total):
-        world.move_hand(arm, times[sample], positions[sample])
+        world.move_hand(arm, times[sample], positions[sample], hand.rotations[sample])
         if listener is not None:
             listener.on_sample(sample, world)
         these = by_sample.get(sample, ())
@@ -144,9 +144,7 @@ def _dispatch(item: Emitted, world: TeachingWorld, listener: SessionListener | N
     if isinstance(item, Segment):
         if listener is not None:
             listener.on_segment(item, world)
-        held = world.held_by(item.arm)
-        if item.kind is PrimitiveKind.NOA and held is not None and item.target not in (None, held):
-            world.mark_used(held)
+        world.observe()
         return
     if listener is not None:
         listener.on_action(item, world)

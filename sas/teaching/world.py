@@ -1,14 +1,18 @@
 """The world as the teaching phase sees it: where the objects are and which facts hold.
 
 During a demonstration nothing is simulated: the objects stand where the scene puts them, a
-grasped object moves with the hand that grasped it (keeping the offset it had at the grasp) and
-stays where it was released. The symbolic facts the task's releasers and postconditions read are
-derived from the teacher's actions, with the names the execution worlds use:
+grasped object moves with the hand that grasped it (keeping the offset it had at the grasp, and
+turning as the hand turns from its pose at the grasp) and stays where it was released. The
+symbolic facts the task's releasers and postconditions read come from the scene's fact bindings
+(:mod:`sas.predicates`), evaluated on this state, the demonstrated hand and the objects it
+moves, with the names the execution worlds use. The pizza scene's:
 
 * ``A.hand.free`` - arm ``A`` holds nothing;
 * ``A.O.taken`` - arm ``A`` holds ``O`` (from its grasp to its release);
-* ``O.used`` - the teaching world's stand-in for a pour, which it cannot see: ``O`` was held
-  through a near-object action at another object (the bottle was worked at the pizza).
+* ``O.used`` - ``O`` was poured onto the pizza: held tilted with its mouth over it for a second.
+
+The facts are read at the demonstration's events (:meth:`TeachingWorld.observe`): a grasp, a
+release, the close of a segment. A listener hears an event before the facts it changes.
 """
 
 from __future__ import annotations
@@ -19,22 +23,51 @@ import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
+from sas.predicates import FactBindings, FactMonitor, Geometry, Region
+from sas.resources import shipped_ltm
+from sas.world.scene import load_scene
+
+
+def pizza_facts() -> FactBindings:
+    """The shipped pizza scene's fact bindings (the default of a teaching world)."""
+    return load_scene(shipped_ltm("pizza.scene.toml")).facts
 
 
 class TeachingWorld:
-    """Objects, holdings and facts of one teaching session (robot base frame, metres)."""
+    """Objects, holdings and facts of one teaching session (robot base frame, metres); a
+    :class:`~sas.predicates.state.PhysicalState`."""
 
-    def __init__(self, objects_m: Mapping[str, Sequence[float]], arms: Sequence[str]) -> None:
+    def __init__(
+        self,
+        objects_m: Mapping[str, Sequence[float]],
+        arms: Sequence[str],
+        facts: FactBindings | None = None,
+        geometries: Mapping[str, Geometry] | None = None,
+        regions: Mapping[str, Region] | None = None,
+    ) -> None:
         self.objects = tuple(objects_m)
         self.arms = tuple(arms)
+        self.regions: Mapping[str, Region] = dict(regions or {})
+        self._geometries = dict(geometries or {})
         self._positions = {name: np.array(p, dtype=float) for name, p in objects_m.items()}
+        self._rotations = {name: np.eye(3) for name in self.objects}
+        self._origins = {name: p.copy() for name, p in self._positions.items()}
         self._held: dict[str, tuple[str, FloatArray]] = {}
-        self._used: set[str] = set()
+        self._holding: dict[str, str] = {}
+        self._grasp_rotation: dict[str, FloatArray] = {}
         self._hands: dict[str, FloatArray] = {}
+        self._hand_rotations: dict[str, FloatArray] = {}
+        self._velocities: dict[str, FloatArray] = {}
         self._rows: list[tuple[float, float, float]] = [
             (float(p[0]), float(p[1]), float(p[2])) for p in self._positions.values()
         ]
         self.time_s = 0.0
+        self.monitor = FactMonitor(
+            pizza_facts() if facts is None else facts, self.arms, self.objects, self.regions
+        )
+        self._facts = self.monitor.facts(self)
+
+    # ------------------------------------------------------------ the physical state
 
     def position(self, name: str) -> FloatArray:
         """Where object ``name`` is now, shape (3,)."""
@@ -42,52 +75,95 @@ class TeachingWorld:
             raise InputError(f"no object {name!r} (objects: {', '.join(self.objects)})")
         return self._positions[name]
 
+    def rotation(self, name: str) -> FloatArray:
+        """Object ``name``'s orientation: upright until a hand turns it."""
+        return self._rotations[name]
+
+    def velocity(self, name: str) -> FloatArray:
+        """A carried object moves with its hand; a put-down one is still."""
+        return self._velocities.get(name, np.zeros(3))
+
+    def geometry(self, name: str) -> Geometry:
+        return self._geometries.get(name, Geometry.point())
+
+    def origin(self, name: str) -> FloatArray:
+        return self._origins[name]
+
+    def held_by(self, arm: str) -> str | None:
+        """The object ``arm`` holds, if any."""
+        return self._holding.get(arm)
+
+    def touching(self, first: str, second: str) -> bool:
+        """Nothing tells contacts while teaching: ``on`` relies on its gap."""
+        return False
+
+    # ------------------------------------------------------------ the demonstration
+
     def object_rows(self) -> list[tuple[float, float, float]]:
         """All object positions in :attr:`objects` order, as plain tuples (for the arm manager)."""
         return self._rows
 
-    def held_by(self, arm: str) -> str | None:
-        """The object ``arm`` holds, if any."""
-        held = self._held.get(arm)
-        return None if held is None else held[0]
-
-    def move_hand(self, arm: str, time_s: float, hand_m: Sequence[float]) -> None:
-        """The hand of ``arm`` is at ``hand_m`` (3,) at ``time_s``: carried objects follow."""
+    def move_hand(
+        self,
+        arm: str,
+        time_s: float,
+        hand_m: Sequence[float],
+        rotation: FloatArray | None = None,
+    ) -> None:
+        """The hand of ``arm`` is at ``hand_m`` (3,), turned by ``rotation`` (3, 3) if known, at
+        ``time_s``: carried objects follow, and the timed facts advance."""
+        elapsed_s = max(0.0, time_s - self.time_s)
         self.time_s = time_s
         hand = np.asarray(hand_m, dtype=float)
+        before = self._hands.get(arm)
         self._hands[arm] = hand
+        if rotation is not None:
+            self._hand_rotations[arm] = np.asarray(rotation, dtype=float)
         held = self._held.get(arm)
         if held is not None:
             name, offset = held
             position = hand + offset
+            if before is not None and elapsed_s > 0.0:
+                self._velocities[name] = (position - self._positions[name]) / elapsed_s
             self._positions[name] = position
             self._rows[self.objects.index(name)] = (
                 float(position[0]),
                 float(position[1]),
                 float(position[2]),
             )
+            if rotation is not None and arm in self._grasp_rotation:
+                self._rotations[name] = self._hand_rotations[arm] @ self._grasp_rotation[arm]
+        self.monitor.update(self, elapsed_s)
 
     def grasp(self, arm: str, name: str) -> None:
         """``arm`` closes its hand on ``name``: it is taken and moves with the hand."""
         hand = self._hands.get(arm)
         offset = np.zeros(3) if hand is None else self.position(name) - hand
         self._held[arm] = (name, offset)
+        self._holding[arm] = name
+        self._origins[name] = self.position(name).copy()
+        hand_rotation = self._hand_rotations.get(arm)
+        if hand_rotation is not None:
+            self._grasp_rotation[arm] = hand_rotation.T @ self._rotations[name]
+        self.observe()
 
     def release(self, arm: str) -> None:
         """``arm`` opens its hand: what it held stays where it is."""
-        self._held.pop(arm, None)
+        held = self._held.pop(arm, None)
+        self._holding.pop(arm, None)
+        self._grasp_rotation.pop(arm, None)
+        if held is not None:
+            self._velocities.pop(held[0], None)
+        self.observe()
 
-    def mark_used(self, name: str) -> None:
-        """``name`` has been used (poured): see the module docstring."""
-        self._used.add(name)
+    def observe(self) -> None:
+        """Read the facts from the state now (at an event: see the module docstring)."""
+        self._facts = self.monitor.facts(self)
 
     def facts(self) -> frozenset[str]:
-        """Ground atoms that hold now, e.g. ``left.hand.free``, ``left.tomato.taken``."""
-        facts = {f"{name}.used" for name in self._used}
-        for arm in self.arms:
-            held = self.held_by(arm)
-            facts.add(f"{arm}.hand.free" if held is None else f"{arm}.{held}.taken")
-        return frozenset(facts)
+        """Ground atoms that held at the last event, e.g. ``left.hand.free``,
+        ``left.tomato.taken``."""
+        return self._facts
 
     def positions(self) -> dict[str, FloatArray]:
         """Hands (by arm) and objects (by name), shape (3,) each."""

@@ -41,6 +41,10 @@ base frame (base at the origin facing +x, left arm on +y, metres)::
     holding_adds = ["{H}.used"]            # at the end, at the target, holding {H}
     holding_targets = ["pizza"]            # only at these targets (empty: any)
 
+    [facts."{A}.{O}.taken"]                # a fact shape bound to a predicate
+    predicate = "held"                     # of the library (sas.predicates), roles filled
+                                           # by the shape's variables; docs/robot.md
+
 In effect templates ``{A}`` is the arm, ``{O}`` the subject object (the first object of the
 behaviour), ``{T}`` its target, ``{H}`` the object the arm holds when the action ends and ``{G}``
 the object a closing hand closed on; a template naming ``{H}`` or ``{G}`` when there is none is
@@ -51,6 +55,10 @@ in the arm's own hand is carried all the way back above its origin) or ``hand`` 
 The hand is *at* an object when it is within ``at_m`` of its work point. Object positions are
 drawn from a seed inside their areas (:func:`draw_positions`), so a scene plus a seed fixes a
 trial.
+
+The ``[facts]`` bindings (:mod:`sas.predicates.binding`) say which predicate makes each fact
+shape true in a world with a physical state (MuJoCo, the teaching world), and which shapes mean
+"arm A holds O" and "A's hand is free" (:attr:`Scene.hand_facts`) everywhere.
 
 Every key is checked (:class:`sas.io.typed.Fields`): a key the scene format does not have is
 an error naming its path and the known keys, and every number must be finite and in range
@@ -71,6 +79,7 @@ import numpy as np
 from sas.errors import InputError
 from sas.io.reading import MAX_SCENE_BYTES, read_bounded
 from sas.io.typed import Fields
+from sas.predicates.binding import FactBindings, HandFacts, bindings_to_data, read_bindings
 from sas.resources import shipped_ltm
 
 #: The ranges a scene's numbers must lie in (anything else is a typo or a unit mistake):
@@ -164,6 +173,12 @@ class Scene:
     approach_m: float = 0.10
     at_m: float = 0.02
     source: str = field(default="", compare=False)
+    facts: FactBindings = field(default_factory=FactBindings)
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        """Which facts mean holding and a free hand (from the ``[facts]`` bindings)."""
+        return self.facts.hand_facts
 
     def area_of(self, position_m: np.ndarray) -> str | None:
         """Name of the area a position lies over, or ``None``."""
@@ -252,7 +267,7 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
             }
             for e in scene.actions.values()
         },
-    }
+    } | ({"facts": bindings_to_data(scene.facts)} if len(scene.facts) else {})
 
 
 def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
@@ -277,6 +292,7 @@ def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
         top.number("approach_m", 0.10, 0.0, MAX_DISTANCE_M),
         top.number("at_m", 0.02, 0.0, MAX_DISTANCE_M),
         source,
+        read_bindings(top.table("facts")),
     )
     top.done()
     try:

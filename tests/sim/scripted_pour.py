@@ -94,7 +94,8 @@ def pick_and_pour(
     facing_pizza = side_grasp_rotation(pour_rotation[:, 0])  # upright, heading as in the pour
     waypoint("above pizza", above_pizza, facing_pizza)
     waypoint("pour", pour_position, pour_rotation)
-    hold(kitchen, controller, kitchen.settings.pour_duration_s + 0.3)
+    pour_s = next(b.for_s for b in kitchen.fact_bindings if b.predicate.name == "poured_onto")
+    hold(kitchen, controller, pour_s + 0.3)
     log.facts.append(("poured", kitchen.facts()))
     waypoint("back above pizza", above_pizza, facing_pizza)
     waypoint("above the place", centre + lift, grasp)
