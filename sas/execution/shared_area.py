@@ -75,6 +75,14 @@ class Spot:
             np.any(np.einsum("ij,ij->i", offsets, offsets) <= (self.radius_m + margin_m) ** 2)
         )
 
+    def covers(self, point_m: FloatArray, margin_m: float) -> bool:
+        """:meth:`within` for one point (3,), in plain floats: asked several times every
+        control period, where numpy's per-call cost is most of the work."""
+        centre = self.position_m()
+        dx = float(point_m[0]) - float(centre[0])
+        dy = float(point_m[1]) - float(centre[1])
+        return dx * dx + dy * dy <= (self.radius_m + margin_m) ** 2
+
 
 class SharedArea:
     """The ``spots`` of the shared area contended by the bodies of ``arms`` (module
@@ -117,7 +125,8 @@ class SharedArea:
 
     def enters(self, target_m: FloatArray) -> bool:
         """Whether a segment with its target at ``target_m`` (3,) enters a spot."""
-        return any(s.within(target_m, self.settings.near_margin_m) for s in self.spots)
+        margin = self.settings.near_margin_m
+        return any(s.covers(target_m, margin) for s in self.spots)
 
     def blocker(self, behaviour: Behaviour, target_m: FloatArray, hand_m: FloatArray) -> str | None:
         """The arm that keeps ``behaviour`` (target at ``target_m`` (3,), its hand at ``hand_m``
@@ -133,7 +142,7 @@ class SharedArea:
         if previous is not None and previous is not behaviour and previous.spec.arm != arm:
             self._leaving = (previous.spec.arm, None)
         self._holder = behaviour
-        if not any(s.within(hand_m, self.settings.arrival_margin_m) for s in self.spots):
+        if not any(s.covers(hand_m, self.settings.arrival_margin_m) for s in self.spots):
             return None
         for other in self.arms:
             if other == arm or not self.moving(other) or not self.occupied_by(other):

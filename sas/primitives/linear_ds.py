@@ -29,7 +29,7 @@ deviated from it (stated in docs/primitives.md and tested on a noisy min-jerk re
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Self
 
 import numpy as np
@@ -65,6 +65,10 @@ class LinearDS:
     duration_s: float
     start: FloatArray
     goal: FloatArray
+    #: Step matrices by step size (:meth:`_transition`), filled on first use.
+    _transitions: dict[float, tuple[FloatArray, FloatArray]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def __post_init__(self) -> None:
         if not np.all(np.isfinite(self.gain)):
@@ -136,11 +140,14 @@ class LinearDS:
     def step(self, state: PrimitiveState, dt_s: float) -> PrimitiveState:
         """Advance by ``dt_s``: exact for an attractor linear over the step, then speed-limited."""
         validate_step(dt_s, state.duration_s)
-        eigenvalues, vectors = np.linalg.eigh(self.gain)
-        decay = np.exp(-eigenvalues * dt_s)
-        transition = (vectors * decay) @ vectors.T
-        lag = (vectors * ((1.0 - decay) / (eigenvalues * dt_s))) @ vectors.T
-        here = self.attractor(state, state.time_s)
+        return self._advance(state, dt_s, self.attractor(state, state.time_s))[0]
+
+    def _advance(
+        self, state: PrimitiveState, dt_s: float, here: FloatArray
+    ) -> tuple[PrimitiveState, FloatArray]:
+        """:meth:`step` from ``here``, the attractor at the state's time; also the attractor at
+        the new time, which is the next step's ``here`` (a rollout computes each once)."""
+        transition, lag = self._transition(dt_s)
         there = self.attractor(state, state.time_s + dt_s)
         unlimited = there + transition @ (state.position - here) - lag @ (there - here)
         displacement = unlimited - state.position
@@ -153,9 +160,23 @@ class LinearDS:
         speed = float(np.linalg.norm(velocity))
         if speed > self.max_speed:
             velocity *= self.max_speed / speed
-        return PrimitiveState(
+        moved = PrimitiveState(
             position, velocity, state.time_s + dt_s, state.start, state.goal, state.duration_s
         )
+        return moved, there
+
+    def _transition(self, dt_s: float) -> tuple[FloatArray, FloatArray]:
+        """``e^{-A dt}`` and the lag matrix of a step of ``dt_s``, worked out once per step
+        size (a rollout takes hundreds of steps of the same size)."""
+        found = self._transitions.get(dt_s)
+        if found is None:
+            eigenvalues, vectors = np.linalg.eigh(self.gain)
+            decay = np.exp(-eigenvalues * dt_s)
+            transition = (vectors * decay) @ vectors.T
+            lag = (vectors * ((1.0 - decay) / (eigenvalues * dt_s))) @ vectors.T
+            found = (transition, lag)
+            self._transitions[dt_s] = found
+        return found
 
     def rollout(
         self,
@@ -174,8 +195,9 @@ class LinearDS:
         positions = np.empty((times.shape[0], self.dims))
         velocities = np.empty_like(positions)
         positions[0], velocities[0] = state.position, state.velocity
+        here = self.attractor(state, state.time_s)
         for index in range(1, times.shape[0]):
-            state = self.step(state, dt_s)
+            state, here = self._advance(state, dt_s, here)
             positions[index], velocities[index] = state.position, state.velocity
         return Trajectory(times, positions, velocities)
 
