@@ -15,7 +15,8 @@ that matters is the largest growth over the baseline, which must stay below a sm
 second (with tracemalloc on, so slower than in production), runs by verdict (a run that hangs
 or crashes fails the soak) and bytes of trace written.
 
-Run: ``python benchmarks/soak_executive.py [--cycles 1000000] [--seed 0]``. A short version of
+Run: ``python benchmarks/soak_executive.py [--cycles 1000000] [--seed 0] [--progress RUNS]``
+(``--progress``: the figures so far every RUNS runs, for a soak cut short). A short version of
 the same soak is ``tests/faults/test_soak.py`` (marked slow: ``pytest -m slow``).
 """
 
@@ -27,6 +28,7 @@ import tempfile
 import time
 import tracemalloc
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -128,8 +130,14 @@ def one_run(
     return run.verdict, run.cycles, trace_path.stat().st_size, "; ".join(run.reasons)
 
 
-def soak(cycles: int, seed: int = 0, warm_up: int | None = None) -> SoakFigures:
-    """Run pizza runs until ``cycles`` executive cycles are done (see the module docstring)."""
+def soak(
+    cycles: int,
+    seed: int = 0,
+    warm_up: int | None = None,
+    on_run: Callable[[SoakFigures], None] | None = None,
+) -> SoakFigures:
+    """Run pizza runs until ``cycles`` executive cycles are done (see the module docstring);
+    ``on_run`` sees the figures so far after every run."""
     ltm = load_ltm(shipped_ltm("pizza.schema"))
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
     figures = SoakFigures()
@@ -162,6 +170,9 @@ def soak(cycles: int, seed: int = 0, warm_up: int | None = None) -> SoakFigures:
                 figures.growth_by_run.append(growth)
                 figures.peak_growth_kib = max(figures.peak_growth_kib, growth)
                 figures.final_growth_kib = growth
+            if on_run is not None:
+                figures.seconds = time.perf_counter() - started
+                on_run(figures)
     figures.seconds = time.perf_counter() - started
     tracemalloc.stop()
     return figures
@@ -172,8 +183,21 @@ def main() -> None:
     parser.add_argument("--cycles", type=int, default=1_000_000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--limit-kib", type=float, default=512.0, help="allowed memory growth")
+    parser.add_argument(
+        "--progress", type=int, default=0, metavar="RUNS", help="print the figures every RUNS runs"
+    )
     args = parser.parse_args()
-    figures = soak(args.cycles, args.seed)
+
+    def progress(figures: SoakFigures) -> None:
+        if args.progress and figures.runs % args.progress == 0:
+            print(
+                f"{figures.cycles:>9,} cycles {figures.runs:>5,} runs {figures.seconds:8.0f} s  "
+                f"growth after warm-up {figures.final_growth_kib:+.1f} KiB "
+                f"(peak {figures.peak_growth_kib:+.1f})",
+                flush=True,
+            )
+
+    figures = soak(args.cycles, args.seed, on_run=progress)
     print(f"cycles            {figures.cycles:,} in {figures.runs:,} runs")
     print(
         f"time              {figures.seconds:.1f} s ({figures.cycles_per_s:,.0f} cycles/s "
