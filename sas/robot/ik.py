@@ -137,7 +137,9 @@ class WholeBodyIK:
             ),
             self.joint_range,
         )
+        self._preferred = tuple(any(task is p for p in self.preferences) for task in self.tasks)
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
+        self._damping_cache: dict[int, FloatArray] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
         for joint, bound in description.torso_bounds_rad.items():
@@ -169,33 +171,40 @@ class WholeBodyIK:
         active, columns = self._active(arms)
         state = KinematicState(self.robot, q, active, columns)
         jacobian, error = self._stacked_task(state, targets, arms)
-        velocities = [(task, task.velocity(state, arms)) for task in self.tasks]
         zero = np.zeros(len(active))
-        preferred = [v for task, v in velocities if any(task is p for p in self.preferences)]
-        preferences = sum(preferred, zero)
-        constraints = sum((v for _, v in velocities), zero) - preferences
-        # torso joints that the bounds task pulls back inside: the preferences keep off them
-        locked = np.flatnonzero(velocities[self.tasks.index(self.torso_bounds)][1])
+        preferences, everything = zero, zero
+        locked = np.zeros(0, dtype=np.int64)
+        for task, preferred in zip(self.tasks, self._preferred, strict=True):
+            velocity = task.velocity(state, arms)
+            everything = everything + velocity
+            if preferred:
+                preferences = preferences + velocity
+            if task is self.torso_bounds:
+                # torso joints that the bounds task pulls back inside: the preferences keep off
+                locked = np.flatnonzero(velocity)
+        constraints = everything - preferences
         q_active = q[active]
         low, high = self.robot.lower_rad[active], self.robot.upper_rad[active]
-        saturated = np.zeros(len(active), dtype=bool)
-        saturated_step = np.zeros(len(active))
-        while True:
+        locked_rows = _identity(len(active))[locked]
+        # the first pass, with no joint saturated, needs no masks
+        step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
+        reached = np.clip(q_active + step, low, high)
+        beyond = reached != q_active + step
+        saturated = beyond
+        while beyond.any():
+            saturated_step = np.where(saturated, reached - q_active, 0.0)
             free = ~saturated
             step = self._dls_step(
                 jacobian * free,
                 error - jacobian @ saturated_step,
                 constraints * free,
                 preferences * free,
-                _identity(len(active))[locked] * free,
+                locked_rows * free,
             )
             step = np.where(saturated, saturated_step, step)
             reached = np.clip(q_active + step, low, high)
             beyond = free & (reached != q_active + step)
-            if not beyond.any():
-                break
-            saturated |= beyond
-            saturated_step = np.where(saturated, reached - q_active, 0.0)
+            saturated = saturated | beyond
         q_next = q.copy()
         q_next[active] = reached
         return q_next
@@ -212,16 +221,13 @@ class WholeBodyIK:
         constraint tasks' velocity ``v_c`` and the preferences' ``v_p`` (n,): ``N1`` projects
         onto the null space of ``J``, ``N2`` onto that of ``J`` and the ``locked`` rows (k, n)."""
         gram = jacobian @ jacobian.T
-        identity = _identity(len(error))
         # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
         # One batched solve gives the damped inverse and the (nearly) undamped one of the
         # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
         # error of a millimetre or so on the hands.
-        systems = np.stack(
-            [gram + self.settings.damping**2 * identity, gram + _PROJECTOR_DAMPING**2 * identity]
-        )
+        systems = gram + self._dampings(len(error))
         pseudo_inverse, exact_inverse = (
-            m.T for m in np.linalg.solve(systems, np.stack([jacobian, jacobian]))
+            m.T for m in np.linalg.solve(systems, np.broadcast_to(jacobian, (2, *jacobian.shape)))
         )
         size = len(constraints)
         first = _identity(size) - exact_inverse @ jacobian
@@ -234,6 +240,17 @@ class WholeBodyIK:
             second = _identity(size) - inverse @ both
             step += (second - first) @ preferences
         return np.asarray(step)
+
+    def _dampings(self, size: int) -> FloatArray:
+        """``lambda^2 I`` and the projector's damping times ``I``, stacked (2, size, size)."""
+        found = self._damping_cache.get(size)
+        if found is None:
+            identity = _identity(size)
+            found = np.stack(
+                [self.settings.damping**2 * identity, _PROJECTOR_DAMPING**2 * identity]
+            )
+            self._damping_cache[size] = found
+        return found
 
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""

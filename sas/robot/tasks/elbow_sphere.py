@@ -30,25 +30,34 @@ class ElbowSphereTask:
     margin_m: float = 0.03
     name: str = "elbow_sphere"
 
-    def _radial(self, state: KinematicState, frame: int) -> tuple[float, FloatArray]:
-        center = state.point(self.center_frame, np.asarray(self.center_offset_m))
+    def _radial(
+        self, state: KinematicState, frame: int, center: FloatArray
+    ) -> tuple[float, FloatArray]:
         offset = state.position(frame) - center
         distance = norm(offset)
         return distance, offset / max(distance, 1e-9)
 
+    def _center(self, state: KinematicState) -> FloatArray:
+        return state.point(self.center_frame, np.asarray(self.center_offset_m))
+
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Push elbows of active arms out of the sphere (plus margin)."""
         velocity = np.zeros(len(state.active))
+        center_m = self._center(state)
+        center_jacobian: FloatArray | None = None
         for arm, frame in self.elbow_frames:
             if arm not in arms:
                 continue
-            distance, normal = self._radial(state, frame)
+            distance, normal = self._radial(state, frame, center_m)
             depth = self.radius_m + self.margin_m - distance
             if depth <= 0.0:
                 continue
             # The centre moves with the torso: the relative velocity is what matters.
-            center = state.point_jacobian(self.center_frame, np.asarray(self.center_offset_m))
-            relative = state.jacobian(frame)[:3] - center
+            if center_jacobian is None:
+                center_jacobian = state.point_jacobian(
+                    self.center_frame, np.asarray(self.center_offset_m)
+                )
+            relative = state.jacobian(frame)[:3] - center_jacobian
             row = normal @ relative
             velocity += row * (self.gain * depth / max(float(row @ row), 1e-6))
         return velocity
@@ -56,8 +65,9 @@ class ElbowSphereTask:
     def violations(self, state: KinematicState, arms: tuple[str, ...]) -> tuple[TaskViolation, ...]:
         """Elbows inside the sphere, with the depth in m."""
         found = []
+        center_m = self._center(state)
         for arm, frame in self.elbow_frames:
-            distance, _ = self._radial(state, frame)
+            distance, _ = self._radial(state, frame, center_m)
             if distance < self.radius_m:
                 found.append(TaskViolation(self.name, arm, self.radius_m - distance))
         return tuple(found)

@@ -17,11 +17,11 @@ they conflict, so it has no violations.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, IntArray
 from sas.robot.kinematics import KinematicState
 from sas.robot.tasks.base import TaskViolation
 
@@ -35,17 +35,40 @@ class JointRangeTask:
     margin_rad: float = 0.3
     name: str = "joint_range"
 
+    #: (columns, indices, lower and upper ends of the free range) per arms and columns.
+    _plans: dict[tuple[object, ...], tuple[IntArray, IntArray, FloatArray, FloatArray]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Velocity away from the limits for the joints of the active arms."""
+        key = (arms, state.active.tobytes())
+        plan = self._plans.get(key)
+        if plan is None:
+            plan = self._plan(state, arms)
+            self._plans[key] = plan
+        columns, indices, low, high = plan
+        q = state.q[indices]
         velocity = np.zeros(len(state.active))
+        velocity[columns] = self.gain * (np.minimum(np.maximum(q, low), high) - q)
+        return velocity
+
+    def _plan(
+        self, state: KinematicState, arms: tuple[str, ...]
+    ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
+        """The driven joints of ``arms``, their columns and the range kept free of pulls."""
+        rows = []
         for arm, index, low, high in self.limits_rad:
             column = state.column(index)
-            if arm not in arms or column is None:
-                continue
-            margin = min(self.margin_rad, (high - low) / 2)
-            q = float(state.q[index])
-            velocity[column] = self.gain * (min(max(q, low + margin), high - margin) - q)
-        return velocity
+            if arm in arms and column is not None:
+                margin = min(self.margin_rad, (high - low) / 2)
+                rows.append((column, index, low + margin, high - margin))
+        return (
+            np.array([r[0] for r in rows], dtype=np.int64),
+            np.array([r[1] for r in rows], dtype=np.int64),
+            np.array([r[2] for r in rows], dtype=np.float64),
+            np.array([r[3] for r in rows], dtype=np.float64),
+        )
 
     def violations(self, state: KinematicState, arms: tuple[str, ...]) -> tuple[TaskViolation, ...]:
         """None: a joint near its limit is allowed when the hand needs it there."""

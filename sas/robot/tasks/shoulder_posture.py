@@ -7,11 +7,11 @@ the shoulders are from natural through :meth:`ShoulderPostureTask.deviation_rad`
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, IntArray
 from sas.robot.kinematics import KinematicState
 from sas.robot.tasks.base import TaskViolation
 
@@ -23,14 +23,26 @@ class ShoulderPostureTask:
     natural_rad: tuple[tuple[str, int, float], ...]
     gain: float = 0.05
     name: str = "shoulder_posture"
+    #: (columns, indices, natural angles) of the driven shoulder joints, per arms and columns.
+    _plans: dict[tuple[object, ...], tuple[IntArray, IntArray, FloatArray]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Velocity toward the natural shoulder angles of the active arms."""
+        key = (arms, state.active.tobytes())
+        plan = self._plans.get(key)
+        if plan is None:
+            chosen = [
+                (state.column(index), index, natural)
+                for arm, index, natural in self.natural_rad
+                if arm in arms and state.column(index) is not None
+            ]
+            plan = _columns(chosen)
+            self._plans[key] = plan
+        columns, indices, natural = plan
         velocity = np.zeros(len(state.active))
-        for arm, index, natural in self.natural_rad:
-            column = state.column(index)
-            if arm in arms and column is not None:
-                velocity[column] = self.gain * (natural - state.q[index])
+        velocity[columns] = self.gain * (natural - state.q[indices])
         return velocity
 
     def violations(self, state: KinematicState, arms: tuple[str, ...]) -> tuple[TaskViolation, ...]:
@@ -41,3 +53,12 @@ class ShoulderPostureTask:
         """Largest distance (rad) of ``arm``'s shoulder joints from natural at ``q``."""
         gaps = [abs(q[index] - natural) for name, index, natural in self.natural_rad if name == arm]
         return float(max(gaps, default=0.0))
+
+
+def _columns(
+    chosen: list[tuple[int | None, int, float]],
+) -> tuple[IntArray, IntArray, FloatArray]:
+    """(column, index, value) triples as three arrays."""
+    columns = np.array([c for c, _, _ in chosen], dtype=np.int64)
+    indices = np.array([i for _, i, _ in chosen], dtype=np.int64)
+    return columns, indices, np.array([v for _, _, v in chosen], dtype=np.float64)

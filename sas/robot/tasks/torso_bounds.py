@@ -7,11 +7,11 @@ It is violated when a joint is outside ``[low, high]``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, IntArray
 from sas.robot.description import Interval
 from sas.robot.kinematics import KinematicState
 from sas.robot.tasks.base import TaskViolation
@@ -26,16 +26,32 @@ class TorsoBoundsTask:
     margin_rad: float = 0.05
     name: str = "torso_bounds"
 
+    #: (columns, indices, lower and upper ends of the free range) per active columns.
+    _plans: dict[bytes, tuple[IntArray, IntArray, FloatArray, FloatArray]] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
+
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Pull torso joints back from their bounds."""
+        key = state.active.tobytes()
+        plan = self._plans.get(key)
+        if plan is None:
+            rows = [
+                (column, index, bound.low + self.margin_rad, bound.high - self.margin_rad)
+                for _joint, index, bound in self.bounds_rad
+                if (column := state.column(index)) is not None
+            ]
+            plan = (
+                np.array([r[0] for r in rows], dtype=np.int64),
+                np.array([r[1] for r in rows], dtype=np.int64),
+                np.array([r[2] for r in rows], dtype=np.float64),
+                np.array([r[3] for r in rows], dtype=np.float64),
+            )
+            self._plans[key] = plan
+        columns, indices, low, high = plan
+        q = state.q[indices]
         velocity = np.zeros(len(state.active))
-        for _joint, index, bound in self.bounds_rad:
-            column = state.column(index)
-            if column is None:
-                continue
-            q = state.q[index]
-            inside = min(max(q, bound.low + self.margin_rad), bound.high - self.margin_rad)
-            velocity[column] = self.gain * (inside - q)
+        velocity[columns] = self.gain * (np.minimum(np.maximum(q, low), high) - q)
         return velocity
 
     def violations(self, state: KinematicState, arms: tuple[str, ...]) -> tuple[TaskViolation, ...]:
