@@ -59,6 +59,26 @@ def learned_parameters(ltm: LTM) -> dict[str, MotionPrimitive]:
         sidecar = sidecar_path(file)
         if not Path(sidecar).exists():
             raise InputError(f"{file} names learned primitives but {sidecar} is missing")
-        parameters.update(load_many(sidecar))
+        parameters.update(_sidecar(Path(sidecar)))
     check_parameters(ltm, parameters, ", ".join(files))
     return parameters
+
+
+#: Sidecars read in this process: (path, inode, mtime, size) -> primitives. An experiment's
+#: worker builds a world per trial from the same sidecar, and reading its thousand arrays cost
+#: more than building the kitchen; primitives are immutable, so the worlds can share them.
+_SIDECARS: dict[tuple[str, int, int, int], dict[str, MotionPrimitive]] = {}
+
+
+def _sidecar(path: Path) -> dict[str, MotionPrimitive]:
+    """:func:`load_many` of ``path``, read again only when the file changed (a new inode,
+    modification time or size: teaching rewrites it atomically, so a new inode)."""
+    status = path.stat()
+    key = (str(path.resolve()), status.st_ino, status.st_mtime_ns, status.st_size)
+    found = _SIDECARS.get(key)
+    if found is None:
+        found = load_many(path)
+        if len(_SIDECARS) >= 8:
+            _SIDECARS.clear()
+        _SIDECARS[key] = found
+    return dict(found)
