@@ -3,12 +3,19 @@
 The learned pizza LTM (``--ltm``, else taught here by the shipped synthetic teacher) runs with
 both arms in the MuJoCo world for a few scenes: the executive at 100 Hz, the learned primitives,
 the whole-body IK and the physics at 2 ms. For each run the script prints the simulated time,
-the wall and CPU time of the run (the world built beforehand) and their ratios; the target is at
-least 10x real time. As a reference measured in the same run it prints the rate of the physics
+the wall and CPU time of the run (the world built beforehand) and their ratios; the target
+(issue 18) is at least 20x real time at a load of about 1, so the load average is printed
+before and after. As a reference measured in the same run it prints the rate of the physics
 alone (the same number of 2 ms MuJoCo steps of the same kitchen, nothing else), which bounds
 what any controller on top could reach.
 
-    python benchmarks/bench_sim.py [--ltm learned.schema] [--seeds 3]
+``--baseline DIR`` compares with another source tree (e.g. ``git worktree add /tmp/base
+<commit>``): every seed runs in both trees, one after the other, each in a fresh process, and
+the script prints both trees' factors and their ratio, which a noisy machine disturbs less than
+the factors themselves. The runs' simulated times must agree (the same behaviour); a seed
+whose time differs is flagged.
+
+    python benchmarks/bench_sim.py [--ltm learned.schema] [--seeds 3] [--baseline DIR]
 """
 
 from __future__ import annotations
@@ -16,7 +23,9 @@ from __future__ import annotations
 import argparse
 import contextlib
 import io
+import json
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -65,14 +74,63 @@ def _physics_alone(steps: int) -> tuple[float, float]:
     return time.perf_counter() - wall, time.process_time() - cpu
 
 
+def _run_in(tree: str | None, schema: Path, seed: int) -> tuple[float, float, float, int]:
+    """:func:`_run` in a fresh process, with ``tree`` first on its path (``None``: this one)."""
+    environment = dict(os.environ)
+    if tree is not None:
+        environment["PYTHONPATH"] = os.pathsep.join(
+            [tree, *filter(None, [environment.get("PYTHONPATH")])]
+        )
+    command = [sys.executable, __file__, "--ltm", str(schema), "--one", str(seed)]
+    found = subprocess.run(command, env=environment, capture_output=True, text=True, check=True)
+    sim, wall, cpu, steps = json.loads(found.stdout.strip().splitlines()[-1])
+    return float(sim), float(wall), float(cpu), int(steps)
+
+
+def _load() -> str:
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.2f} (1 min), {five:.2f} (5 min) on {os.cpu_count()} cores"
+
+
+def _compare(schema: Path, seeds: int, baseline: str) -> None:
+    """Each seed in this tree and in ``baseline``, alternately; factors and their ratio."""
+    print(f"this tree against {baseline}: x = simulated s per CPU s (per wall s)")
+    print(f"{'seed':>4} {'sim s':>8} {'base x cpu':>10} {'this x cpu':>10} {'speed-up':>9}")
+    totals = {"base": [0.0, 0.0, 0.0], "this": [0.0, 0.0, 0.0]}
+    for seed in range(seeds):
+        base = _run_in(baseline, schema, seed)
+        this = _run_in(None, schema, seed)
+        for name, run in (("base", base), ("this", this)):
+            totals[name] = [t + v for t, v in zip(totals[name], run[:3], strict=True)]
+        same = "" if base[0] == this[0] else f"  DIFFERENT simulated time (base {base[0]:.2f})"
+        print(
+            f"{seed:>4} {this[0]:8.2f} {base[0] / base[2]:10.1f} {this[0] / this[2]:10.1f} "
+            f"{base[2] / this[2]:8.2f}x{same}"
+        )
+    (bsim, bwall, bcpu), (sim, wall, cpu) = totals["base"], totals["this"]
+    print(
+        f"{'all':>4} {sim:8.2f} {bsim / bcpu:10.1f} {sim / cpu:10.1f} {bcpu / cpu:8.2f}x "
+        f"(wall: {bsim / bwall:.1f}x -> {sim / wall:.1f}x real time, {bwall / wall:.2f}x)"
+    )
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--ltm", help="learned LTM (default: teach one synthetically)")
     parser.add_argument("--seeds", type=int, default=3, help="scenes to run (3)")
+    parser.add_argument("--baseline", metavar="DIR", help="source tree to compare with")
+    parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # one run, as JSON
     args = parser.parse_args()
+    if args.one is not None:
+        print(json.dumps(_run(Path(args.ltm), args.one)))
+        return 0
     with tempfile.TemporaryDirectory() as scratch:
         schema = Path(args.ltm) if args.ltm else _teach(Path(scratch))
-        print(f"dual-arm pizza runs of {schema.name}, no rendering")
+        print(f"dual-arm pizza runs of {schema.name}, no rendering; {_load()}")
+        if args.baseline:
+            _compare(schema.resolve(), args.seeds, args.baseline)
+            print(f"after: {_load()}")
+            return 0
         print(f"{'seed':>4} {'sim s':>8} {'wall s':>8} {'cpu s':>8} {'x wall':>8} {'x cpu':>8}")
         totals = [0.0, 0.0, 0.0]
         steps = 0
@@ -89,7 +147,8 @@ def main() -> int:
             f"{sim / physics_cpu:.1f}x cpu; the run spends {100 * physics_cpu / cpu:.0f} % of "
             f"its CPU time in the physics"
         )
-        print(f"target >= 10x real time: {'met' if sim / wall >= 10.0 else 'NOT met'} (wall)")
+        print(f"target >= 20x real time: {'met' if sim / wall >= 20.0 else 'NOT met'} (wall)")
+        print(f"after: {_load()}")
     return 0
 
 
