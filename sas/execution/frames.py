@@ -25,6 +25,7 @@ where the object is now needs two things:
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -74,8 +75,8 @@ class SegmentFrame:
 
     @property
     def rotation(self) -> FloatArray:
-        """Rz(Δψ), shape (3, 3)."""
-        return rotation_about_z(self.yaw_rad)
+        """Rz(Δψ), shape (3, 3), read-only."""
+        return _yaw_rotation(self.yaw_rad)
 
     def moved_to(self, origin_m: FloatArray) -> SegmentFrame:
         """The same frame at a new origin (the object moved)."""
@@ -116,3 +117,12 @@ def segment_frame(
     taught = taught_heading_rad(start_local_m, goal_local_m, orientation)
     yaw = 0.0 if heading_now_rad is None or taught is None else wrap_rad(heading_now_rad - taught)
     return SegmentFrame(origin.copy(), yaw)
+
+
+@functools.lru_cache(maxsize=256)
+def _yaw_rotation(yaw_rad: float) -> FloatArray:
+    """Rz(yaw), kept: a segment's frame moves with its object every control period, its yaw
+    stays, and the frame turns several vectors and rotations each period."""
+    matrix = rotation_about_z(yaw_rad)
+    matrix.flags.writeable = False
+    return matrix

@@ -188,18 +188,52 @@ class LinearDS:
         horizon_s: float | None = None,
     ) -> Trajectory:
         """The motion from ``start`` to ``goal`` every ``dt_s`` for ``horizon_s`` (default the
-        duration): repeated :meth:`step`, since the speed limit makes the system nonlinear."""
+        duration): repeated :meth:`step`, since the speed limit makes the system nonlinear. The
+        attractor does not depend on the state, so it is worked out for every sample first (one
+        batched solve, the same numbers as :meth:`attractor`'s), and the loop only steps."""
         state = self.initial_state(start, goal, duration_s=duration_s)
         validate_step(dt_s, state.duration_s)
         times = sample_times(dt_s, state.duration_s if horizon_s is None else float(horizon_s))
         positions = np.empty((times.shape[0], self.dims))
         velocities = np.empty_like(positions)
         positions[0], velocities[0] = state.position, state.velocity
-        here = self.attractor(state, state.time_s)
+        clock = [state.time_s]
+        for _ in range(1, times.shape[0]):
+            clock.append(clock[-1] + dt_s)  # a step's time, as step() advances it
+        attractors = self._attractors(state, clock)
+        transition, lag = self._transition(dt_s)
+        pull = -self.gain
+        limit = self.max_speed * dt_s
+        position = state.position
         for index in range(1, times.shape[0]):
-            state, here = self._advance(state, dt_s, here)
-            positions[index], velocities[index] = state.position, state.velocity
+            here, there = attractors[index - 1], attractors[index]
+            unlimited = there + transition @ (position - here) - lag @ (there - here)
+            displacement = unlimited - position
+            length = float(np.linalg.norm(displacement))
+            if length > limit:
+                displacement *= limit / length
+            position = position + displacement
+            velocity = pull @ (position - there)
+            speed = float(np.linalg.norm(velocity))
+            if speed > self.max_speed:
+                velocity *= self.max_speed / speed
+            positions[index], velocities[index] = position, velocity
         return Trajectory(times, positions, velocities)
+
+    def _attractors(self, state: PrimitiveState, times_s: list[float]) -> FloatArray:
+        """:meth:`attractor` at each of ``times_s``, shape (n, d): its scalars per time, its
+        vectors and its solve batched over the times."""
+        progress, rate = [], []
+        for time_s in times_s:
+            fraction = min(max(time_s / state.duration_s, 0.0), 1.0)
+            progress.append(fraction**3 * (10.0 - 15.0 * fraction + 6.0 * fraction**2))
+            rate.append(30.0 * fraction**2 * (1.0 - fraction) ** 2 / state.duration_s)
+        offset = state.goal - state.start
+        paths = state.start + np.array(progress)[:, None] * offset
+        pushes = (np.array(rate)[:, None] * offset)[:, :, None]
+        gains = np.broadcast_to(self.gain, (len(times_s), *self.gain.shape))
+        solved: FloatArray = paths + np.linalg.solve(gains, pushes)[:, :, 0]
+        return solved
 
     def to_arrays(self) -> dict[str, FloatArray]:
         """Parameters as plain float64 arrays (for :mod:`sas.primitives.storage`)."""

@@ -34,6 +34,10 @@ from sas.robot.ik_report import IKReport
 from sas.robot.model import JointMap, RobotModel, norm
 
 
+_IDENTITY = np.eye(3)
+_IDENTITY.flags.writeable = False
+
+
 class SimulatedRobot(Protocol):
     """What the controller needs of a simulation: its MuJoCo model and data and its robot."""
 
@@ -115,7 +119,7 @@ class WholeBodyController:
         matrix = None
         if rotation is not None:
             matrix = np.asarray(rotation, dtype=np.float64)
-            if matrix.shape != (3, 3) or float(np.abs(matrix.T @ matrix - np.eye(3)).max()) > 1e-6:
+            if matrix.shape != (3, 3) or float(np.abs(matrix.T @ matrix - _IDENTITY).max()) > 1e-6:
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)
@@ -169,7 +173,7 @@ class WholeBodyController:
     def _watch_for_stall(self, report: IKReport) -> None:
         """Count updates without progress once the ramps are done; re-plan when stuck."""
         ramps_done = all(
-            np.array_equal(self._commanded[arm].position_m, goal.position_m)
+            bool((self._commanded[arm].position_m == goal.position_m).all())
             for arm, goal in self._goals.items()
         )
         error = sum(e.position_m + 0.1 * e.orientation_rad for e in report.errors.values())

@@ -140,6 +140,7 @@ class WholeBodyIK:
         self._preferred = tuple(any(task is p for p in self.preferences) for task in self.tasks)
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
         self._damping_cache: dict[int, FloatArray] = {}
+        self._arms_of: dict[tuple[str, ...], tuple[str, ...]] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
         for joint, bound in description.torso_bounds_rad.items():
@@ -325,22 +326,28 @@ class WholeBodyIK:
         return result
 
     def _known_arms(self, targets: Mapping[str, HandTarget]) -> tuple[str, ...]:
+        named = tuple(targets)
+        found = self._arms_of.get(named)
+        if found is not None:
+            return found
         unknown = set(targets) - set(self._hand_frame)
         if unknown:
             raise SasError(
                 f"no arm {sorted(unknown)} on {self.robot.description.name}; "
                 f"arms: {', '.join(self._hand_frame)}"
             )
-        return tuple(arm for arm in self._hand_frame if arm in targets)
+        found = tuple(arm for arm in self._hand_frame if arm in targets)
+        self._arms_of[named] = found
+        return found
 
     def _hand_error(
         self, state: KinematicState, arm: str, target: HandTarget
     ) -> tuple[FloatArray, FloatArray]:
-        frame = self._hand_frame[arm]
-        linear = np.asarray(target.position_m, dtype=np.float64) - state.position(frame)
+        position, rotation = state.pose(self._hand_frame[arm])
+        linear = np.asarray(target.position_m, dtype=np.float64) - position
         if target.rotation is None:
             return linear, np.zeros(3)
-        angular = pin.log3(np.asarray(target.rotation) @ state.rotation(frame).T)
+        angular = pin.log3(np.asarray(target.rotation) @ rotation.T)
         return linear, np.asarray(angular)
 
     def _stacked_task(

@@ -54,6 +54,11 @@ class KinematicState:
         """World rotation (3, 3) of a frame."""
         return np.array(self.robot.data.oMf[frame_id].rotation)
 
+    def pose(self, frame_id: int) -> tuple[FloatArray, FloatArray]:
+        """World position (3,) m and rotation (3, 3) of a frame (one look-up for both)."""
+        placement = self.robot.data.oMf[frame_id]
+        return np.array(placement.translation), np.array(placement.rotation)
+
     def point(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
         """World position (3,) m of a point given in a frame's coordinates."""
         placement = self.robot.data.oMf[frame_id]
@@ -74,4 +79,5 @@ class KinematicState:
         full = pin.getFrameJacobian(
             self.robot.model, self.robot.data, frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
-        return np.array(full[:, self.active])
+        columns: FloatArray = full[:, self.active]  # a copy: fancy indexing
+        return columns

@@ -161,6 +161,7 @@ def test_rollout_agrees_with_repeated_steps(seed: int, goal: list[float]) -> Non
     for index in range(1, trajectory.times_s.shape[0]):
         state = model.step(state, 0.02)
         np.testing.assert_array_equal(state.position, trajectory.positions[index])
+        np.testing.assert_array_equal(state.velocity, trajectory.velocities[index])
 
 
 def test_a_gain_that_is_not_positive_definite_is_rejected() -> None:
