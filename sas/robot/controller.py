@@ -33,7 +33,6 @@ from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
 from sas.robot.ik_report import IKReport
 from sas.robot.model import JointMap, RobotModel, norm
 
-
 _IDENTITY = np.eye(3)
 _IDENTITY.flags.writeable = False
 

@@ -182,7 +182,7 @@ class WholeBodyIK:
                 preferences = preferences + velocity
             if task is self.torso_bounds:
                 # torso joints that the bounds task pulls back inside: the preferences keep off
-                locked = np.flatnonzero(velocity)
+                locked = velocity.nonzero()[0]
         constraints = everything - preferences
         q_active = q[active]
         low, high = self.robot.lower_rad[active], self.robot.upper_rad[active]
@@ -369,7 +369,7 @@ class WholeBodyIK:
             if targets[arm].rotation is not None:
                 rows.append(jacobian[3:])
                 errors.append(angular)
-        return np.vstack(rows), np.concatenate(errors)
+        return np.concatenate(rows), np.concatenate(errors)
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:

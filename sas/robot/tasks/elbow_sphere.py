@@ -8,6 +8,7 @@ violated when ``d < r``, i.e. a self-collision of the arm with the torso is like
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,7 +39,12 @@ class ElbowSphereTask:
         return distance, offset / max(distance, 1e-9)
 
     def _center(self, state: KinematicState) -> FloatArray:
-        return state.point(self.center_frame, np.asarray(self.center_offset_m))
+        return state.point(self.center_frame, self._offset)
+
+    @functools.cached_property
+    def _offset(self) -> FloatArray:
+        """``center_offset_m`` as an array (the IK asks for it twice every control period)."""
+        return np.asarray(self.center_offset_m, dtype=np.float64)
 
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Push elbows of active arms out of the sphere (plus margin)."""
@@ -54,9 +60,7 @@ class ElbowSphereTask:
                 continue
             # The centre moves with the torso: the relative velocity is what matters.
             if center_jacobian is None:
-                center_jacobian = state.point_jacobian(
-                    self.center_frame, np.asarray(self.center_offset_m)
-                )
+                center_jacobian = state.point_jacobian(self.center_frame, self._offset)
             relative = state.jacobian(frame)[:3] - center_jacobian
             row = normal @ relative
             velocity += row * (self.gain * depth / max(float(row @ row), 1e-6))
