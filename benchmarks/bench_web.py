@@ -23,7 +23,6 @@ import random
 import statistics
 import sys
 import tempfile
-import threading
 import time
 import tracemalloc
 from collections.abc import Callable, Iterator
@@ -40,6 +39,7 @@ from sas.ltm import ltm_from_text
 from sas.trace import load_trace, trace_header
 from sas.web.chromium import CHROMIUM_PATH, HEADLESS_ARGS
 from sas.web.rows import wm_rows
+from sas.web.sample import sample_wm
 from sas.web.server import WebServer
 from sas.web.session import LiveFeed, Session, trace_session
 from sas.web.views import Viewer
@@ -104,75 +104,97 @@ def live(seconds: float, browser: bool) -> None:
     alone, fed, watched = (statistics.median(rates[key]) for key in rates)
     print(f"live, {nodes} nodes, every hand moving every cycle")
     print(
-        f"  cycles/s alone {alone:.1f}; with the page's feed, no page {fed:.1f} "
-        f"(ratio {fed / alone:.2f}), a page watching {watched:.1f} (ratio {watched / alone:.2f})"
+        f"  cycles/s alone {alone:.1f}; with the page's feed (a line a cycle), no page "
+        f"{fed:.1f} (ratio {fed / alone:.2f}), sampled for a page {watched:.1f} "
+        f"(ratio {watched / alone:.2f})"
     )
+    kept(executive, world)
+    sample_s = mean_s(lambda: sample_wm(executive.wm), 5)
     rows_s = mean_s(lambda: wm_rows(executive.wm), 5)
     snapshot_s = mean_s(executive.wm.snapshot, 3)
     print(
-        f"  rows of the WM {rows_s * 1e3:7.1f} ms   snapshot (peer) {snapshot_s * 1e3:7.1f} ms"
-        f"   ratio {snapshot_s / rows_s:.1f}x faster"
+        f"  a sample of the WM {sample_s * 1e3:.1f} ms; its rows {rows_s * 1e3:.1f} ms; "
+        f"snapshot (peer) {snapshot_s * 1e3:.1f} ms, {snapshot_s / sample_s:.1f}x the sample"
     )
     viewer = Viewer(session)
-    whole = viewer.wm(0, 0.0, wm_rows(executive.wm))
+    whole = viewer.wm(0, 0.0, sample_wm(executive.wm))
     whole_bytes = len(json.dumps(whole, separators=(",", ":")))
     for _ in range(10):  # a tenth of a second of a 100 Hz run
         executive.cycle()
         world.advance(0.01)
     start = time.perf_counter()
-    update = viewer.wm(1, 0.1, wm_rows(executive.wm))
+    update = viewer.wm(1, 0.1, sample_wm(executive.wm))
     update_bytes = len(json.dumps(update, separators=(",", ":")))
     spent = time.perf_counter() - start
     print(
-        f"  first message (whole tree) {whole_bytes / 1e6:5.2f} MB; an update after 10 cycles "
-        f"{len(update['changed'])} rows changed, {update_bytes / 1e6:5.2f} MB "
-        f"({update_bytes / whole_bytes:.0%}), rows + diff + JSON {spent * 1e3:.0f} ms"
+        f"  first message (whole tree) {whole_bytes / 1e6:.2f} MB; an update after 10 cycles: "
+        f"{len(update['shapes'])} shapes, {len(update['behaviours'])} behaviours' values, "
+        f"{update_bytes / 1e6:.2f} MB ({update_bytes / whole_bytes:.0%}); "
+        f"sample + changes + JSON {spent * 1e3:.0f} ms"
     )
-    still_world = world
-    still_world.moving = False
+    world.moving = False
     executive.cycle()
     executive.cycle()
-    viewer.wm(2, 0.2, wm_rows(executive.wm))
+    viewer.wm(2, 0.2, sample_wm(executive.wm))
     executive.cycle()
-    quiet = viewer.wm(3, 0.3, wm_rows(executive.wm))
+    quiet = viewer.wm(3, 0.3, sample_wm(executive.wm))
     quiet_bytes = len(json.dumps(quiet, separators=(",", ":")))
-    print(f"  an update when the hands stand still: {len(quiet['changed'])} rows, {quiet_bytes} B")
-    still_world.moving = True
+    print(
+        f"  an update when the hands stand still: {len(quiet['shapes'])} shapes, "
+        f"{len(quiet['behaviours'])} values, {quiet_bytes} B"
+    )
+    world.moving = True
     if browser:
-        live_in_browser(executive, world, session, feed, seconds, alone)
+        live_in_browser(executive, world, session, feed, seconds)
+
+
+def kept(executive: Executive, world: BenchWorld, cycles: int = 200) -> None:
+    """What a session keeps in memory per cycle of a live run (its lines go to disk)."""
+    session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
+    feed = LiveFeed(session, executive)
+    feed(executive.cycle())
+    tracemalloc.start()
+    before = tracemalloc.get_traced_memory()[0]
+    for _ in range(cycles):
+        world.advance(0.01)
+        feed(executive.cycle())
+    grown = tracemalloc.get_traced_memory()[0] - before
+    tracemalloc.stop()
+    on_disk = session.lines.bytes_on_disk / (cycles + 1)
+    print(
+        f"  memory a session keeps per cycle: {grown / cycles:.0f} B "
+        f"(the cycle's line, on disk: {on_disk / 1e3:.1f} kB)"
+    )
 
 
 def live_in_browser(
-    executive: Executive,
-    world: BenchWorld,
-    session: Session,
-    feed: LiveFeed,
-    seconds: float,
-    alone: float,
+    executive: Executive, world: BenchWorld, session: Session, feed: LiveFeed, seconds: float
 ) -> None:
-    done = threading.Event()
-    rate: list[float] = []
-
-    def run() -> None:
-        rate.append(cycles_per_s(executive, world, seconds * 3, feed))
-        done.set()
-
+    """The run with a page in Chromium attached against the same run alone, interleaved."""
+    rates: dict[str, list[float]] = {"alone": [], "served": []}
+    updates: list[float] = []
     with WebServer(session, port=0, log=lambda _: None) as server, chromium() as browser:
         page = browser.new_page()
         page.goto(server.url)
+        feed(executive.cycle())
         page.wait_for_selector("#wm .node")
-        runner = threading.Thread(target=run, daemon=True)
-        runner.start()
-        done.wait()
-        runner.join()
-        time.sleep(0.5)
+        for _ in range(3):
+            rates["alone"].append(cycles_per_s(executive, world, seconds, None))
+            before = page.evaluate("window.sasStats.updates")
+            start = time.perf_counter()
+            rates["served"].append(cycles_per_s(executive, world, seconds, feed))
+            time.sleep(0.3)  # the last update on its way
+            took = page.evaluate("window.sasStats.updates") - before
+            updates.append(took / (time.perf_counter() - start))
         stats = page.evaluate("window.sasStats")
         nodes_shown = page.locator("#wm .node").count()
+    alone, served = (statistics.median(rates[key]) for key in rates)
     per_update = stats["totalMs"] / max(1, stats["updates"])
     print(
-        f"  with a page in Chromium: {rate[0]:.1f} cycles/s (ratio {rate[0] / alone:.2f}); "
-        f"the page took {stats['updates']} updates in {seconds * 3:.0f} s "
-        f"({stats['updates'] / (seconds * 3):.1f}/s), {per_update:.0f} ms each on average, "
+        f"  served, a page in Chromium: {served:.1f} cycles/s against {alone:.1f} alone in the "
+        f"same run (ratio {served / alone:.2f}, a slowdown of {alone / served:.2f}x); "
+        f"{statistics.median(updates):.1f} updates/s reached the page "
+        f"({', '.join(f'{u:.1f}' for u in updates)}), {per_update:.0f} ms each to take in, "
         f"{stats['maxMs']:.0f} ms at most; {nodes_shown} node lines shown"
     )
 

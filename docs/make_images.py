@@ -170,7 +170,7 @@ def browser_view(path: Path, folder: Path) -> None:
     frame, waiting = first_object_wait(trace_path)
     label = "k => document.getElementById('cycle-label').textContent.startsWith(`cycle ${k} `)"
     with (
-        WebServer(trace_session(trace_path), port=0, log=lambda _: None) as server,
+        WebServer(trace_session(trace_path, trace_path.name), port=0, log=lambda _: None) as server,
         sync_playwright() as playwright,
     ):
         context = playwright.chromium.launch_persistent_context(

@@ -9,8 +9,10 @@ shipped one of that name. Worlds are built by name through :mod:`sas.world.facto
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from collections.abc import Mapping
+from contextlib import AbstractContextManager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -67,6 +69,13 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--video", metavar="FILE.mp4", help="record the run (--world mujoco), 10 frames/s"
     )
+    parser.add_argument(
+        "--frames",
+        type=float,
+        metavar="FPS",
+        help="keep FPS camera frames a simulated second next to the --trace, for sas serve "
+        "(--world mujoco; e.g. 2; default: none, rendering costs time)",
+    )
     add_look_ahead_option(parser)
     parser.add_argument(
         "--serve", action="store_true", help="watch the run in a browser (see --host, --port)"
@@ -89,6 +98,10 @@ def run(args: argparse.Namespace) -> int:
 
     if args.max_cycles < 1:
         raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")
+    if args.frames is not None and not args.frames > 0:
+        raise InputError(f"--frames must be a positive number a second, not {args.frames}")
+    if args.frames is not None and args.trace is None:
+        raise InputError("--frames keeps camera frames next to the trace: give --trace too")
     schema_file = Path(args.file)
     ltm = load_ltm(schema_file)
     arms = _arms(args.arms, ltm.arms)
@@ -109,7 +122,13 @@ def run(args: argparse.Namespace) -> int:
         executive, args.world, args.seed, scene, str(scene_file), (str(schema_file),)
     )
     page = ServedRun(args, executive, world, header)
-    with page, recording, live_observer(executive, args.live, page.then(timeline.add)) as observe:
+    frames = _frame_recording(world, args, header)
+    with (
+        frames,
+        page,  # entered before page.then, which feeds the page once it serves
+        recording,
+        live_observer(executive, args.live, page.then(timeline.add)) as observe,
+    ):
         if args.trace is None:
             result = run_until_done(executive, dt_s, args.max_cycles, observe)
         else:
@@ -134,6 +153,17 @@ def run(args: argparse.Namespace) -> int:
     _print(executive, scene, start_positions, timeline, result, args)
     page.finished(result.status.value, result.reason or "")
     return 0 if result.status.value == "done" else 1
+
+
+def _frame_recording(
+    world: Any, args: argparse.Namespace, header: dict[str, Any]
+) -> AbstractContextManager[None]:
+    """``--frames``: the camera frames kept next to the trace (imported only then)."""
+    if args.frames is None:
+        return contextlib.nullcontext()
+    from sas.web.camera import frame_recording
+
+    return frame_recording(world, args.trace, args.frames, header)
 
 
 def _arms(choice: str, declared: tuple[str, ...]) -> tuple[str, ...] | None:

@@ -64,8 +64,13 @@ def run(args: argparse.Namespace) -> int:
     session = trace_session(args.file)
     if session.status.state == "error":
         print(f"sas serve: warning: {session.status.message}", file=sys.stderr)
+    for note in session.notes:
+        print(f"sas serve: warning: {note}", file=sys.stderr)
     with server_class(session, args.host, args.port, _log("serve")) as server:
         print(f"sas serve: {args.file} at {server.url} (Ctrl-C to stop)", flush=True)
+        if session.frames is not None:
+            frames = f"{len(session.frames)} camera frames from {session.frames.path}"
+            print(f"sas serve: {frames}", file=sys.stderr, flush=True)
         server.wait()
     return 0
 

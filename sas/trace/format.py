@@ -30,15 +30,16 @@ from sas.executive.report import CycleReport, Ended
 TRACE_VERSION = 1
 
 
-def cycle_line(report: CycleReport) -> dict[str, Any]:
-    """The trace line of one cycle."""
+def cycle_line(report: CycleReport, moved: bool = True) -> dict[str, Any]:
+    """The trace line of one cycle (without ``moved`` if not ``moved``: for a caller that keeps
+    the positions its own way)."""
     inputs = report.inputs
     line: dict[str, Any] = {"type": "cycle", "cycle": report.cycle, "t": report.time_s}
     if inputs.facts_added:
         line["facts_added"] = list(inputs.facts_added)
     if inputs.facts_removed:
         line["facts_removed"] = list(inputs.facts_removed)
-    if inputs.positions_m:
+    if moved and inputs.positions_m:
         line["moved"] = {  # tolist: Python floats, three times quicker than float() each
             name: np.asarray(inputs.positions_m[name], dtype=float).tolist()
             for name in sorted(inputs.positions_m)

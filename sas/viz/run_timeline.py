@@ -163,13 +163,44 @@ class _Builder:
             self.waits.append(Wait(arm, node_id, task, resource, rival, start, t))
 
     def finish(self, status: str) -> RunTimeline:
-        for node_id in list(self.open_bars):
-            self._close_bar(node_id, self.time_s, "running")
-        for node_id in list(self.open_waits):
-            self._close_wait(node_id, self.time_s)
-        bars = tuple(sorted(self.bars, key=lambda b: (b.start_s, b.node_id)))
-        waits = tuple(sorted(self.waits, key=lambda w: (w.start_s, w.node_id)))
-        return RunTimeline(self.arms, bars, waits, self.time_s, status)
+        """The timeline so far, bars and waits still open ending now (the builder goes on)."""
+        t = self.time_s
+        open_bars = [
+            Bar(arm, node_id, task, group, start, t, "running", part_of)
+            for node_id, (arm, task, group, part_of, start) in self.open_bars.items()
+        ]
+        open_waits = [
+            Wait(arm, node_id, task, resource, rival, start, t)
+            for node_id, (arm, task, resource, rival, start) in self.open_waits.items()
+        ]
+        bars = tuple(sorted([*self.bars, *open_bars], key=lambda b: (b.start_s, b.node_id)))
+        waits = tuple(sorted([*self.waits, *open_waits], key=lambda w: (w.start_s, w.node_id)))
+        return RunTimeline(self.arms, bars, waits, t, status)
+
+    def shape(self) -> tuple[int, int, int, int]:
+        """Counts that change whenever a bar or a wait opens or closes."""
+        return len(self.bars), len(self.waits), len(self.open_bars), len(self.open_waits)
+
+
+class GrowingTimeline:
+    """The timeline of a run so far, taking in its cycle lines one at a time (the browser
+    view's Gantt chart, growing during a live run, never rebuilt from every line)."""
+
+    def __init__(self, arms: tuple[str, ...]) -> None:
+        self._builder = _Builder(arms)
+        #: Counts the lines that opened or closed a bar or a wait.
+        self.changes = 0
+
+    def line(self, line: Mapping[str, Any]) -> None:
+        """Take in the next cycle line."""
+        before = self._builder.shape()
+        self._builder.line(line)
+        if self._builder.shape() != before:
+            self.changes += 1
+
+    def so_far(self, status: str = "running") -> RunTimeline:
+        """The timeline up to the last line taken in, open bars and waits ending there."""
+        return self._builder.finish(status)
 
 
 class ReportTimeline:

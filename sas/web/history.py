@@ -9,12 +9,13 @@ and a few changes away, and a node's history is a scan of the changes.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from sas.errors import InputError, SasError
 from sas.trace.replay import Replayer
+from sas.web.lines import CycleLines
 from sas.web.rows import Row, Rows, wm_rows
 
 #: Cycles between two full copies of the rows.
@@ -35,7 +36,7 @@ class NodeHistory:
 class WMIndex:
     """Rows of every cycle of ``lines`` (cycle lines, 0-based, appended to as a run goes on)."""
 
-    def __init__(self, header: Mapping[str, Any], lines: Sequence[dict[str, Any]], source: str):
+    def __init__(self, header: Mapping[str, Any], lines: CycleLines, source: str):
         self._header = header
         self._lines = lines
         self._source = source
@@ -100,10 +101,15 @@ class WMIndex:
         task = ""
         emphasis: list[tuple[int, float, float]] = []
         events: list[tuple[int, float, str]] = []
+        reasons: dict[int, list[str]] = {}
+        for cycle, _, decisions in self._lines.decisions:
+            for decision in decisions:
+                if decision.get("node") == node_id:
+                    reasons.setdefault(cycle, []).append(str(decision.get("reason", "")))
+        times = self._lines.times
         previous: Row | None = None
         for cycle, (changed, removed) in enumerate(self._changes):
-            line = self._lines[cycle]
-            t = float(line.get("t", 0.0))
+            t = times[cycle]
             row = changed.get(node_id)
             if row is not None:
                 task = row[2]
@@ -114,11 +120,9 @@ class WMIndex:
                 if row[9] is not None and (previous is None or previous[9] != row[9]):
                     emphasis.append((cycle, t, row[9]))
                 previous = row
-            for decision in line.get("decisions", ()):
-                if decision.get("node") == node_id:
-                    events.append((cycle, t, str(decision.get("reason", ""))))
+            events.extend((cycle, t, reason) for reason in reasons.get(cycle, ()))
             if node_id in removed:
-                events.append((cycle, t, _why_gone(line, node_id)))
+                events.append((cycle, t, _why_gone(self._lines[cycle], node_id)))
                 previous = None
         return NodeHistory(node_id, task, tuple(emphasis), tuple(events))
 

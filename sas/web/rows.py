@@ -1,11 +1,11 @@
-"""A WM node as the page shows it: one row of plain values, cheap to compare and to send.
+"""A WM node as one row of plain values, cheap to compare: what the index keeps of a cycle.
 
 A row holds what :class:`~sas.wm.node.NodeInfo` holds that the page draws (parent, kind, task,
 state, releaser and postcondition truth, μ, σ, λ, e, held resources, failure, arm).
 :func:`wm_rows` reads them straight from the WM's records and behaviour table, several times
 faster than :meth:`~sas.wm.tree.WorkingMemory.snapshot` (which also renders every node's
-bindings), so that a 10,000-node WM can be sampled while it runs; it equals
-:func:`row_of_info` over a snapshot.
+bindings); it equals :func:`row_of_info` over a snapshot. The page is sent rows as
+:mod:`sas.web.sample` shapes and numbers.
 """
 
 from __future__ import annotations
@@ -32,14 +32,6 @@ Row = tuple[
 ]
 
 Rows = dict[int, Row]
-
-#: What the page is sent of a node: parent, state, task and its line as ``sas replay`` prints
-#: it. Values are sent as text the eye reads (μ to 3 digits, σ, λ, e to 3 decimals), so a
-#: change too small to see is not sent.
-PageRow = tuple[int | None, str, str, str]
-
-#: Names of a page row's fields, in order.
-PAGE_FIELDS = ("parent", "state", "task", "label")
 
 
 def row_of_info(info: NodeInfo) -> Row:
@@ -89,27 +81,3 @@ def wm_rows(wm: WorkingMemory) -> Rows:
             r.arm,
         )
     return rows
-
-
-def row_label(node_id: int, row: Row) -> str:
-    """The node's line exactly as ``sas replay`` prints it (:func:`sas.cli.replay.node_label`)."""
-    _, kind, task, state, releaser, postcondition, mu, sigma, period, emphasis = row[:10]
-    parts = [f"#{node_id} {task}", f"[{state}]"]
-    if kind == "alternatives":
-        parts.append("alternatives")
-    if kind != "alive":
-        parts.append(f"rel={'T' if releaser else 'F'}")
-        parts.append(f"post={'T' if postcondition else 'F'}")
-        parts.append(f"μ={mu:.3g}")
-    if emphasis is not None:
-        parts.append(f"σ={sigma:.3f} λ={period:.3f}s e={emphasis:.3f}")
-    if row[10]:
-        parts.append("holds " + ", ".join(row[10]))
-    if row[11]:
-        parts.append(f"failed: {row[11]}")
-    return "  ".join(parts)
-
-
-def page_rows(rows: Rows) -> dict[int, PageRow]:
-    """The page's rows of ``rows``."""
-    return {node: (row[0], row[3], row[2], row_label(node, row)) for node, row in rows.items()}

@@ -3,7 +3,7 @@
 :class:`WebServer` runs on its own thread so that a live run goes on in the caller's; it binds
 127.0.0.1 unless told otherwise, and a port already in use is an :class:`InputError`. Each page
 gets a :class:`~sas.web.views.Viewer` and is brought up to date at most :data:`UPDATE_HZ` times
-a second (less when an update takes long to make: the server keeps to a third of the time, so
+a second (less when an update takes long to make: the server keeps to a quarter of the time, so
 that a live run is not slowed down much); going to a cycle or asking a node's history replays
 on one worker thread, off the event loop. A page that goes away, a broken trace or a failed
 run is one line in the terminal and a message on the page, never a traceback. Only files
@@ -27,6 +27,7 @@ from typing import Any
 from aiohttp import WSMsgType, web
 
 from sas.errors import InputError, SasError
+from sas.web.sample import sample_of_rows
 from sas.web.session import Session
 from sas.web.views import Message, Viewer, history_message
 
@@ -189,6 +190,14 @@ class WebServer:
         return web.FileResponse(path, headers={"Cache-Control": "no-cache"})
 
     async def _frame(self, request: web.Request) -> web.StreamResponse:
+        """A recorded frame (``?number=N``, from the trace's frames file), else the live one."""
+        number, frames = request.query.get("number"), self.session.frames
+        if number is not None and frames is not None:
+            try:
+                jpeg = frames.jpeg(int(number))
+            except (ValueError, SasError) as error:
+                raise web.HTTPNotFound(text=f"no such frame: {error}") from None
+            return web.Response(body=jpeg, content_type="image/jpeg")
         frame = self.session.frame
         if frame is None:
             raise web.HTTPNotFound(text="no camera frame (not a MuJoCo run, or none yet)")
@@ -230,7 +239,7 @@ class WebServer:
                 for message in viewer.catch_up():
                     await self._send(socket, message)
                 spent = time.perf_counter() - started
-                await asyncio.sleep(max(1.0 / UPDATE_HZ - spent, 2 * spent))
+                await asyncio.sleep(max(1.0 / UPDATE_HZ - spent, 3 * spent))
         except ConnectionError:
             return
 
@@ -255,8 +264,8 @@ class WebServer:
 
     async def _goto(self, socket: web.WebSocketResponse, viewer: Viewer, cycle: int) -> None:
         rows = await self._replayed(self.session.index.rows_at, cycle)
-        time_s = float(self.session.lines[cycle]["t"])
-        await self._send(socket, viewer.wm(cycle, time_s, rows))
+        time_s = self.session.lines.times[cycle]
+        await self._send(socket, viewer.wm(cycle, time_s, sample_of_rows(rows)))
 
     async def _replayed(self, function: Callable[[int], Any], argument: int) -> Any:
         loop = asyncio.get_running_loop()

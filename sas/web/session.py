@@ -1,9 +1,10 @@
 """What a page shows of one run, shared by the run (or the trace) and the web server.
 
 A :class:`Session` holds the run's trace header and cycle lines (a trace file's, read once; or
-a live run's, appended as it goes), how it ended or failed, the latest rows of a live WM and
-the latest camera frame. The run's thread writes, the server's reads: lines are only appended
-and everything else is replaced whole under a lock, never changed in place.
+a live run's, appended as it goes; on disk, :mod:`sas.web.lines`), the Gantt chart so far, how
+it ended or failed, the latest sample of a live WM and the latest camera frame. The run's
+thread writes, the server's reads: lines are only appended and everything else is replaced
+whole or changed under a lock.
 """
 
 from __future__ import annotations
@@ -16,19 +17,22 @@ from pathlib import Path
 from typing import Any
 
 from sas.errors import InputError
-from sas.trace.format import cycle_line
+from sas.executive.report import CycleReport
 from sas.trace.reader import read_header, read_lines
+from sas.viz.run_timeline import GrowingTimeline, RunTimeline
+from sas.web.frames import FrameFile, trace_frames
 from sas.web.history import WMIndex
-from sas.web.rows import Rows, wm_rows
+from sas.web.lines import CycleLines
+from sas.web.sample import WMSample, sample_wm
 
 
 @dataclass(frozen=True)
-class LiveRows:
-    """The rows of a live WM right after ``cycle`` at world time ``time_s``."""
+class LiveSample:
+    """A live WM right after ``cycle`` at world time ``time_s``."""
 
     cycle: int
     time_s: float
-    rows: Rows
+    sample: WMSample
 
 
 @dataclass(frozen=True)
@@ -47,12 +51,17 @@ class Session:
         self.header = header
         self.source = source
         self.live = live
-        self.lines: list[dict[str, Any]] = []
+        self.lines = CycleLines()
         self.index = WMIndex(header, self.lines, source)
         self._lock = threading.Lock()
+        self._timeline = GrowingTimeline(self.arms)
         self._status = Status("running" if live else "done")
-        self._live_rows: LiveRows | None = None
+        self._live: LiveSample | None = None
         self._frame: tuple[int, bytes] | None = None
+        #: A recorded MuJoCo run's camera frames (:mod:`sas.web.frames`), if kept.
+        self.frames: FrameFile | None = None
+        #: What the terminal should be told about the session (a broken frames file).
+        self.notes: list[str] = []
         self.version = 0
         #: How many pages watch (set by the server): a live WM is sampled only while one does.
         self.watching = 0
@@ -66,8 +75,8 @@ class Session:
         return self._status
 
     @property
-    def live_rows(self) -> LiveRows | None:
-        return self._live_rows
+    def live_sample(self) -> LiveSample | None:
+        return self._live
 
     @property
     def frame(self) -> tuple[int, bytes] | None:
@@ -77,12 +86,29 @@ class Session:
     def add_line(self, line: dict[str, Any]) -> None:
         """Take in the next cycle line."""
         self.lines.append(line)
+        self._took(line)
+
+    def add_report(self, report: CycleReport) -> None:
+        """Take in the next cycle of a live run."""
+        self.lines.add_report(report)
+        last = self.lines.last
+        assert last is not None
+        self._took(last)
+
+    def _took(self, line: dict[str, Any]) -> None:
+        with self._lock:
+            self._timeline.line(line)
         self._bump()
 
-    def publish_rows(self, cycle: int, time_s: float, rows: Rows) -> None:
-        """Show ``rows`` as the live WM."""
+    def timeline(self) -> tuple[int, RunTimeline]:
+        """How many lines have changed the Gantt chart so far, and the chart."""
         with self._lock:
-            self._live_rows = LiveRows(cycle, time_s, rows)
+            return self._timeline.changes, self._timeline.so_far()
+
+    def publish_sample(self, cycle: int, time_s: float, sample: WMSample) -> None:
+        """Show ``sample`` as the live WM."""
+        with self._lock:
+            self._live = LiveSample(cycle, time_s, sample)
         self._bump()
 
     def publish_frame(self, jpeg: bytes) -> None:
@@ -108,18 +134,20 @@ class Session:
             self.version += 1
 
 
-def trace_session(path: str | Path) -> Session:
-    """A session of the trace at ``path``: :class:`InputError` if it is not a trace at all; a
-    trace that breaks off (a bad or cut line) shows the cycles before the break and says why."""
+def trace_session(path: str | Path, source: str | None = None) -> Session:
+    """A session of the trace at ``path`` (called ``source`` on the page, default: the path):
+    :class:`InputError` if it is not a trace at all; a trace that breaks off (a bad or cut
+    line) shows the cycles before the break and says why. Camera frames kept next to it
+    (``sas run --frames``) come with it."""
     header = read_header(path)
     if not isinstance(header.get("config"), dict) or "arms" not in header["config"]:
         raise InputError(f"{path}: malformed trace header: no arms")
-    session = Session(header, str(path), live=False)
+    session = Session(header, str(path) if source is None else source, live=False)
     status = "no end line: the run was cut short"
     try:
         for line in read_lines(path):
             if line["type"] == "cycle":
-                session.lines.append(line)
+                session.add_line(line)
             elif line["type"] == "end":
                 status = ""
                 session.finish(str(line.get("status", "done")), str(line.get("reason") or ""))
@@ -130,13 +158,17 @@ def trace_session(path: str | Path) -> Session:
         session.finish("unfinished", status)
     if not session.lines:
         raise InputError(f"{path}: the trace has no cycles")
+    try:
+        session.frames = trace_frames(path, header)
+    except InputError as error:
+        session.notes.append(f"{error}; showing no camera frames")
     return session
 
 
 class LiveFeed:
     """The run's ``on_report`` feeding a session: every cycle's line, and while a page watches
-    the WM's rows at most ``rows_hz`` times a second of wall time, less often when reading them
-    takes long (a large WM: at most a fifth of the run's time); the rows of the last cycle
+    a sample of the WM at most ``rows_hz`` times a second of wall time, less often when taking
+    it takes long (a large WM: at most a fifth of the run's time); a sample of the last cycle
     always."""
 
     def __init__(
@@ -157,13 +189,13 @@ class LiveFeed:
         self._gap_s = self.period_s
 
     def __call__(self, report: Any) -> None:
-        self.session.add_line(cycle_line(report))
+        self.session.add_report(report)
         now = self.clock()
         ended = report.outcome.value != "running"
         if not ended and (not self.session.watching or now - self._sampled_at < self._gap_s):
             return
         self._sampled_at = now
         self.samples += 1
-        rows = wm_rows(self.executive.wm)
+        sample = sample_wm(self.executive.wm)
         self._gap_s = max(self.period_s, 4 * (self.clock() - now))
-        self.session.publish_rows(report.cycle, report.time_s, rows)
+        self.session.publish_sample(report.cycle, report.time_s, sample)

@@ -1,13 +1,15 @@
 // The page of `sas serve` and `sas run --serve`: plain JavaScript and SVG, no build step.
-// The server sends the working memory as changed rows; this file keeps the whole WM, draws
-// it (subtrees under merely allocated tasks folded), the Gantt chart, the decision log and a
-// node's history, and asks the server for other cycles.
+// The server sends the working memory as changed shapes and numbers; this file keeps the whole
+// WM, writes each node's line as `sas replay` does, draws it (subtrees under merely allocated
+// tasks folded), the Gantt chart, the decision log and a node's history, and asks the server
+// for other cycles.
 "use strict";
 
 const F = {}; // row field -> position, from the server's hello
 const view = {
   live: false, follow: false, arms: [],
-  nodes: new Map(), // id -> row
+  nodes: new Map(), // id -> shape (fields named by the server's hello)
+  values: new Map(), // id -> [σ, λ, e] in thousandths, for a behaviour
   children: new Map(), // id -> [child ids]
   marks: { cycle: null, won: new Set(), waits: {} },
   cycle: 0, t: 0, lastCycle: 0, shown: false,
@@ -21,11 +23,34 @@ window.sasStats = { updates: 0, rowsChanged: 0, totalMs: 0, maxMs: 0 };
 const $ = (id) => document.getElementById(id);
 const esc = (text) => String(text).replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" }[c]));
 
-// A node's line as spans whose text is `sas replay`'s line for it (the server writes it).
+// σ, λ or e from its thousandths, as Python's `.3f` writes it (-0.000 keeps its sign).
+function fixed3(k) {
+  const sign = k < 0 || Object.is(k, -0) ? "-" : "";
+  const a = Math.abs(k);
+  return `${sign}${Math.floor(a / 1000)}.${String(a % 1000).padStart(3, "0")}`;
+}
+
+// A node's line exactly as `sas replay` prints it, from its shape and its behaviour's σ, λ, e
+// (sas.web.sample.page_label is the reference).
+function lineOf(id, r) {
+  const parts = [`#${id} ${r[F.task]}`, `[${r[F.state]}]`];
+  const kind = r[F.kind];
+  if (kind === "alternatives") parts.push("alternatives");
+  if (kind !== "alive") {
+    parts.push(`rel=${r[F.releaser] ? "T" : "F"}`, `post=${r[F.postcondition] ? "T" : "F"}`, `μ=${r[F.mu]}`);
+  }
+  const v = view.values.get(id);
+  if (v) parts.push(`σ=${fixed3(v[0])} λ=${fixed3(v[1])}s e=${fixed3(v[2])}`);
+  if (r[F.held].length) parts.push("holds " + r[F.held].join(", "));
+  if (r[F.failure]) parts.push(`failed: ${r[F.failure]}`);
+  return parts.join("  ");
+}
+
+// A node's line as spans: its title (click: history), its state coloured, the rest.
 function labelHtml(id, r) {
   const title = `#${id} ${r[F.task]}`;
   const state = `  [${r[F.state]}]`;
-  let rest = r[F.label].slice(title.length);
+  let rest = lineOf(id, r).slice(title.length);
   let html = `<span class="title" data-node="${id}">${esc(title)}</span>`;
   if (rest.startsWith(state)) {
     html += `  <span class="state s-${r[F.state]}">[${esc(r[F.state])}]</span>`;
@@ -124,15 +149,24 @@ function drawTree() {
 function applyWm(message) {
   const started = performance.now();
   let restructure = message.removed.length > 0;
-  for (const id of message.removed) view.nodes.delete(id);
+  for (const id of message.removed) {
+    view.nodes.delete(id);
+    view.values.delete(id);
+  }
   let changed = 0;
-  for (const [key, row] of Object.entries(message.changed)) {
+  for (const [key, shape] of Object.entries(message.shapes)) {
     const id = Number(key);
     const before = view.nodes.get(id);
-    if (!before || before[F.state] !== row[F.state]) restructure = true;
-    view.nodes.set(id, row);
+    if (!before || before[F.state] !== shape[F.state]) restructure = true;
+    view.nodes.set(id, shape);
     changed += 1;
   }
+  const behaviours = message.behaviours, k = message.thousandths;
+  for (let i = 0; i < behaviours.length; i++) {
+    view.values.set(behaviours[i], [k[3 * i], k[3 * i + 1], k[3 * i + 2]]);
+  }
+  changed += behaviours.length;
+  if (message.frame !== null && message.frame !== undefined) showFrame(`/frame.jpg?number=${message.frame}`);
   view.marks = { cycle: message.marks.cycle, won: new Set(message.marks.won), waits: message.marks.waits };
   view.cycle = message.cycle;
   view.t = message.t;
@@ -143,13 +177,19 @@ function applyWm(message) {
   }
   drawWindow();
   showCycle();
-  drawGantt();
+  moveGanttCursor();
   const spent = performance.now() - started;
   const stats = window.sasStats;
   stats.updates += 1;
   stats.rowsChanged += changed;
   stats.totalMs += spent;
   stats.maxMs = Math.max(stats.maxMs, spent);
+}
+
+// The camera frame at `url`: a live run's latest, or a recorded run's of the cycle shown.
+function showFrame(url) {
+  $("camera-panel").hidden = false;
+  if ($("camera").getAttribute("src") !== url) $("camera").src = url;
 }
 
 function showCycle() {
@@ -164,6 +204,20 @@ function showCycle() {
 // ---------------------------------------------------------------- Gantt chart
 const PALETTE = ["#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
 
+// The chart's time axis as last drawn: a new cycle only moves the cursor while it fits.
+let ganttX = null;
+
+function moveGanttCursor() {
+  const cursor = $("gantt-now");
+  if (!ganttX || !cursor || view.t > ganttX.end) {
+    drawGantt();
+    return;
+  }
+  const at = String(ganttX.x(view.t));
+  cursor.setAttribute("x1", at);
+  cursor.setAttribute("x2", at);
+}
+
 function drawGantt() {
   const g = view.gantt;
   const svg = $("gantt");
@@ -175,6 +229,7 @@ function drawGantt() {
   svg.style.height = `${height}px`;
   const end = Math.max(g.end_s, view.t, 1e-6);
   const x = (s) => left + (s / end) * (width - left - right);
+  ganttX = { end, x };
   const colour = (group) => PALETTE[Math.max(0, g.groups.indexOf(group)) % PALETTE.length];
   const parts = [];
   g.arms.forEach((arm, i) => {
@@ -189,7 +244,7 @@ function drawGantt() {
       parts.push(`<rect class="wait" data-node="${node}" x="${x(start)}" y="${y + rowH - 12}" width="${Math.max(1, x(stop) - x(start))}" height="6" fill="#c0392b"><title>${esc(task)} waits for ${esc(resource)} (held by ${esc(rival)}) ${start.toFixed(2)}–${stop.toFixed(2)} s</title></rect>`);
     }
   });
-  parts.push(`<line x1="${x(view.t)}" x2="${x(view.t)}" y1="0" y2="${height}" stroke="#000" stroke-dasharray="3 2"/>`);
+  parts.push(`<line id="gantt-now" x1="${x(view.t)}" x2="${x(view.t)}" y1="0" y2="${height}" stroke="#000" stroke-dasharray="3 2"/>`);
   parts.push(`<text x="${width - right}" y="${height - 2}" font-size="10" text-anchor="end">${end.toFixed(1)} s</text>`);
   svg.innerHTML = parts.join("");
 }
@@ -294,8 +349,7 @@ function handle(message) {
       drawHistory();
       break;
     case "frame":
-      $("camera-panel").hidden = false;
-      $("camera").src = `/frame.jpg?n=${message.number}`;
+      showFrame(`/frame.jpg?n=${message.number}`);
       break;
     case "status": {
       view.lastCycle = message.last_cycle;
