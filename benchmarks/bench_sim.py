@@ -49,8 +49,8 @@ def _run(schema: Path, seed: int) -> tuple[float, float, float, int]:
     """Simulated s, wall s, CPU s and physics steps of one dual-arm run."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
     from sas.ltm import load_ltm
+    from sas.scene import load_scene, scene_path_for
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene, scene_path_for
 
     ltm = load_ltm(schema)
     world = make_world("mujoco", WorldRequest(ltm, load_scene(scene_path_for(schema)), seed, None))

@@ -50,8 +50,8 @@ from sas.faults import (
 )
 from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import Scene, load_scene
 from sas.trace import TraceWriter, trace_header
-from sas.world.scene import Scene, load_scene
 from sas.world.symbolic import SymbolicWorld
 
 BOTTLES = ("tomato", "oil", "cheese", "basil")

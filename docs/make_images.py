@@ -45,7 +45,7 @@ from sas.viz.overlay import caption_lines, overlay_text
 from sas.viz.run_timeline import read_timeline
 from sas.viz.trace_frames import TraceFrame, trace_frames
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import load_scene
+from sas.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 IMAGES = Path(__file__).resolve().parent / "images"

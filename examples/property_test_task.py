@@ -24,6 +24,7 @@ from hypothesis import strategies as st
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.testing import (
     GeneratedTask,
     WorldEvent,
@@ -33,7 +34,6 @@ from sas.testing import (
     run_checked,
     world_events,
 )
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_ltm(shipped_ltm("pizza.schema"))

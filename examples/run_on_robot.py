@@ -28,6 +28,7 @@ from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.language.parser import parse_task
 from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.render import VideoWriter
 from sas.sim.video import subtask_of
@@ -35,7 +36,6 @@ from sas.teaching.teach import teach_synthetic_ltm
 from sas.trace import TraceWriter, trace_header
 from sas.viz.overlay import caption_lines, overlay_text
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import load_scene
 
 
 def learned_pizza(folder: Path, arms: tuple[str, ...], script: str | None = None) -> LTM:

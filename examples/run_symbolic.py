@@ -21,9 +21,9 @@ from sas.contention.resources import Resource, ResourceKind
 from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.trace import TraceWriter, load_trace, trace_header
 from sas.wm.node import NodeState
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_ltm(shipped_ltm("pizza.schema"))

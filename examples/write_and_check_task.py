@@ -18,7 +18,7 @@ from sas.executive import Executive, RunStatus, run_until_done
 from sas.ltm import load_ltm
 from sas.ltm.checks import check
 from sas.ltm.loader import load_files
-from sas.world.scene import load_scene
+from sas.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 TEA = """\

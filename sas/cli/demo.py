@@ -83,8 +83,8 @@ def run(args: argparse.Namespace) -> int:
     from sas.experiment.figure import write_bar_chart, write_gantt
     from sas.experiment.table import render_lines, render_modes, table_one
     from sas.experiment.trial import Condition, TrialConfig, run_trial
+    from sas.scene import scene_path_for
     from sas.teaching.teach import teach_pizza
-    from sas.world.scene import scene_path_for
 
     if args.seed < 0 or args.teach_seed < 0:
         raise InputError("--seed and --teach-seed must not be negative")

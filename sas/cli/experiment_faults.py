@@ -53,7 +53,7 @@ def handle(args: argparse.Namespace) -> int:
     from sas.experiment.faults import run_experiment
     from sas.io.atomic import check_writable
     from sas.ltm import load_ltm
-    from sas.world.scene import load_scene, scene_path_for
+    from sas.scene import load_scene, scene_path_for
 
     if args.trials < 1:
         raise InputError(f"--trials must be at least 1, not {args.trials}")

@@ -27,7 +27,7 @@ if TYPE_CHECKING:
 
     from sas.executive import Executive, RunResult
     from sas.executive.timeline import Timeline
-    from sas.world.scene import Scene
+    from sas.scene import Scene
 
 
 def register(subparsers: Any) -> None:
@@ -90,11 +90,11 @@ def run(args: argparse.Namespace) -> int:
     from sas.faults import FaultInjector, parse_fault
     from sas.faults.supervisor import run_supervised
     from sas.ltm import load_ltm
+    from sas.scene import load_scene, scene_path_for
     from sas.sim.video import video_recording
     from sas.trace import TraceWriter, trace_header
     from sas.viz.live import live_observer
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene, scene_path_for
 
     if args.max_cycles < 1:
         raise InputError(f"--max-cycles must be positive, not {args.max_cycles}")

@@ -174,13 +174,12 @@ def _teach(base: Any, task: Any, demonstration: Any, segmentation: Any, console:
 def _recorded(
     args: argparse.Namespace, base: Any, task: Any, segmentation: Any, console: Any
 ) -> Any:
-    from sas.teaching.plan import pizza_teaching_scene
-    from sas.teaching.scene import read_scene
+    from sas.teaching.scene import read_scene, teaching_scene
     from sas.teaching.teach import recorded_demonstration
 
     if args.arm not in base.arms:
         raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")
-    scene = read_scene(args.scene) if args.scene else pizza_teaching_scene(args.arm)
+    scene = read_scene(args.scene) if args.scene else teaching_scene(args.arm)
     demonstration = recorded_demonstration(args.arm, args.demo, args.events, scene)
     return _teach(base, task, demonstration, segmentation, console)
 

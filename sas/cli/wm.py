@@ -121,11 +121,11 @@ def _frame_from_trace(args: argparse.Namespace) -> Any:
 def _frame_from_run(args: argparse.Namespace) -> Any:
     from sas.executive import Executive
     from sas.ltm import load_ltm
+    from sas.scene import load_scene, scene_path_for
     from sas.viz.contention_marks import ContentionMarks
     from sas.viz.trace_frames import frame_after
     from sas.wm.alive import RunOutcome
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene, scene_path_for
 
     schema_file = Path(args.file)
     ltm = load_ltm(schema_file)

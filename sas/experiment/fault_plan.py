@@ -25,8 +25,8 @@ from sas.faults import (
     unreachable,
 )
 from sas.ltm import LTM
+from sas.scene import Scene
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import Scene
 
 #: Objects a fault may hit: the bottles (the pizza is shared and never carried).
 SUBJECTS = ("tomato", "oil", "cheese", "basil")

@@ -14,8 +14,8 @@ from sas.executive import Executive, ExecutiveConfig
 from sas.experiment.fault_plan import Nominal, nominal_run, plan_fault, step_s
 from sas.faults import FaultInjector, FaultKind, Verdict, Watchdog, fault_str, supervise
 from sas.ltm import LTM
+from sas.scene import Scene
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import Scene
 
 
 class FaultOutcome(enum.Enum):

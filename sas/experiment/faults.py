@@ -37,7 +37,7 @@ from sas.experiment.fault_trial import FaultOutcome, FaultTrialResult, run_fault
 from sas.faults import FaultKind
 from sas.io.atomic import write_atomic
 from sas.ltm import LTM
-from sas.world.scene import Scene
+from sas.scene import Scene
 
 __all__ = [
     "FaultOutcome",

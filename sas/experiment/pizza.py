@@ -24,7 +24,7 @@ from sas.experiment.table import TableOne, table_one
 from sas.experiment.trial import Condition, Protocol, TrialConfig, TrialResult
 from sas.ltm.learned import sidecar_path
 from sas.resources import shipped_ltm
-from sas.world.scene import scene_path_for
+from sas.scene import scene_path_for
 
 #: The conditions of ``--conditions``.
 CONDITIONS: dict[str, tuple[Condition, ...]] = {

@@ -206,9 +206,9 @@ def run_trial(
     per simulated second) and ``on_report`` watches it, neither changing its result."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
     from sas.ltm import load_ltm
+    from sas.scene import load_scene
     from sas.sim.video import video_recording
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene
 
     started = time.perf_counter()
     ltm = load_ltm(config.ltm_path)

@@ -7,7 +7,7 @@ so a range check alone lets it through). :meth:`Fields.done` refuses every key n
 asked for, so that a typo (``speed_ms``) is an error instead of a silent default. Errors are
 :class:`~sas.errors.InputError` ``SOURCE: PATH: WHAT``.
 
-Used by the scene loader (:mod:`sas.world.scene`), and meant for any other file of settings.
+Used by the scene loader (:mod:`sas.scene.reading`), and meant for any other file of settings.
 """
 
 from __future__ import annotations
@@ -57,6 +57,13 @@ class Fields:
             str(name): Fields(v, self.source, outer.key_path(name))
             for name, v in outer.data.items()
         }
+
+    def table_list(self, key: str) -> list[Fields]:
+        """The array of tables ``key`` (``[[objects.tomato.parts]]``; empty if absent)."""
+        value = self._value(key, [])
+        if not isinstance(value, list):
+            raise self.error(f"must be an array of tables, not {_kind(value)}", key)
+        return [Fields(v, self.source, f"{self.key_path(key)}[{i}]") for i, v in enumerate(value)]
 
     def number(
         self,

@@ -13,7 +13,7 @@ from sas.language.ast import And, Atom, Condition, Const, Or
 AtomShape = tuple[str | None, ...]
 
 #: Facts the shipped worlds report by themselves, whatever the LTM's postconditions say (the
-#: symbolic world's default behaviours in :mod:`sas.world.scene`, the MuJoCo kitchen's physics):
+#: symbolic world's default behaviours in :mod:`sas.scene`, the MuJoCo kitchen's physics):
 #: ``A.hand.free`` (holds at the start), ``A.O.taken`` and ``O.used``. A releaser may wait for
 #: them even when no postcondition mentions them.
 WORLD_FACT_SHAPES: tuple[AtomShape, ...] = (

@@ -6,8 +6,10 @@ from typing import TYPE_CHECKING
 
 from sas.errors import InputError
 from sas.ltm.learned import learned_parameters
+from sas.scene import draw_positions
+from sas.scene.placement import all_in_area
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA, draw_object_positions
+from sas.sim.layout import BOTTLES, PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.work_areas import WorkAreas
 
@@ -16,8 +18,9 @@ if TYPE_CHECKING:
 
 
 def from_request(request: WorldRequest) -> MujocoWorld:
-    """The MuJoCo world of a request: objects drawn from its seed (every bottle in
-    ``request.bottle_area`` if it names one), parameters from the LTM's sidecars, the requested
+    """The MuJoCo world of a request: objects drawn from its scene and seed (every object
+    that may stand in ``request.bottle_area`` and elsewhere in that area, if it names one),
+    parameters from the LTM's sidecars, the requested
     arms."""
     kitchen_objects = {PIZZA, *BOTTLES}
     missing = [name for name in request.ltm.objects if name not in kitchen_objects]
@@ -26,8 +29,9 @@ def from_request(request: WorldRequest) -> MujocoWorld:
             f"the MuJoCo kitchen has no {', '.join(missing)} "
             f"(objects: {', '.join(sorted(kitchen_objects))})"
         )
-    areas_of = {b: request.bottle_area for b in BOTTLES} if request.bottle_area else None
-    kitchen = KitchenSim.build(draw_object_positions(request.seed, areas_of), seed=request.seed)
+    areas_of = all_in_area(request.scene, request.bottle_area)
+    positions = draw_positions(request.scene, request.seed, areas_of)
+    kitchen = KitchenSim.build(positions, seed=request.seed, scene=request.scene)
     arms = request.arms or tuple(a for a in request.ltm.arms if a in kitchen.robot.arm_names)
     areas = WorkAreas.of_scene(request.scene, arms)
     return MujocoWorld(kitchen, learned_parameters(request.ltm), arms, work_areas=areas)

@@ -25,40 +25,17 @@ import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.predicates import FactBindings, FactMonitor, Geometry
+from sas.predicates import FactMonitor
 from sas.resources import robot_file, shipped_ltm
 from sas.robot.description import RobotDescription, rodyman
-from sas.sim.layout import (
-    AREAS,
-    BOTTLE_HEIGHT_M,
-    BOTTLE_RADIUS_M,
-    BOTTLES,
-    PIZZA,
-    PIZZA_HALF_THICKNESS_M,
-    PIZZA_RADIUS_M,
-    draw_object_positions,
-    on_table,
-    overlaps,
-)
+from sas.scene import Scene, draw_positions, load_scene
+from sas.sim.layout import BOTTLE_HEIGHT_M, BOTTLES, PIZZA, on_table
 from sas.sim.physical_state import BodyState
 from sas.sim.render import SceneRenderer
-from sas.world.scene import load_scene
 
 #: Collision bits: robot geoms have contype 2; movable objects accept it (conaffinity 3).
 _OBJECT_CONAFFINITY = 3
 _HELD_CONAFFINITY = 1
-
-
-#: The kitchen's objects' shapes, as the predicates see them.
-GEOMETRIES: Mapping[str, Geometry] = {
-    PIZZA: Geometry.plate(PIZZA_RADIUS_M, 2 * PIZZA_HALF_THICKNESS_M),
-    **{bottle: Geometry.cylinder(BOTTLE_RADIUS_M, BOTTLE_HEIGHT_M) for bottle in BOTTLES},
-}
-
-
-def pizza_facts() -> FactBindings:
-    """The shipped pizza scene's fact bindings (the kitchen's default)."""
-    return load_scene(shipped_ltm("pizza.scene.toml")).facts
 
 
 @dataclass(frozen=True)
@@ -90,9 +67,10 @@ class KitchenSim:
         data: mujoco.MjData,
         robot: RobotDescription,
         settings: KitchenSettings,
-        facts: FactBindings | None = None,
+        scene: Scene,
     ) -> None:
         self.model = model
+        self.scene = scene
         self.data = data
         self.robot = robot
         self.settings = settings
@@ -122,14 +100,14 @@ class KitchenSim:
             model,
             data,
             {name: self._body[name] for name in objects},
-            GEOMETRIES,
+            {name: scene.objects[name].geometry() for name in objects},
             robot.arm_names,
             self._held,
             self._origins,
-            AREAS,
+            scene.areas,
         )
-        self.fact_bindings = pizza_facts() if facts is None else facts
-        self.monitor = FactMonitor(self.fact_bindings, robot.arm_names, objects, AREAS)
+        self.fact_bindings = scene.facts
+        self.monitor = FactMonitor(self.fact_bindings, robot.arm_names, objects, scene.areas)
 
     @classmethod
     def build(
@@ -138,29 +116,31 @@ class KitchenSim:
         seed: int = 0,
         robot: RobotDescription | None = None,
         settings: KitchenSettings | None = None,
-        facts: FactBindings | None = None,
+        scene: Scene | None = None,
     ) -> KitchenSim:
-        """The kitchen with objects at ``object_positions`` (drawn from ``seed`` if ``None``).
+        """The kitchen of ``scene`` (default: the shipped pizza scene) with objects at
+        ``object_positions`` (drawn from ``seed`` if ``None``).
 
         Positions are (x, y) on the table, or (x, y, z) whose z is replaced by the height at
         which the object rests on the table. Missing objects are drawn from ``seed`` around the
-        given ones; objects off the table or overlapping are an :class:`InputError`. The robot
-        (default: sas's RoDyMan-like one) starts in its home posture, holding targets there.
-        ``facts``: the fact bindings (default: the shipped pizza scene's).
+        given ones (:func:`sas.scene.draw_positions`); objects off the table or whose
+        footprints overlap are an :class:`InputError`. The robot (default: sas's RoDyMan-like
+        one) starts in its home posture, holding targets there.
         """
         description = robot or rodyman()
-        positions = draw_object_positions(seed, fixed_m=object_positions)
+        scene = scene or load_scene(shipped_ltm("pizza.scene.toml"))
+        positions = draw_positions(scene, seed, fixed_m=object_positions)
         for name, position in positions.items():
             if not on_table(position):
                 raise InputError(f"{name} at {np.round(position[:2], 3)} is not on the table")
-            if overlaps(name, position, positions):
+            if _overlapping(scene, name, position, positions):
                 raise InputError(f"{name} at {np.round(position[:2], 3)} overlaps another object")
         spec = _kitchen_spec(description)
         for name, position in positions.items():
             spec.body(name).pos = position
         model = spec.compile()
         data = mujoco.MjData(model)
-        kitchen = cls(model, data, description, settings or KitchenSettings(), facts)
+        kitchen = cls(model, data, description, settings or KitchenSettings(), scene)
         kitchen._go_home()
         return kitchen
 
@@ -302,6 +282,19 @@ class KitchenSim:
             return
         self.data.eq_active[self._weld[(arm, bottle)]] = 0
         self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _OBJECT_CONAFFINITY
+
+
+def _overlapping(
+    scene: Scene, name: str, position_m: FloatArray, placed: Mapping[str, FloatArray]
+) -> bool:
+    """Whether object ``name``'s footprint at ``position_m`` overlaps another's in ``placed``."""
+    radius = scene.objects[name].footprint_radius_m
+    return any(
+        float(np.linalg.norm(position_m[:2] - other_m[:2]))
+        < radius + scene.objects[other].footprint_radius_m
+        for other, other_m in placed.items()
+        if other != name
+    )
 
 
 def _kitchen_spec(robot: RobotDescription) -> mujoco.MjSpec:

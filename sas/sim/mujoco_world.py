@@ -16,12 +16,12 @@ from what it asked for: ``A.O.taken`` while the weld between hand and bottle is 
 Positions are the hand frames and the objects' bodies; a position is reported as moved when it
 moved by more than ``position_tolerance_m`` since it was last reported.
 
-Objects are placed per seed by :func:`sas.sim.layout.draw_object_positions` inside the scene's
-areas (two bottles per side, pizza in the central area, all reachable by either arm). While
-both arms work, each side area is its own arm's and the central one is shared, as in the paper
-(:mod:`sas.sim.work_areas`); a lone arm works everywhere. The world reports which arm may
-work at which object as facts (``right.cheese.workable``). Contacts between the two arms are
-counted every control step (:mod:`sas.sim.contacts`).
+Objects are placed per seed by the scene's placement sampler (:func:`sas.scene.draw_positions`)
+inside the scene's areas (two bottles per side, pizza in the central area, all reachable by
+either arm). While both arms work, each side area is its own arm's and the central one is
+shared, as in the paper (:mod:`sas.sim.work_areas`); a lone arm works everywhere. The world
+reports which arm may work at which object as facts (``right.cheese.workable``). Contacts
+between the two arms are counted every control step (:mod:`sas.sim.contacts`).
 """
 
 from __future__ import annotations
@@ -48,7 +48,6 @@ from sas.sim.layout import (
     BOTTLES,
     PIZZA,
     PIZZA_RADIUS_M,
-    resting_height_m,
 )
 from sas.sim.work_areas import WorkAreas
 from sas.sim.world_settings import MujocoWorldSettings
@@ -232,7 +231,8 @@ class MujocoWorld(KitchenPlant):
         joint = model.body(name).jntadr[0]
         qpos, qvel = model.jnt_qposadr[joint], model.jnt_dofadr[joint]
         x, y = (float(v) for v in np.asarray(position_m, dtype=np.float64)[:2])
-        data.qpos[qpos : qpos + 7] = [x, y, resting_height_m(name), 1.0, 0.0, 0.0, 0.0]
+        height = self.kitchen.scene.resting_height_m(name)
+        data.qpos[qpos : qpos + 7] = [x, y, height, 1.0, 0.0, 0.0, 0.0]
         data.qvel[qvel : qvel + 6] = 0.0
         mujoco.mj_forward(model, data)
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sas.world.scene import Area, Scene
+from sas.scene import Area, Scene
 
 
 @dataclass(frozen=True)

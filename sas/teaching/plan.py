@@ -36,35 +36,6 @@ PRE_GRASP_HEIGHT_M = 0.15
 #: (m): a millimetre or two, so the descent passes the bottle's axis within that.
 GRASP_CLOSING_JITTER_M = 0.0015
 
-#: Bottle centres of a one-arm pizza session on the left side (x, y), 2 x 2 on the table.
-_LEFT_BOTTLES_XY = {
-    "tomato": (0.34, 0.43),
-    "oil": (0.54, 0.43),
-    "cheese": (0.34, 0.21),
-    "basil": (0.54, 0.21),
-}
-_BOTTLE_CENTRE_Z_M = 0.84
-_PIZZA_M = (0.45, 0.0, 0.755)
-_HOME_M = {"left": (0.25, 0.30, 0.95), "right": (0.25, -0.30, 0.95)}
-
-
-def pizza_teaching_scene(arm: str, seed: int = 0) -> TeachingScene:
-    """The pizza on the central area and the four bottles on the teaching arm's side.
-
-    The bottles stand 2 x 2 (about 0.2 m apart, so their proximity spheres do not overlap) in
-    the left area for a left-arm session, mirrored for the right arm, each moved by up to
-    1.5 cm per seed, as a person sets a table.
-    """
-    if arm not in _HOME_M:
-        raise InputError(f"unknown arm {arm!r} (arms: left, right)")
-    rng = np.random.default_rng(seed)
-    sign = 1.0 if arm == "left" else -1.0
-    objects = {"pizza": _PIZZA_M}
-    for name, (x, y) in _LEFT_BOTTLES_XY.items():
-        dx, dy = rng.uniform(-0.015, 0.015, size=2)
-        objects[name] = (x + dx, sign * (y + dy), _BOTTLE_CENTRE_Z_M)
-    return TeachingScene(objects=objects, home_m=dict(_HOME_M))
-
 
 @dataclass(frozen=True, eq=False)
 class PlannedMotion:

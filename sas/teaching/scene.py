@@ -24,6 +24,8 @@ import numpy as np
 from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.io.atomic import write_atomic
+from sas.resources import shipped_ltm
+from sas.scene import Scene, load_scene, teaching_positions
 
 SCENE_FORMAT = "sas-teaching-scene"
 SCENE_VERSION = 1
@@ -44,6 +46,17 @@ class TeachingScene:
                 f"no object {name!r} in the scene (objects: {', '.join(self.objects)})"
             )
         return np.array(self.objects[name], dtype=float)
+
+
+def teaching_scene(arm: str, seed: int = 0, scene: Scene | None = None) -> TeachingScene:
+    """Where the objects stand while ``arm`` demonstrates in ``scene`` (default: the shipped
+    pizza scene), from :func:`sas.scene.teaching_positions`, and the arms' homes."""
+    scene = scene or load_scene(shipped_ltm("pizza.scene.toml"))
+    positions = teaching_positions(scene, arm, seed)
+    return TeachingScene(
+        objects={name: (float(p[0]), float(p[1]), float(p[2])) for name, p in positions.items()},
+        home_m={name: spec.home_m for name, spec in scene.arms.items()},
+    )
 
 
 def _points(value: Any, what: str, where: str) -> dict[str, Point]:

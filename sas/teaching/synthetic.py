@@ -18,9 +18,9 @@ import numpy as np
 from sas.teaching.events import write_events
 from sas.teaching.human import HumanBody, human_tracks
 from sas.teaching.mvnx_writer import write_mvnx
-from sas.teaching.plan import FRAME_RATE_HZ, PlannedMotion, pizza_teaching_scene, plan_session
+from sas.teaching.plan import FRAME_RATE_HZ, PlannedMotion, plan_session
 from sas.teaching.retarget import RobotGeometry
-from sas.teaching.scene import TeachingScene, write_scene
+from sas.teaching.scene import TeachingScene, teaching_scene, write_scene
 from sas.teaching.script import pizza_script
 
 
@@ -50,7 +50,7 @@ def teach_synthetic(
 
     Files: ``<out_dir>/synthetic_<arm>_<seed>.mvnx``, ``.events.jsonl`` and ``.scene.json``.
     """
-    scene = scene or pizza_teaching_scene(arm, seed)
+    scene = scene or teaching_scene(arm, seed)
     geometry = geometry or RobotGeometry.paper_rodyman()
     plan = plan_session(arm, script or pizza_script(), scene, seed)
     rng = np.random.default_rng([seed, 2])

@@ -24,6 +24,7 @@ from sas.ltm import LTM, load_ltm
 from sas.ltm.learned import load_learned_ltm
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.resources import shipped_ltm
+from sas.scene import scene_sibling
 from sas.teaching import TEACH_SEED
 from sas.teaching.arm_manager import SegmentationConfig
 from sas.teaching.events import check_cue_names, read_events
@@ -33,7 +34,6 @@ from sas.teaching.pipeline import SessionOutcome, teach_arm
 from sas.teaching.scene import TeachingScene
 from sas.teaching.script import parse_script, pizza_script
 from sas.teaching.synthetic import teach_synthetic
-from sas.world.scene import scene_sibling
 
 #: Reports a session's progress: (samples done, samples in all).
 Progress = Callable[[int, int], None]

@@ -25,7 +25,7 @@ from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.predicates import FactBindings, FactMonitor, Geometry, Region
 from sas.resources import shipped_ltm
-from sas.world.scene import load_scene
+from sas.scene import load_scene
 
 
 def pizza_facts() -> FactBindings:

@@ -1,7 +1,7 @@
 """Random well-formed dual-arm tasks, as text the user's own tools read: LTM text plus a scene.
 
 :func:`build_task` turns a plain description (:class:`TaskPlan`) into a ``.schema`` text and a
-:class:`~sas.world.scene.Scene` that runs it in the symbolic world; the Hypothesis strategies of
+:class:`~sas.scene.Scene` that runs it in the symbolic world; the Hypothesis strategies of
 :mod:`sas.testing.strategies` draw the descriptions. A plan's task is solvable by construction:
 
 * every leaf ``step(A,sK,O)`` makes its own postcondition ``O.sK`` true (the scene's action
@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from sas.world.scene import ActionEffect, Area, ArmSpec, MoveTarget, ObjectSpec, Scene
+from sas.scene import ActionEffect, Area, ArmSpec, MoveTarget, ObjectSpec, Scene
 
 
 @dataclass(frozen=True)

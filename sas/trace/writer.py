@@ -23,8 +23,8 @@ from sas.io.atomic import atomic_open
 from sas.language.ast import ArmsDecl, ObjectsDecl, Statement
 from sas.language.printer import statement_str
 from sas.ltm import LTM, term_str
+from sas.scene import Scene, scene_to_data
 from sas.trace.format import TRACE_VERSION, cycle_line
-from sas.world.scene import Scene, scene_to_data
 
 
 def ltm_text(ltm: LTM) -> str:

@@ -15,8 +15,8 @@ from typing import cast
 
 from sas.errors import InputError
 from sas.ltm import LTM
+from sas.scene import Scene
 from sas.world.protocol import World
-from sas.world.scene import Scene
 
 #: World name -> "module:function" building it from a WorldRequest.
 WORLD_FACTORIES: dict[str, str] = {

@@ -40,9 +40,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sas.errors import InputError
+from sas.scene import ActionEffect, MoveTarget, Scene, draw_positions
+from sas.scene.placement import all_in_area
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
-from sas.world.scene import ActionEffect, MoveTarget, Scene, draw_positions
 from sas.world.workable import workable_facts
 
 if TYPE_CHECKING:
@@ -110,7 +111,13 @@ class TimedAction(Behaviour):
 class SymbolicWorld:
     """The :class:`~sas.world.protocol.World` of a scene with object positions from a seed."""
 
-    def __init__(self, scene: Scene, seed: int, arms: tuple[str, ...] | None = None) -> None:
+    def __init__(
+        self,
+        scene: Scene,
+        seed: int,
+        arms: tuple[str, ...] | None = None,
+        areas_of: Mapping[str, str] | None = None,
+    ) -> None:
         chosen = tuple(scene.arms) if arms is None else arms
         unknown = [a for a in chosen if a not in scene.arms]
         if unknown:
@@ -121,7 +128,7 @@ class SymbolicWorld:
         self.seed = seed
         self._arms = chosen
         self._time_s = 0.0
-        self._origins_m = draw_positions(scene, seed)
+        self._origins_m = draw_positions(scene, seed, areas_of)
         self._positions_m: dict[str, np.ndarray] = {
             name: p.copy() for name, p in self._origins_m.items()
         }
@@ -452,7 +459,7 @@ class SymbolicWorld:
         for name, position in self._positions_m.items():
             if name in self._origins_m and self._holder(name) is None:
                 on_table = position.copy()
-                on_table[2] = self.scene.table_height_m
+                on_table[2] = self.scene.resting_height_m(name)
                 if not np.array_equal(on_table, position):
                     self._positions_m[name] = on_table
                     self._moved.add(name)
@@ -485,4 +492,5 @@ def from_request(request: WorldRequest) -> SymbolicWorld:
             f"scene {request.scene.source} has no object {', '.join(missing)} that the task uses"
         )
     arms = tuple(arm for arm in request.ltm.arms if arm in request.scene.arms)
-    return SymbolicWorld(request.scene, request.seed, arms)
+    areas_of = all_in_area(request.scene, request.bottle_area)
+    return SymbolicWorld(request.scene, request.seed, arms, areas_of)

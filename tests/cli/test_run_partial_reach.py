@@ -1,5 +1,6 @@
 """``sas run`` on scenes where the arms reach only part of the table, or where no action is
-described: the run ends failed with the reason, exit 1, never a traceback."""
+described: a scene with objects that no arm reaches is refused before the run (exit 2), a run
+that cannot do a step ends failed with the reason (exit 1), never a traceback."""
 
 from __future__ import annotations
 
@@ -21,15 +22,15 @@ def scene(tmp_path: Path, text: str) -> str:
     return str(path)
 
 
-@pytest.mark.parametrize("seed", range(8))
-def test_both_arms_missing_the_right_area_fail_naming_the_object(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str], seed: int
+def test_both_arms_missing_the_right_area_is_refused_before_the_run(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     that = scene(tmp_path, SHIPPED.replace(EVERYWHERE, 'reaches = ["left", "central"]'))
-    status = main(["run", PIZZA, "--scene", that, "--seed", str(seed), "--quiet"])
-    out = capsys.readouterr().out
-    assert status == 1
-    assert "failed in" in out and "cannot reach" in out and "in the right area" in out
+    status = main(["run", PIZZA, "--scene", that, "--seed", "0", "--quiet"])
+    captured = capsys.readouterr()
+    assert status == 2
+    assert "object tomato may stand in area right, which no arm reaches" in captured.err
+    assert "Traceback" not in captured.err + captured.out
 
 
 def test_a_scene_without_actions_fails_saying_so(
@@ -40,3 +41,14 @@ def test_a_scene_without_actions_fails_saying_so(
     out = capsys.readouterr().out.replace("\n", " ")
     assert status == 1
     assert "the scene does not say what 'take' does" in out
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_lone_arm_missing_the_right_area_fails_naming_the_object(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], seed: int
+) -> None:
+    that = scene(tmp_path, SHIPPED.replace(EVERYWHERE, 'reaches = ["left", "central"]', 1))
+    status = main(["run", PIZZA, "--scene", that, "--seed", str(seed), "--arms", "left", "--quiet"])
+    out = " ".join(capsys.readouterr().out.split())
+    assert status == 1
+    assert "failed in" in out and "cannot reach" in out and "in the right area" in out

@@ -11,9 +11,9 @@ from sas.executive.lookahead import shared_objects
 from sas.executive.report import CycleReport
 from sas.ltm import load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.schedule.critical_path import ScheduleDegraded
 from sas.testing import check_cycle
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 from sas.world.workable import workable_arms, workable_facts
 
@@ -172,11 +172,15 @@ def test_on_a_divided_table_the_look_ahead_pours_in_the_faster_order(
     scene = divided_scene(tmp_path)
     where = sides(SymbolicWorld(load_scene(scene), seed))
     with_it, time_with = pours(scene, seed, look_ahead=True)
-    _, time_without = pours(scene, seed, look_ahead=False)
+    without, time_without = pours(scene, seed, look_ahead=False)
     if where["tomato"] == where["basil"] != where["oil"] == where["cheese"]:
-        # The oil's arm does the cheese next: the oil goes first (the pizza's dual seed 4).
+        # The oil's arm does the cheese next: the oil goes first (the pizza's dual seed 4);
+        # faster unless contention alone happened to let the oil go first too (seed 6).
         assert with_it[:2] == ["oil", "tomato"]
-        assert time_with < time_without
+        if without[:2] != with_it[:2]:
+            assert time_with < time_without
+        else:
+            assert time_with == time_without
     elif where["tomato"] == where["cheese"] != where["oil"] == where["basil"]:
         # The tomato's arm does the cheese next: the tomato goes first.
         assert with_it[0] == "tomato"

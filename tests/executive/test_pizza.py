@@ -13,8 +13,8 @@ from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
 from sas.executive.report import CycleReport
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.testing import check_cycle
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 TOPPINGS = ("tomato", "oil", "cheese", "basil")

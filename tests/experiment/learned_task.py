@@ -14,8 +14,10 @@ from pathlib import Path
 from sas.language.parser import parse_task
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
-from sas.sim.layout import AREAS, draw_object_positions
+from sas.scene import draw_positions, load_scene
 from sas.teaching.teach import teach_synthetic_ltm
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed: int = 0) -> Path:
@@ -30,6 +32,6 @@ def teach_topping(folder: Path, arm: str = "left", topping: str = "tomato", seed
 def seed_with(name: str, area: str, start: int = 0) -> int:
     """The first scene seed from ``start`` whose layout puts object ``name`` in ``area``."""
     for seed in range(start, start + 1000):
-        if AREAS[area].contains(draw_object_positions(seed)[name]):
+        if PIZZA_SCENE.areas[area].contains(draw_positions(PIZZA_SCENE, seed)[name]):
             return seed
     raise AssertionError(f"no seed puts {name} in the {area} area")

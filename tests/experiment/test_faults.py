@@ -38,7 +38,7 @@ from sas.faults import (
 )
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
-from sas.world.scene import load_scene
+from sas.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_ltm(shipped_ltm("pizza.schema"))

@@ -11,9 +11,12 @@ from sas.executive.report import CycleInputs, CycleReport
 from sas.experiment.recording import SHARED_SPACE, Recorder
 from sas.experiment.trial import Condition, Protocol, TrialConfig, TrialResult, run_trial
 from sas.resources import shipped_ltm
-from sas.sim.layout import AREAS, BOTTLES, draw_object_positions
+from sas.scene import draw_positions, load_scene
+from sas.sim.layout import BOTTLES
 from sas.viz.run_timeline import read_timeline
 from sas.wm.alive import RunOutcome
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 def _symbolic(look_ahead: bool = True) -> TrialConfig:
@@ -68,8 +71,8 @@ class _World:
 def test_a_segment_held_at_its_start_for_the_space_over_the_pizza_is_a_wait() -> None:
     from sas.executive import Executive, ExecutiveConfig
     from sas.ltm import load_ltm
+    from sas.scene import load_scene
     from sas.world.factory import WorldRequest, make_world
-    from sas.world.scene import load_scene
 
     ltm = load_ltm(shipped_ltm("pizza.schema"))
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
@@ -105,8 +108,8 @@ def test_the_paper_protocol_puts_every_bottle_in_the_single_arms_area() -> None:
     for seed in range(1000, 1005):
         area = config.bottle_area(Condition.SINGLE, seed)
         assert (area,) == config.arms(Condition.SINGLE, seed)
-        positions = draw_object_positions(seed, {b: area for b in BOTTLES})
-        assert all(AREAS[area].contains(positions[b]) for b in BOTTLES)
+        positions = draw_positions(PIZZA_SCENE, seed, {b: area for b in BOTTLES})
+        assert all(PIZZA_SCENE.areas[area].contains(positions[b]) for b in BOTTLES)
     randomised = TrialConfig("x.schema", "x.scene.toml")
     assert randomised.bottle_area(Condition.SINGLE, 1000) is None
     assert Protocol.PAPER.trials == 5 and Protocol.RANDOMISED.trials == 10

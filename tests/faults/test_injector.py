@@ -102,7 +102,8 @@ def test_a_removed_object_disappears_and_fails_what_uses_it() -> None:
 
 
 def test_a_drop_waits_until_a_hand_holds_the_object() -> None:
-    world = FaultInjector(SymbolicWorld(SCENE, 0), [object_dropped("tomato", 0.1)])
+    # seed 1: the left arm's take of the tomato is the first behaviour to end
+    world = FaultInjector(SymbolicWorld(SCENE, 1), [object_dropped("tomato", 0.1)])
     first_take(world)
     take_ends_s = world.inner.next_event_s()  # type: ignore[attr-defined]
     assert world.next_event_s() == pytest.approx(0.1)
@@ -114,7 +115,7 @@ def test_a_drop_waits_until_a_hand_holds_the_object() -> None:
     assert [f.time_s for f in world.fired] == [world.time_s()]
     assert "left.tomato.taken" not in world.facts()
     assert "left.hand.free" in world.facts()
-    assert world.positions()["tomato"][2] == pytest.approx(SCENE.table_height_m)
+    assert world.positions()["tomato"][2] == pytest.approx(SCENE.resting_height_m("tomato"))
 
 
 def test_a_move_of_a_reached_target_fails_the_reach_unless_re_targeted() -> None:

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from sas.predicates import Geometry, Snapshot
 from sas.predicates.library import PREDICATES, Parameter, predicate, register_predicate
-from sas.world.scene import Area
+from sas.scene import Area
 
 BIN = Geometry.container((0.30, 0.20, 0.12), wall_m=0.01)
 CUP = Geometry.cylinder(0.03, 0.10)

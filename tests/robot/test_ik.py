@@ -11,22 +11,26 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from sas.resources import shipped_ltm
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, UnreachableTargetError, WholeBodyIK
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel
 from sas.robot.tasks.joint_range import JointRangeTask
+from sas.scene import load_scene
 from sas.sim.grasping import side_grasp_rotation
-from sas.sim.layout import AREAS, BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
+from sas.sim.layout import BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 
 ONE_DEGREE = np.deg2rad(1.0)
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 @st.composite
 def table_targets(draw: st.DrawFn) -> tuple[str, HandTarget]:
     """A hand pose over a work area: side grasp facing away from the robot, at a drawn height."""
     arm = draw(st.sampled_from(["left", "right"]))
-    area = AREAS[draw(st.sampled_from(sorted(AREAS)))]
+    area = PIZZA_SCENE.areas[draw(st.sampled_from(sorted(PIZZA_SCENE.areas)))]
     x = draw(st.floats(area.min_m[0], area.max_m[0]))
     y = draw(st.floats(area.min_m[1], area.max_m[1]))
     z = draw(st.floats(TABLE_TOP_Z_M + BOTTLE_HEIGHT_M / 2, TABLE_TOP_Z_M + 0.35))

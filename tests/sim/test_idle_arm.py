@@ -7,18 +7,20 @@ import numpy as np
 
 from sas.execution.withdrawal import Withdrawals
 from sas.resources import shipped_ltm
+from sas.scene import draw_positions, load_scene
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import PIZZA, draw_object_positions
+from sas.sim.layout import PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.work_areas import WorkAreas
-from sas.world.scene import load_scene
 
 SEED = 82  # the pizza at the inner edge of the central area, the oil next to it
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 def _world(arms: tuple[str, ...]) -> MujocoWorld:
     scene = load_scene(shipped_ltm("pizza.scene.toml"))
-    kitchen = KitchenSim.build(draw_object_positions(SEED), seed=SEED)
+    kitchen = KitchenSim.build(draw_positions(PIZZA_SCENE, SEED), seed=SEED)
     return MujocoWorld(kitchen, {}, arms, work_areas=WorkAreas.of_scene(scene, arms))
 
 

@@ -6,14 +6,18 @@ import numpy as np
 import pytest
 
 from sas.errors import InputError
+from sas.resources import shipped_ltm
 from sas.robot.controller import WholeBodyController
 from sas.robot.ik import HandTarget, WholeBodyIK
 from sas.robot.model import RobotModel
+from sas.scene import draw_positions, load_scene
 from sas.sim.grasping import clear_approach, reachable_pour_pose, side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA, draw_object_positions
+from sas.sim.layout import BOTTLES, PIZZA
 
 from .scripted_pour import LIFT_M, hold, move_to, pick_and_pour
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 @pytest.fixture(scope="module")
@@ -43,14 +47,14 @@ def test_objects_stand_where_they_were_put() -> None:
 def test_overlapping_or_unknown_objects_are_refused() -> None:
     with pytest.raises(InputError, match="overlaps"):
         KitchenSim.build({"tomato": np.array([0.4, 0.3]), "oil": np.array([0.42, 0.3])})
-    with pytest.raises(InputError, match="no kitchen object"):
+    with pytest.raises(InputError, match="no object salt in the scene"):
         KitchenSim.build({"salt": np.array([0.4, 0.3])})
 
 
 def test_missing_objects_are_drawn_around_the_given_ones() -> None:
     given = {"tomato": np.array([0.45, 0.30]), "oil": np.array([0.45, -0.30])}
     for seed in range(20):
-        positions = draw_object_positions(seed, fixed_m=given)
+        positions = draw_positions(PIZZA_SCENE, seed, fixed_m=given)
         np.testing.assert_allclose(positions["tomato"][:2], given["tomato"])
         for name in ("cheese", "basil"):
             assert np.linalg.norm(positions[name][:2] - given["tomato"]) >= 0.1
@@ -138,7 +142,7 @@ def test_every_bottle_is_graspable_and_pourable_by_either_arm(
 ) -> None:
     """Side grasp at the bottle, a lift above it and a pour over the pizza, with the torso."""
     robot, ik = kitchen_ik
-    positions = draw_object_positions(seed)
+    positions = draw_positions(PIZZA_SCENE, seed)
     home = robot.home_q()
     for arm in ("left", "right"):
         shoulder = robot.joint_origin(home, f"{arm}_shoulder_pitch")

@@ -21,12 +21,12 @@ from sas.ltm import LTM, load_ltm, ltm_from_text
 from sas.ltm.learned import learned_parameters
 from sas.primitives.rotations import rotation_about_z
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.sim.factory import from_request
 from sas.sim.layout import PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.world.factory import WorldRequest, make_world
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
-from sas.world.scene import load_scene
 from tests.experiment.learned_task import seed_with, teach_topping
 
 TASK = "add(left,tomato)"

@@ -11,11 +11,11 @@ import pytest
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.sim.layout import TABLE_Y_M
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.outcome import physical_failures, required_toppings
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import load_scene
 from tests.experiment.learned_task import seed_with, teach_topping
 
 

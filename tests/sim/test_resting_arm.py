@@ -5,10 +5,11 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from sas.resources import shipped_ltm
 from sas.robot.ik import HandTarget
+from sas.scene import draw_positions, load_scene
 from sas.sim.contacts import subtree_bodies
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import draw_object_positions
 from sas.sim.mujoco_world import MujocoWorld
 
 #: Single-arm seed 59, right arm alone: the commanded pose (Pinocchio q) as the right hand went
@@ -18,6 +19,8 @@ REACH_OVER_Q = (
     0.977, 0.284, 0.000, 0.550, -0.318, 0.206, 0.272, -2.077, 0.534, 0.429, -0.983, 0.000,
     0.000, -1.341, 0.496, -0.150, -1.514, 0.776, 0.960, -0.798, 0.000, 0.000,
 )  # fmt: skip
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
 
 
 def _clearance_m(model: mujoco.MjModel, data: mujoco.MjData, kitchen: KitchenSim) -> float:
@@ -39,7 +42,7 @@ def _clearance_m(model: mujoco.MjModel, data: mujoco.MjData, kitchen: KitchenSim
 
 
 def test_the_resting_hand_is_clear_of_a_reach_over_it() -> None:
-    kitchen = KitchenSim.build(draw_object_positions(59), seed=59)
+    kitchen = KitchenSim.build(draw_positions(PIZZA_SCENE, 59), seed=59)
     world = MujocoWorld(kitchen, {}, ("right",))
     controller = world.controller
     q = np.array(REACH_OVER_Q)

@@ -334,7 +334,7 @@ def test_invalid_configuration_is_refused() -> None:
 
 
 def test_plan_rejects_a_script_that_pours_with_an_empty_hand() -> None:
-    from sas.teaching.plan import pizza_teaching_scene
+    from sas.teaching.scene import teaching_scene
 
     with pytest.raises(InputError, match="empty left hand"):
-        plan_session("left", "pour on pizza", pizza_teaching_scene("left"), seed=0)
+        plan_session("left", "pour on pizza", teaching_scene("left"), seed=0)

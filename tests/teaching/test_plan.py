@@ -7,7 +7,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.teaching.events import CommandKind
-from sas.teaching.plan import PRE_GRASP_HEIGHT_M, pizza_teaching_scene, plan_session
+from sas.teaching.plan import PRE_GRASP_HEIGHT_M, plan_session
+from sas.teaching.scene import teaching_scene
 from sas.teaching.script import pizza_script
 
 #: The open fingers clear a bottle by 12 mm a side; the descent must stay well inside that.
@@ -22,7 +23,7 @@ _DESCENT_BOTTOM_M = 0.03
 @given(seed=st.integers(0, 2**32 - 1), arm=st.sampled_from(["left", "right"]))
 def test_every_grasp_descent_passes_the_bottle_axis_within_millimetres(seed: int, arm: str) -> None:
     """Across the fingers' closing direction (hand y) the hand descends onto the bottle's axis."""
-    plan = plan_session(arm, pizza_script(), pizza_teaching_scene(arm, seed), seed=seed)
+    plan = plan_session(arm, pizza_script(), teaching_scene(arm, seed), seed=seed)
     hand, rotations = plan.hand_m[arm], plan.hand_rotations[arm]
     cues = [c for c in plan.commands if c.kind is CommandKind.CUE]
     closes = [c for c in plan.commands if c.kind is CommandKind.CLOSE]

@@ -13,9 +13,9 @@ from sas.errors import InputError
 from sas.teaching.events import CommandKind, read_events
 from sas.teaching.human import HumanBody
 from sas.teaching.mvnx import BodyPart, read_mvnx
-from sas.teaching.plan import pizza_teaching_scene, plan_session
+from sas.teaching.plan import plan_session
 from sas.teaching.retarget import RobotGeometry, retarget_arm
-from sas.teaching.scene import read_scene
+from sas.teaching.scene import read_scene, teaching_scene
 from sas.teaching.script import parse_script, pizza_script
 
 from .conftest import TaughtPizza
@@ -85,7 +85,7 @@ def test_reaches_are_bell_shaped(taught_pizza: TaughtPizza) -> None:
 
 
 def test_each_seed_moves_differently_and_the_same_seed_identically(tmp_path: Path) -> None:
-    scene = pizza_teaching_scene("left", 0)
+    scene = teaching_scene("left", 0)
     a = plan_session("left", "take tomato, pour on pizza, put it back", scene, seed=1)
     b = plan_session("left", "take tomato, pour on pizza, put it back", scene, seed=2)
     again = plan_session("left", "take tomato, pour on pizza, put it back", scene, seed=1)
@@ -97,7 +97,7 @@ def test_each_seed_moves_differently_and_the_same_seed_identically(tmp_path: Pat
 
 def test_the_hand_keeps_clear_of_spheres_it_is_not_meant_for() -> None:
     """Each bottle's sphere is entered once (to grasp it), the pizza's once per topping."""
-    scene = pizza_teaching_scene("right", 4)
+    scene = teaching_scene("right", 4)
     plan = plan_session("right", pizza_script(), scene, seed=4)
     hand = plan.hand_m["right"]
     closes = [round(c.time_s * 100) for c in plan.commands if c.kind is CommandKind.CLOSE]
@@ -124,7 +124,7 @@ def test_the_hand_keeps_clear_of_spheres_it_is_not_meant_for() -> None:
 )
 def test_bad_scripts_are_refused(script: str, message: str) -> None:
     with pytest.raises(InputError, match=message):
-        plan_session("left", script, pizza_teaching_scene("left"), seed=0)
+        plan_session("left", script, teaching_scene("left"), seed=0)
 
 
 def test_script_forms() -> None:

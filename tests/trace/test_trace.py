@@ -14,10 +14,10 @@ from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.executive.report import CycleReport
 from sas.ltm import LTM, load_ltm, ltm_from_text
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.testing import GeneratedTask, generated_tasks
 from sas.trace import TraceMismatchError, TraceWriter, load_trace, trace_header
 from sas.wm.node import NodeInfo
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_ltm(shipped_ltm("pizza.schema"))

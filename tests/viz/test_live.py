@@ -11,11 +11,11 @@ from sas.executive import Executive, run_until_done
 from sas.executive.timeline import Timeline
 from sas.ltm import load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.viz.live import LiveView, folded, live_observer
 from sas.viz.trace_frames import TraceFrame
 from sas.wm.node import NodeState
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import load_scene
 
 
 def pizza_executive(seed: int = 2) -> Executive:

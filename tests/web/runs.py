@@ -14,10 +14,10 @@ from typing import Any
 
 from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.ltm import load_ltm
+from sas.scene import load_scene
 from sas.trace import trace_header
 from sas.web.session import LiveFeed, Session
 from sas.world.factory import WorldRequest, make_world
-from sas.world.scene import load_scene
 from tests.web.conftest import PIZZA, ROOT, environment
 
 

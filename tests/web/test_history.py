@@ -135,7 +135,7 @@ def viewer_of(session: Any, rows: Any) -> dict[str, Any]:
 
 def test_history_of_a_node_follows_its_life(pizza_trace: Path) -> None:
     session = trace_session(pizza_trace)
-    node = session.index.history(10)
+    node = session.index.history(13)  # the right take of the tomato, winner at cycle 2
     texts = [text for _, _, text in node.events]
     assert texts[0].startswith("allocated")
     assert any("won" in text for text in texts)
@@ -159,9 +159,9 @@ def test_a_served_trace_is_replayed_before_a_page_asks(pizza_trace: Path) -> Non
 def test_a_live_wm_is_sampled_only_while_a_page_watches(pizza_trace: Path) -> None:
     from sas.executive import Executive, run_until_done
     from sas.ltm import load_ltm
+    from sas.scene import load_scene
     from sas.trace import trace_header
     from sas.web.session import LiveFeed, Session
-    from sas.world.scene import load_scene
     from sas.world.symbolic import SymbolicWorld
     from tests.web.conftest import PIZZA, ROOT
 

@@ -17,6 +17,7 @@ from sas.language.ast import PrimitiveKind, TrueCond
 from sas.language.parser import parse_task
 from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 from sas.teaching.events import read_events
 from sas.teaching.learned_ltm import write_learned_ltm
 from sas.teaching.mvnx import read_mvnx
@@ -24,7 +25,6 @@ from sas.teaching.pipeline import teach_arm
 from sas.teaching.synthetic import teach_synthetic
 from sas.testing import check_cycle
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
-from sas.world.scene import load_scene
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_scene(shipped_ltm("pizza.scene.toml"))
@@ -157,7 +157,10 @@ def test_a_release_leaves_the_object_below_the_hand() -> None:
     release = primitive("right", PrimitiveKind.RELEASE, "tomato")
     assert run_one(world, release) is BehaviourStatus.SUCCESS
     assert "right.hand.free" in world.facts()
-    assert np.allclose(world.positions()["tomato"], world.positions()["pizza"])
+    # below the hand, over the pizza, standing on the table (its centre at its resting height)
+    tomato, pizza = world.positions()["tomato"], world.positions()["pizza"]
+    assert np.allclose(tomato[:2], pizza[:2])
+    assert tomato[2] == PIZZA.resting_height_m("tomato")
     assert run_one(world, release) is BehaviourStatus.SUCCESS
     assert "right.hand.free" in world.facts()
 

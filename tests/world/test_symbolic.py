@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from sas.language.ast import TrueCond
 from sas.resources import shipped_ltm
+from sas.scene import load_scene, scene_from_text
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
-from sas.world.scene import load_scene, scene_from_text
 from sas.world.symbolic import SymbolicWorld
 
 PIZZA = load_scene(shipped_ltm("pizza.scene.toml"))
@@ -109,6 +109,7 @@ def test_unreachable_area_and_unknown_verb_are_refused() -> None:
     text = (
         "[areas.near]\nmin_m=[0.3,0.0]\nmax_m=[0.4,0.1]\n[areas.far]\nmin_m=[0.5,0.0]\n"
         "max_m=[0.6,0.1]\n[arms.left]\nhome_m=[0,0,1]\nreaches=['near']\n"
+        "[arms.right]\nhome_m=[0,0,1]\nreaches=['far']\n"  # an object no arm reaches: no scene
         "[objects.cup]\nareas=['far']\n[actions.take]\nadds=['{A}.{O}.taken']\n"
     )
     world = SymbolicWorld(scene_from_text(text), 0)

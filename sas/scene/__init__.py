@@ -1,0 +1,45 @@
+"""The scene model: one description of the table, its areas, arms and objects, read once from a
+``.scene.toml`` and used by every world and the teacher, and the one placement sampler.
+
+:mod:`sas.scene.model` holds the dataclasses, :mod:`sas.scene.reading` reads a file strictly
+(:mod:`sas.scene.objects` its objects, :mod:`sas.scene.checks` the whole), :mod:`sas.scene.
+placement` draws layouts and :mod:`sas.scene.finding` finds the scene of a task file.
+"""
+
+from sas.scene.finding import SCENE_SUFFIX, scene_path_for, scene_sibling
+from sas.scene.model import (
+    ActionEffect,
+    Area,
+    ArmSpec,
+    MoveTarget,
+    ObjectSpec,
+    Part,
+    Scene,
+    Shape,
+    ShapeKind,
+    TeachingLayout,
+)
+from sas.scene.placement import draw_positions, teaching_positions
+from sas.scene.reading import load_scene, scene_from_data, scene_from_text, scene_to_data
+
+__all__ = [
+    "SCENE_SUFFIX",
+    "ActionEffect",
+    "Area",
+    "ArmSpec",
+    "MoveTarget",
+    "ObjectSpec",
+    "Part",
+    "Scene",
+    "Shape",
+    "ShapeKind",
+    "TeachingLayout",
+    "draw_positions",
+    "load_scene",
+    "scene_from_data",
+    "scene_from_text",
+    "scene_path_for",
+    "scene_sibling",
+    "scene_to_data",
+    "teaching_positions",
+]
