@@ -49,9 +49,9 @@ def test_a_live_run_scrubs_back_to_its_first_cycles(pizza_trace: Path) -> None:
     as replaying the recorded trace of the same run does."""
     from sas.executive import Executive, run_until_done
     from sas.ltm import load_ltm
+    from sas.scene import load_scene
     from sas.trace import trace_header
     from sas.web.session import LiveFeed, Session
-    from sas.world.scene import load_scene
     from sas.world.symbolic import SymbolicWorld
     from tests.web.conftest import PIZZA, ROOT
 
