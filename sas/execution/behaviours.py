@@ -15,11 +15,12 @@
   ``rollout`` at the control period (the same samples as stepping online, tested in
   :mod:`sas.primitives`; a vectorised DMP rollout costs less than a hundred steps) over the
   demonstrated duration plus ``settle_horizon_s`` (a DMP reaches its goal asymptotically), then
-  read one sample per control period, the last one held after that. It succeeds when the
-  primitive has converged (the demonstrated duration has passed, the DS state is within
-  ``goal_tolerance_m`` of its goal, the real hand within ``hand_tolerance_m`` and
-  ``angle_tolerance_rad`` of its target); it fails when the hand cannot follow (further than
-  ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
+  read one sample per control period, the last one held after that (a primitive not yet within
+  ``goal_tolerance_m`` of its goal by then is generated on up to the segment's time limit). It
+  succeeds when the primitive has converged (the demonstrated duration has passed, the DS
+  state is within ``goal_tolerance_m`` of its goal, the real hand within ``hand_tolerance_m``
+  and ``angle_tolerance_rad`` of its target); it fails when the hand cannot follow (further
+  than ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
 * :class:`HandCommand` closes or opens the gripper (a learned grasp or release), then waits
   ``settle_s`` for the fingers; it succeeds when the physics says the hand holds the object
   (grasp) or holds nothing (release), never because it was commanded. A grasp first holds the
@@ -122,8 +123,7 @@ class PrimitiveMotion(Behaviour):
         period = self.plant.control_period_s
         start = self.frame.to_local(hand_m)
         goal = self.position.goal
-        horizon = self.duration_s + self.settings.settle_horizon_s
-        self._positions_m = self.position.rollout(start, goal, period, horizon_s=horizon).positions
+        self._positions_m, horizon = self._rollout(start, goal, period)
         self._rotations = orientation_path(
             self.orientation,
             self.frame.rotation_to_taught(hand_rotation),
@@ -177,8 +177,7 @@ class PrimitiveMotion(Behaviour):
         angle = self._angle_error() if finished or self._lagging_s > 0.0 else 0.0
         if finished and angle <= self.settings.angle_tolerance_rad:
             return BehaviourStatus.SUCCESS
-        limit = self.settings.timeout_factor * self.duration_s + self.settings.timeout_margin_s
-        if elapsed >= limit:
+        if elapsed >= self.time_limit_s:
             self.failure_reason = (
                 f"{self.spec.task} timed out after {elapsed:.1f} s (demonstrated "
                 f"{self.duration_s:.1f} s): hand {error_m * 100:.1f} cm, "
@@ -192,6 +191,26 @@ class PrimitiveMotion(Behaviour):
 
     def terminate(self, status: BehaviourStatus) -> None:
         self.plant.hold_arm(self.spec.arm)
+
+    @property
+    def time_limit_s(self) -> float:
+        """How long the segment may run before it times out (its waits not counted)."""
+        return self.settings.timeout_factor * self.duration_s + self.settings.timeout_margin_s
+
+    def _rollout(
+        self, start: FloatArray, goal: FloatArray, period_s: float
+    ) -> tuple[FloatArray, float]:
+        """The local motion (n, 3) and its horizon (s): the demonstrated duration plus
+        ``settle_horizon_s``, or, if the primitive is not within ``goal_tolerance_m`` of its
+        goal by then, up to :attr:`time_limit_s`. A start much farther from the goal than the
+        taught one (a FOA at its speed limit) can still be short of the goal at the end of the
+        settling second, and its last sample, held, would never count as arrived."""
+        horizon = self.duration_s + self.settings.settle_horizon_s
+        positions = self.position.rollout(start, goal, period_s, horizon_s=horizon).positions
+        if float(np.linalg.norm(positions[-1] - goal)) > self.settings.goal_tolerance_m:
+            horizon = max(horizon, self.time_limit_s)
+            positions = self.position.rollout(start, goal, period_s, horizon_s=horizon).positions
+        return positions, horizon
 
     def _angle_error(self) -> float:
         """Angle (rad) between the real hand's rotation and the last target rotation."""

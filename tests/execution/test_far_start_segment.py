@@ -1,0 +1,116 @@
+"""A FOA started much farther from its goal than taught is still short of the goal when the
+settling second ends (it runs at its speed limit); it arrives later and succeeds instead of
+holding its last sample until it times out. A segment that arrives in time is generated as
+before, over the demonstrated duration plus the settling second."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sas.execution.behaviours import MotionSettings, PrimitiveMotion
+from sas.execution.clearance import Surroundings
+from sas.execution.withdrawal import minimum_jerk
+from sas.language.ast import PrimitiveKind, TrueCond
+from sas.primitives import EulerDMP, LinearDS
+from sas.primitives.rotations import rotation_about_z
+from sas.world.protocol import BehaviourSpec, BehaviourStatus
+
+PERIOD_S = 0.01
+BOTTLE_M = np.array([0.45, -0.30, 0.84])
+TAUGHT_START = np.array([-0.10, 0.0, 0.15])
+TAUGHT_GOAL = np.array([-0.02, 0.0, 0.10])
+
+
+class _Plant:
+    """A hand that is where it is told to be, a bottle alone on an empty table."""
+
+    control_period_s = PERIOD_S
+
+    def __init__(self, hand_m: np.ndarray) -> None:
+        self.hand = (np.asarray(hand_m, dtype=np.float64), rotation_about_z(0.0))
+        self.sent: list[np.ndarray] = []
+
+    def commanded_hand_pose(self, arm: str) -> tuple[np.ndarray, np.ndarray]:
+        return self.hand[0].copy(), self.hand[1].copy()
+
+    def measured_hand_pose(self, arm: str) -> tuple[np.ndarray, np.ndarray]:
+        return self.commanded_hand_pose(arm)
+
+    def measured_hand_position(self, arm: str) -> np.ndarray:
+        return self.hand[0].copy()
+
+    def object_position(self, name: str) -> np.ndarray:
+        return BOTTLE_M.copy()
+
+    def holder(self, name: str) -> str | None:
+        return None
+
+    def approach_heading(self, arm: str, target: str, origin_m: np.ndarray) -> float | None:
+        return None
+
+    def surroundings(self, arm: str) -> Surroundings:
+        return Surroundings(np.zeros((0, 3)), np.array([0.45, 2.0, 0.755]), 0.15, 0.75)
+
+    def carried(self, arm: str) -> None:
+        return None
+
+    def set_hand_target(self, arm: str, position_m: np.ndarray, rotation: np.ndarray) -> None:
+        self.hand = (np.asarray(position_m).copy(), np.asarray(rotation).copy())
+        self.sent.append(self.hand[0])
+
+    def hold_arm(self, arm: str) -> None:
+        """The hand stays where it is."""
+
+    def shared_area_blocker(self, behaviour: object, target_m: np.ndarray) -> str | None:
+        return None
+
+
+def _primitives() -> tuple[LinearDS, EulerDMP]:
+    times = np.linspace(0.0, 1.0, 101)
+    path = TAUGHT_START + (TAUGHT_GOAL - TAUGHT_START) * minimum_jerk(times)[:, None]
+    return LinearDS.fit(times, path), EulerDMP.fit(times, np.zeros((101, 3)))
+
+
+def _run(start_local_m: np.ndarray) -> tuple[PrimitiveMotion, _Plant, int]:
+    position, orientation = _primitives()
+    plant = _Plant(BOTTLE_M + start_local_m)
+    spec = BehaviourSpec(
+        3, "segment(subtask(left,take,oil),1)", "left", ("oil",), PrimitiveKind.FOA,
+        "foa", "oil", "p", TrueCond(),
+    )  # fmt: skip
+    segment = PrimitiveMotion(spec, plant, position, orientation)  # type: ignore[arg-type]
+    ticks = 0
+    while segment.tick(ticks * PERIOD_S) is BehaviourStatus.RUNNING and ticks < 2000:
+        ticks += 1
+    return segment, plant, ticks
+
+
+def test_a_far_start_still_short_after_the_settling_second_arrives_and_succeeds() -> None:
+    position, _ = _primitives()
+    settings = MotionSettings()
+    start = TAUGHT_GOAL + np.array([-0.6, 0.0, 0.05])  # 60 cm off, the taught reach is 9 cm
+    settled = position.rollout(
+        start, TAUGHT_GOAL, PERIOD_S, horizon_s=position.duration_s + settings.settle_horizon_s
+    ).positions[-1]
+    assert np.linalg.norm(settled - TAUGHT_GOAL) > settings.goal_tolerance_m  # the case at hand
+    segment, plant, ticks = _run(start)
+    assert segment.status is BehaviourStatus.SUCCESS, segment.failure_reason
+    assert np.linalg.norm(plant.hand[0] - (BOTTLE_M + TAUGHT_GOAL)) <= settings.goal_tolerance_m
+    limit_ticks = round(
+        (settings.timeout_factor * position.duration_s + settings.timeout_margin_s) / PERIOD_S
+    )
+    assert (position.duration_s + settings.settle_horizon_s) / PERIOD_S < ticks < limit_ticks
+
+
+def test_a_segment_that_arrives_in_time_runs_its_usual_rollout() -> None:
+    position, _ = _primitives()
+    settings = MotionSettings()
+    start = TAUGHT_START + np.array([0.05, 0.02, 0.0])
+    segment, plant, _ = _run(start)
+    assert segment.status is BehaviourStatus.SUCCESS
+    expected = position.rollout(
+        start, TAUGHT_GOAL, PERIOD_S, horizon_s=position.duration_s + settings.settle_horizon_s
+    ).positions
+    sent = np.array(plant.sent)
+    assert len(sent) <= len(expected)
+    np.testing.assert_allclose(sent - BOTTLE_M, expected[: len(sent)], atol=1e-12)
