@@ -4,7 +4,9 @@ The lines (a trace file's, or a live run's as they come) are replayed into a fre
 (:class:`~sas.trace.replay.Replayer`: exact, checked, no world needed), forwards and only as far
 as a request needs. Each replayed cycle keeps the rows that changed and the ids that went, with
 all rows every :data:`CHECKPOINT_EVERY` cycles, so the WM of any cycle so far is a checkpoint
-and a few changes away, and a node's history is a scan of the changes.
+and a few changes away, and a node's history is a scan of the changes. Changes and checkpoints
+go to disk (:class:`~sas.web.lines.Spill`), as the lines do: a large WM changes most of its
+rows every cycle, and memory holds only the last cycle's rows.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from typing import Any
 
 from sas.errors import InputError, SasError
 from sas.trace.replay import Replayer
-from sas.web.lines import CycleLines
+from sas.web.lines import CycleLines, Spill
 from sas.web.rows import Row, Rows, wm_rows
 
 #: Cycles between two full copies of the rows.
@@ -42,8 +44,8 @@ class WMIndex:
         self._source = source
         self._replayer: Replayer | None = None
         self._rows: Rows = {}
-        self._changes: list[tuple[dict[int, Row], tuple[int, ...]]] = []
-        self._checkpoints: dict[int, Rows] = {}
+        self._changes = Spill()  # per cycle: (changed rows, removed ids)
+        self._checkpoints = Spill()  # the rows after cycles 63, 127, ...
         self._error: SasError | None = None
 
     @property
@@ -76,7 +78,7 @@ class WMIndex:
         self._changes.append((changed, removed))
         self._rows = rows
         if (number + 1) % CHECKPOINT_EVERY == 0:
-            self._checkpoints[number] = rows
+            self._checkpoints.append(rows)
 
     def rows_at(self, cycle: int) -> Rows:
         """The rows right after ``cycle``; :class:`InputError` if the run has no such cycle."""
@@ -87,9 +89,11 @@ class WMIndex:
             raise InputError(f"{self._source}: cycles 0..{len(self._changes) - 1}, not {cycle}")
         if cycle == len(self._changes) - 1:
             return self._rows
-        base = (cycle + 1) // CHECKPOINT_EVERY * CHECKPOINT_EVERY - 1
-        rows = dict(self._checkpoints[base]) if base >= 0 else {}
-        for changed, removed in self._changes[base + 1 : cycle + 1]:
+        checkpoints = (cycle + 1) // CHECKPOINT_EVERY
+        base = checkpoints * CHECKPOINT_EVERY - 1
+        rows: Rows = self._checkpoints[checkpoints - 1] if checkpoints else {}
+        for number in range(base + 1, cycle + 1):
+            changed, removed = self._changes[number]
             for node_id in removed:
                 del rows[node_id]
             rows.update(changed)
@@ -108,7 +112,8 @@ class WMIndex:
                     reasons.setdefault(cycle, []).append(str(decision.get("reason", "")))
         times = self._lines.times
         previous: Row | None = None
-        for cycle, (changed, removed) in enumerate(self._changes):
+        for cycle in range(len(self._changes)):
+            changed, removed = self._changes[cycle]
             t = times[cycle]
             row = changed.get(node_id)
             if row is not None:

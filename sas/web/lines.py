@@ -11,6 +11,8 @@ are kept as one array of floats (:meth:`CycleLines.add_report`), not a list per 
 those lists took longer than a 10,000-node cycle itself.
 
 The run's thread appends, the server's threads read; one lock keeps the file's position theirs.
+:class:`Spill` is that file, also used by :class:`~sas.web.history.WMIndex` for each cycle's
+changed rows.
 """
 
 from __future__ import annotations
@@ -30,16 +32,47 @@ from sas.trace.format import cycle_line
 Line = dict[str, Any]
 
 
-class CycleLines(Sequence[Line]):
-    """Cycle lines 0, 1, ... in order; ``lines[k]`` reads line ``k`` back from disk."""
+class Spill:
+    """Plain values (:mod:`marshal`-able) appended to an anonymous temporary file, read back by
+    their number; memory keeps 16 bytes each. Thread-safe."""
 
     def __init__(self) -> None:
-        # Open as long as the session: an anonymous file, gone with the process.
-        self._file = tempfile.TemporaryFile(prefix="sas-lines-")  # noqa: SIM115
+        # Open as long as its owner: an anonymous file, gone with the process.
+        self._file = tempfile.TemporaryFile(prefix="sas-web-")  # noqa: SIM115
         self._lock = threading.Lock()
         self._starts = array("q")
         self._sizes = array("q")
         self._end = 0
+
+    def append(self, value: Any) -> None:
+        data = marshal.dumps(value)
+        with self._lock:
+            self._file.seek(self._end)
+            self._file.write(data)
+            self._starts.append(self._end)
+            self._sizes.append(len(data))
+            self._end += len(data)
+
+    @property
+    def size(self) -> int:
+        """Bytes written so far."""
+        return self._end
+
+    def __len__(self) -> int:
+        return len(self._starts)
+
+    def __getitem__(self, index: int) -> Any:
+        with self._lock:
+            self._file.seek(self._starts[index])
+            data = self._file.read(self._sizes[index])
+        return marshal.loads(data)
+
+
+class CycleLines(Sequence[Line]):
+    """Cycle lines 0, 1, ... in order; ``lines[k]`` reads line ``k`` back from disk."""
+
+    def __init__(self) -> None:
+        self._spill = Spill()
         #: World time of each cycle, s.
         self.times = array("d")
         #: (cycle, t, decisions) of every cycle that has decisions, in order.
@@ -48,7 +81,7 @@ class CycleLines(Sequence[Line]):
 
     def append(self, line: Line) -> None:
         """Keep ``line``, the next cycle's."""
-        self._keep(line, marshal.dumps((line, (), b"")))
+        self._keep(line, (line, (), b""))
 
     def add_report(self, report: CycleReport) -> None:
         """Keep the line of the cycle ``report`` tells of."""
@@ -58,15 +91,10 @@ class CycleLines(Sequence[Line]):
         packed = np.array([positions[name] for name in names], dtype=float)
         if names and packed.shape != (len(names), 3):  # not all (x, y, z): as a trace has them
             line, names, packed = cycle_line(report), (), np.zeros(0)
-        self._keep(line, marshal.dumps((line, names, packed.tobytes())))
+        self._keep(line, (line, names, packed.tobytes()))
 
-    def _keep(self, line: Line, data: bytes) -> None:
-        with self._lock:
-            self._file.seek(self._end)
-            self._file.write(data)
-            self._starts.append(self._end)
-            self._sizes.append(len(data))
-            self._end += len(data)
+    def _keep(self, line: Line, kept: tuple[Line, tuple[str, ...], bytes]) -> None:
+        self._spill.append(kept)
         if line.get("decisions"):
             self.decisions.append((len(self.times), float(line["t"]), line["decisions"]))
         self._last = line
@@ -75,7 +103,7 @@ class CycleLines(Sequence[Line]):
     @property
     def bytes_on_disk(self) -> int:
         """The size of the lines' file."""
-        return self._end
+        return self._spill.size
 
     @property
     def last(self) -> Line | None:
@@ -99,10 +127,7 @@ class CycleLines(Sequence[Line]):
             index += count
         if not 0 <= index < count:
             raise IndexError(f"no cycle line {index} (there are {count})")
-        with self._lock:
-            self._file.seek(self._starts[index])
-            data = self._file.read(self._sizes[index])
-        line, names, packed = marshal.loads(data)
+        line, names, packed = self._spill[index]
         if names:
             rows = np.frombuffer(packed, dtype=float).reshape(-1, 3).tolist()
             line["moved"] = dict(zip(names, rows, strict=True))
