@@ -12,7 +12,8 @@ so a 10,000-node WM whose every hand moved costs a few milliseconds, not a line 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from operator import attrgetter
+from itertools import compress
+from operator import attrgetter, ne
 from typing import Any
 
 import numpy as np
@@ -172,8 +173,12 @@ class SentWM:
     def update(self, sample: WMSample) -> WMChanges:
         """The changes from what the page has to ``sample``, which the page then has."""
         sent, nodes = self._nodes, sample.nodes
-        changed = [node for node, raw in nodes.items() if sent.get(node) != raw]
-        removed = [node for node in sent if node not in nodes]
+        if list(sent) == list(nodes):  # the same nodes (most samples): compared in C
+            changed = list(compress(nodes, map(ne, sent.values(), nodes.values())))
+            removed = []
+        else:
+            changed = [node for node, raw in nodes.items() if sent.get(node) != raw]
+            removed = [node for node in sent if node not in nodes]
         self._nodes = nodes
         order = np.argsort(sample.behaviours, kind="stable")
         behaviours = sample.behaviours[order]

@@ -235,11 +235,14 @@ class WebServer:
     async def _push(self, socket: web.WebSocketResponse, viewer: Viewer) -> None:
         try:
             while not socket.closed:
-                started = time.perf_counter()
+                started, cpu = time.perf_counter(), time.thread_time()
                 for message in viewer.catch_up():
                     await self._send(socket, message)
                 spent = time.perf_counter() - started
-                await asyncio.sleep(max(1.0 / UPDATE_HZ - spent, 3 * spent))
+                # Its own processor time, not its waits for the GIL (the run holds it): a
+                # quarter of that thread's time at most.
+                own = time.thread_time() - cpu
+                await asyncio.sleep(max(1.0 / UPDATE_HZ - spent, 3 * own))
         except ConnectionError:
             return
 

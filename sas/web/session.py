@@ -168,8 +168,8 @@ def trace_session(path: str | Path, source: str | None = None) -> Session:
 class LiveFeed:
     """The run's ``on_report`` feeding a session: every cycle's line, and while a page watches
     a sample of the WM at most ``rows_hz`` times a second of wall time, less often when taking
-    it takes long (a large WM: at most a fifth of the run's time); a sample of the last cycle
-    always."""
+    it takes long (a large WM: at most a fifth of the run thread's processor time); a sample of
+    the last cycle always."""
 
     def __init__(
         self,
@@ -196,6 +196,7 @@ class LiveFeed:
             return
         self._sampled_at = now
         self.samples += 1
+        cpu = time.thread_time()  # the sample's own cost, not its waits for the GIL
         sample = sample_wm(self.executive.wm)
-        self._gap_s = max(self.period_s, 4 * (self.clock() - now))
+        self._gap_s = max(self.period_s, 4 * (time.thread_time() - cpu))
         self.session.publish_sample(report.cycle, report.time_s, sample)
