@@ -196,3 +196,16 @@ def test_static_file_resolves_only_inside_the_folder() -> None:
     assert static_file("app.js") == (STATIC / "app.js").resolve()
     for name in ("../server.py", "../../sas/errors.py", "/etc/passwd", "", "missing.js"):
         assert static_file(name) is None
+
+
+def test_frames_need_a_trace_a_positive_rate_and_the_mujoco_world(tmp_path: Path) -> None:
+    trace = tmp_path / "run.jsonl"
+    for arguments, message in (
+        (["--frames", "2"], "give --trace too"),
+        (["--frames", "0", "--trace", str(trace)], "--frames must be a positive number"),
+        (["--frames", "2", "--trace", str(trace)], "use it with --world mujoco"),
+    ):
+        run = sas(["run", str(PIZZA), "--quiet", *arguments])
+        assert run.returncode == 2, run.stderr
+        assert message in run.stderr and "Traceback" not in run.stderr
+    assert list(tmp_path.iterdir()) == []  # neither a trace nor a frames file was left
