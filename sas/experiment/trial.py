@@ -244,7 +244,8 @@ def run_trial(
     if config.world == "mujoco" and result.status.value == "done" and root is not None:
         from sas.sim.outcome import physical_failures, required_toppings
 
-        wanted = required_toppings(recorder.nodes[root].makes)
+        graspable = world.kitchen.graspable  # type: ignore[attr-defined]
+        wanted = required_toppings(recorder.nodes[root].makes, graspable)
         failures = physical_failures(world, wanted)  # type: ignore[arg-type]
     return TrialResult(
         condition,

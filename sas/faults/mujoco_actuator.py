@@ -16,11 +16,7 @@ import mujoco
 import numpy as np
 
 from sas.errors import InputError
-from sas.sim.layout import BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 from sas.sim.mujoco_world import MujocoWorld
-
-#: Height of the pizza's body frame above what it lies on (m).
-PIZZA_HALF_HEIGHT_M = 0.005
 
 #: Where removed objects go: on the floor, this far behind the robot's base (m).
 FLOOR_BEHIND_M = -2.0
@@ -38,7 +34,7 @@ class MujocoActuator:
         if self.world.holder(name) is not None:
             return
         x, y = float(position_m[0]), float(position_m[1])
-        self._place(name, np.array([x, y, TABLE_TOP_Z_M]))
+        self._place(name, np.array([x, y, self.kitchen.scene.table_height_m]))
 
     def drop_object(self, arm: str, name: str) -> None:
         if self.kitchen.held(arm) == name:
@@ -56,12 +52,13 @@ class MujocoActuator:
             body = model.body(name)
         except KeyError:
             raise InputError(f"the kitchen has no object {name!r}") from None
+        lift = np.array([0.0, 0.0, self.kitchen.scene.objects[name].half_height_m])
         if int(body.jntnum[0]) == 0:  # a static body (the pizza): move the body itself
-            model.body_pos[body.id] = base_m + np.array([0.0, 0.0, PIZZA_HALF_HEIGHT_M])
+            model.body_pos[body.id] = base_m + lift
         else:
             joint = int(body.jntadr[0])
             qpos, qvel = int(model.jnt_qposadr[joint]), int(model.jnt_dofadr[joint])
-            data.qpos[qpos : qpos + 3] = base_m + np.array([0.0, 0.0, BOTTLE_HEIGHT_M / 2])
+            data.qpos[qpos : qpos + 3] = base_m + lift
             data.qpos[qpos + 3 : qpos + 7] = (1.0, 0.0, 0.0, 0.0)
             data.qvel[qvel : qvel + 6] = 0.0
         mujoco.mj_forward(model, data)

@@ -9,7 +9,6 @@ from sas.ltm.learned import learned_parameters
 from sas.scene import draw_positions
 from sas.scene.placement import all_in_area
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.work_areas import WorkAreas
 
@@ -18,16 +17,16 @@ if TYPE_CHECKING:
 
 
 def from_request(request: WorldRequest) -> MujocoWorld:
-    """The MuJoCo world of a request: objects drawn from its scene and seed (every object
-    that may stand in ``request.bottle_area`` and elsewhere in that area, if it names one),
-    parameters from the LTM's sidecars, the requested
-    arms."""
-    kitchen_objects = {PIZZA, *BOTTLES}
-    missing = [name for name in request.ltm.objects if name not in kitchen_objects]
+    """The MuJoCo world of a request: the scene's objects built from their shapes
+    (:mod:`sas.sim.scene_spec`), drawn from its seed (every object that may stand in
+    ``request.bottle_area`` and elsewhere in that area, if it names one), parameters from the
+    LTM's sidecars, the requested arms."""
+    scene = request.scene
+    missing = [name for name in request.ltm.objects if name not in scene.objects]
     if missing:
         raise InputError(
-            f"the MuJoCo kitchen has no {', '.join(missing)} "
-            f"(objects: {', '.join(sorted(kitchen_objects))})"
+            f"scene {scene.source} has no {', '.join(missing)} that the task uses "
+            f"(objects: {', '.join(scene.objects)})"
         )
     areas_of = all_in_area(request.scene, request.bottle_area)
     positions = draw_positions(request.scene, request.seed, areas_of)

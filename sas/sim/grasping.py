@@ -4,7 +4,7 @@ Conventions (the hand frame of :mod:`sas.robot.description`): x is the approach 
 y the finger closing direction, z = x cross y. A side grasp holds an upright bottle at its
 centre with x horizontal and z up, so the bottle's axis is the hand's z. Pouring turns the
 hand about its approach axis by ``tilt_rad``; the bottle turns with it, and its mouth
-(:data:`~sas.sim.layout.BOTTLE_MOUTH_OFFSET_M` along its axis from the centre) is put
+(:data:`BOTTLE_MOUTH_OFFSET_M` along its axis from the centre: the pizza bottles') is put
 ``mouth_height_m`` above the pizza's centre.
 """
 
@@ -16,8 +16,9 @@ from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.primitives.rotations import rotation_about_x, rotation_about_z
 from sas.robot.ik import HandTarget, UnreachableTargetError, WholeBodyIK
-from sas.sim.layout import BOTTLE_MOUTH_OFFSET_M
 
+#: Distance (m) from a pizza bottle's centre to its mouth (the top of its cap) along its axis.
+BOTTLE_MOUTH_OFFSET_M = 0.11
 #: Default tilt of a pour (rad): past the kitchen's 100 degree pouring angle.
 POUR_TILT_RAD = float(np.deg2rad(115.0))
 #: Default height (m) of the bottle's mouth above the pizza's centre while pouring.

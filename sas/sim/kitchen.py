@@ -1,17 +1,22 @@
 """The MuJoCo kitchen world: physics, grasp welds, pouring, and facts read from the physics.
 
+The scene is built from the scene model (:mod:`sas.sim.scene_spec`: the bare room and one body
+per object of the scene); the pizza's is ``ltm/pizza.scene.toml``.
+
 Grasping is a weld, not friction: when a gripper closes with its hand frame within
-``grasp_tolerance_m`` of a bottle's axis (between the bottle's bottom and top), the weld
-between that hand and that bottle is activated with the relative pose they have at that instant
-(so the bottle does not jump), and the bottle stops colliding with the robot; closing far from
-every bottle grasps nothing; opening deactivates the weld and the bottle falls under gravity.
+``grasp_tolerance_m`` of a graspable object's axis (between its bottom and top), the weld
+between that hand and that object is activated with the relative pose they have at that instant
+(so the object does not jump), and the object stops colliding with the robot; closing far from
+every graspable object grasps nothing; opening deactivates the weld and the object falls under
+gravity.
 
 Facts (strings, as the executive reads them) come from the scene's fact bindings evaluated on
 the physics (:mod:`sas.predicates`, on :class:`~sas.sim.physical_state.BodyState`): the pizza
 scene's ``<arm>.hand.free`` when the arm holds nothing, ``<arm>.<bottle>.taken`` while it holds
 that bottle, ``<bottle>.used`` once poured. A pour (``poured_onto``) is a held bottle tilted at
 least ``tilt_deg`` from upright with its mouth over the pizza disc (and above it) for ``for_s``
-without a break; when one becomes true the pizza shows the topping's coloured disc.
+without a break; when one becomes true the parts ``shown_by`` that object appear (the pizza's
+topping disc).
 """
 
 from __future__ import annotations
@@ -26,15 +31,15 @@ import numpy as np
 from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.predicates import FactMonitor
-from sas.resources import robot_file, shipped_ltm
+from sas.predicates.state import ShapeKind
+from sas.resources import shipped_ltm
 from sas.robot.description import RobotDescription, rodyman
-from sas.scene import Scene, draw_positions, load_scene
-from sas.sim.layout import BOTTLE_HEIGHT_M, BOTTLES, PIZZA, on_table
+from sas.scene import ObjectSpec, Scene, draw_positions, load_scene
 from sas.sim.physical_state import BodyState
 from sas.sim.render import SceneRenderer
+from sas.sim.scene_spec import OBJECT_CONAFFINITY, Table, scene_spec
 
-#: Collision bits: robot geoms have contype 2; movable objects accept it (conaffinity 3).
-_OBJECT_CONAFFINITY = 3
+#: Collision bits: robot geoms have contype 2, which a held object stops accepting.
 _HELD_CONAFFINITY = 1
 
 
@@ -68,26 +73,37 @@ class KitchenSim:
         robot: RobotDescription,
         settings: KitchenSettings,
         scene: Scene,
+        table: Table,
     ) -> None:
         self.model = model
         self.scene = scene
+        self.table = table
         self.data = data
         self.robot = robot
         self.settings = settings
+        #: The scene's objects (all have a shape here) and those a hand may grasp, in order.
+        self.objects = tuple(scene.objects)
+        self.graspable = tuple(o.name for o in scene.objects.values() if o.graspable)
         self._body = {
             name: model.body(name).id
-            for name in (PIZZA, *BOTTLES, *(arm.hand_body for arm in robot.arms))
+            for name in (*self.objects, *(arm.hand_body for arm in robot.arms))
         }
         self._weld = {
-            (arm, bottle): model.equality(f"{arm}_{bottle}").id
+            (arm, name): model.equality(f"{arm}_{name}").id
             for arm in robot.arm_names
-            for bottle in BOTTLES
+            for name in self.graspable
         }
-        self._bottle_geoms = {
-            bottle: [g for g in range(model.ngeom) if model.geom_bodyid[g] == self._body[bottle]]
-            for bottle in BOTTLES
+        self._grasp_geoms = {
+            name: [g for g in range(model.ngeom) if model.geom_bodyid[g] == self._body[name]]
+            for name in self.graspable
         }
-        self._topping_geom = {bottle: model.geom(f"{bottle}_topping").id for bottle in BOTTLES}
+        self._half_length_m = {name: _axis_half_m(scene.objects[name]) for name in self.graspable}
+        self._shown_geoms: dict[str, list[int]] = {}
+        for obj in scene.objects.values():
+            for part in obj.parts:
+                if part.shown_by:
+                    geom = model.geom(f"{obj.name}_{part.name}").id
+                    self._shown_geoms.setdefault(part.shown_by, []).append(geom)
         self._gripper_actuators = {
             arm.name: [model.actuator(a).id for a in arm.gripper_actuators] for arm in robot.arms
         }
@@ -95,7 +111,7 @@ class KitchenSim:
         self._origins: dict[str, FloatArray] = {}
         self._used: set[str] = set()
         self._renderers: dict[tuple[int, int], SceneRenderer] = {}
-        objects = (PIZZA, *BOTTLES)
+        objects = self.objects
         self.state = BodyState(
             model,
             data,
@@ -130,17 +146,15 @@ class KitchenSim:
         description = robot or rodyman()
         scene = scene or load_scene(shipped_ltm("pizza.scene.toml"))
         positions = draw_positions(scene, seed, fixed_m=object_positions)
+        spec, table = scene_spec(description, scene, positions)
         for name, position in positions.items():
-            if not on_table(position):
+            if not table.holds(position):
                 raise InputError(f"{name} at {np.round(position[:2], 3)} is not on the table")
             if _overlapping(scene, name, position, positions):
                 raise InputError(f"{name} at {np.round(position[:2], 3)} overlaps another object")
-        spec = _kitchen_spec(description)
-        for name, position in positions.items():
-            spec.body(name).pos = position
         model = spec.compile()
         data = mujoco.MjData(model)
-        kitchen = cls(model, data, description, settings or KitchenSettings(), scene)
+        kitchen = cls(model, data, description, settings or KitchenSettings(), scene, table)
         kitchen._go_home()
         return kitchen
 
@@ -161,14 +175,13 @@ class KitchenSim:
             if became.binding.predicate.name == "poured_onto":
                 poured = became.of["object"]
                 self._used.add(poured)
-                if poured in self._topping_geom:
-                    self.model.geom_rgba[self._topping_geom[poured], 3] = 1.0
+                self.model.geom_rgba[self._shown_geoms.get(poured, []), 3] = 1.0
 
     def set_gripper(self, arm: str, closed: bool) -> str | None:
-        """Close or open ``arm``'s gripper; returns the bottle it now holds (``None`` if empty).
+        """Close or open ``arm``'s gripper; returns the object it now holds (``None`` if empty).
 
-        Closing within the grasp tolerance of a free bottle grasps the nearest one; opening
-        releases what the hand holds.
+        Closing within the grasp tolerance of a graspable object grasps the nearest one;
+        opening releases what the hand holds.
         """
         description = self.robot.arm(arm)
         value = description.gripper_closed if closed else description.gripper_open
@@ -176,13 +189,13 @@ class KitchenSim:
         if not closed:
             self._release(arm)
         elif arm not in self._held:
-            bottle = self._graspable(arm)
-            if bottle is not None:
-                self._grasp(arm, bottle)
+            name = self._graspable(arm)
+            if name is not None:
+                self._grasp(arm, name)
         return self._held.get(arm)
 
     def held(self, arm: str) -> str | None:
-        """The bottle ``arm`` holds, ``None`` if its hand is free."""
+        """The object ``arm`` holds, ``None`` if its hand is free."""
         self.robot.arm(arm)
         return self._held.get(arm)
 
@@ -200,11 +213,11 @@ class KitchenSim:
         found = {
             arm.name: self.data.xpos[self._body[arm.hand_body]].copy() for arm in self.robot.arms
         }
-        found.update({name: self.data.xpos[self._body[name]].copy() for name in (PIZZA, *BOTTLES)})
+        found.update({name: self.data.xpos[self._body[name]].copy() for name in self.objects})
         return found
 
     def object_pose(self, name: str) -> Pose:
-        """Pose of object ``name`` (a bottle or the pizza) or of a hand frame body."""
+        """Pose of object ``name`` of the scene or of a hand frame body."""
         if name not in self._body:
             raise InputError(f"no kitchen object {name!r}; objects: {', '.join(self._body)}")
         body = self._body[name]
@@ -214,9 +227,9 @@ class KitchenSim:
         """Pose of ``arm``'s hand frame (x approach, y finger closing, z = x cross y)."""
         return self.object_pose(self.robot.arm(arm).hand_body)
 
-    def bottle_tilt_rad(self, bottle: str) -> float:
-        """Angle (rad) between ``bottle``'s axis and the world's vertical."""
-        axis_z = self.data.xmat[self._body[bottle]].reshape(3, 3)[2, 2]
+    def bottle_tilt_rad(self, name: str) -> float:
+        """Angle (rad) between object ``name``'s axis and the world's vertical."""
+        axis_z = self.data.xmat[self._body[name]].reshape(3, 3)[2, 2]
         return float(np.arccos(np.clip(axis_z, -1.0, 1.0)))
 
     def render(self, camera: str | None = None, width: int = 640, height: int = 480) -> np.ndarray:
@@ -244,19 +257,21 @@ class KitchenSim:
         mujoco.mj_forward(self.model, self.data)
 
     def _graspable(self, arm: str) -> str | None:
-        """The free bottle whose axis segment is nearest the hand, if within tolerance."""
+        """The graspable object, not held, whose axis segment (its own z axis between its
+        bottom and top; a sphere's centre) is nearest the hand, if within tolerance."""
         hand = self.data.xpos[self._body[self.robot.arm(arm).hand_body]]
         best, best_distance = None, self.settings.grasp_tolerance_m
-        for bottle in BOTTLES:
-            if bottle in self._held.values():
+        for name in self.graspable:
+            if name in self._held.values():
                 continue
-            body = self._body[bottle]
+            body = self._body[name]
             axis = self.data.xmat[body].reshape(3, 3)[:, 2]
             offset = hand - self.data.xpos[body]
-            along = float(np.clip(offset @ axis, -BOTTLE_HEIGHT_M / 2, BOTTLE_HEIGHT_M / 2))
+            half = self._half_length_m[name]
+            along = float(np.clip(offset @ axis, -half, half))
             distance = float(np.linalg.norm(offset - along * axis))
             if distance <= best_distance:
-                best, best_distance = bottle, distance
+                best, best_distance = name, distance
         return best
 
     def _grasp(self, arm: str, bottle: str) -> None:
@@ -272,7 +287,7 @@ class KitchenSim:
         self.model.eq_data[weld, 3:6] = rotation.T @ (self.data.xpos[body] - self.data.xpos[hand])
         self.model.eq_data[weld, 6:10] = relative_quat
         self.data.eq_active[weld] = 1
-        self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _HELD_CONAFFINITY
+        self.model.geom_conaffinity[self._grasp_geoms[bottle]] = _HELD_CONAFFINITY
         self._origins[bottle] = self.data.xpos[body].copy()
         self._held[arm] = bottle
 
@@ -281,7 +296,7 @@ class KitchenSim:
         if bottle is None:
             return
         self.data.eq_active[self._weld[(arm, bottle)]] = 0
-        self.model.geom_conaffinity[self._bottle_geoms[bottle]] = _OBJECT_CONAFFINITY
+        self.model.geom_conaffinity[self._grasp_geoms[bottle]] = OBJECT_CONAFFINITY
 
 
 def _overlapping(
@@ -297,25 +312,8 @@ def _overlapping(
     )
 
 
-def _kitchen_spec(robot: RobotDescription) -> mujoco.MjSpec:
-    """The kitchen scene with ``robot`` included and one inactive weld per (arm, bottle)."""
-    text = robot_file("kitchen.xml").read_text(encoding="utf-8")
-    include = 'file="rodyman.xml"'
-    if include not in text:
-        raise InputError(f"kitchen.xml must include the robot with <include {include}/>")
-    spec = mujoco.MjSpec.from_string(text.replace(include, f'file="{robot.model_file.resolve()}"'))
-    for arm in robot.arms:
-        for bottle in BOTTLES:
-            weld = spec.add_equality(
-                name=f"{arm.name}_{bottle}",
-                type=mujoco.mjtEq.mjEQ_WELD,
-                name1=arm.hand_body,
-                name2=bottle,
-                objtype=mujoco.mjtObj.mjOBJ_BODY,
-                active=False,
-            )
-            data = np.zeros(len(weld.data))
-            data[6] = 1.0  # identity relative quaternion until a grasp sets the real one
-            data[10] = 1.0  # torque scale
-            weld.data = data
-    return spec
+def _axis_half_m(obj: ObjectSpec) -> float:
+    """Half the length of the segment a hand grasps an object along (0 for a sphere)."""
+    if obj.shape is not None and obj.shape.kind is ShapeKind.SPHERE:
+        return 0.0
+    return obj.half_height_m

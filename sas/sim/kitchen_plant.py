@@ -17,14 +17,6 @@ from sas.execution.shared_area import SharedArea
 from sas.robot.controller import WholeBodyController
 from sas.sim.grasping import clear_approach
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import (
-    BOTTLE_HEIGHT_M,
-    BOTTLE_RADIUS_M,
-    BOTTLES,
-    PIZZA,
-    PIZZA_RADIUS_M,
-    TABLE_TOP_Z_M,
-)
 from sas.sim.world_settings import MujocoWorldSettings
 from sas.world.behaviour import Behaviour
 
@@ -67,20 +59,22 @@ class KitchenPlant:
     def taken_from(self, name: str) -> FloatArray:
         if name not in self._taken_from:
             raise InputError(
-                f"{name} is not something a hand takes (bottles: {', '.join(BOTTLES)})"
+                f"{name} is not something a hand takes "
+                f"(graspable: {', '.join(self.kitchen.graspable)})"
             )
         return self._taken_from[name].copy()
 
     def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:
-        """From the arm's shoulder to the target; for a bottle, the side-grasp approach whose
-        corridor is clearest of the other standing bottles (:func:`sas.sim.grasping.
-        clear_approach`, turned by at most 60 degrees), so the palm does not come down on a
-        neighbour taught farther away than it stands now."""
+        """From the arm's shoulder to the target; for a graspable object (a bottle), the
+        side-grasp approach whose corridor is clearest of the other standing graspable objects
+        (:func:`sas.sim.grasping.clear_approach`, turned by at most 60 degrees), so the palm
+        does not come down on a neighbour taught farther away than it stands now."""
         shoulder = self._shoulders[arm]
-        if target not in BOTTLES:
+        graspable = self.kitchen.graspable
+        if target not in graspable:
             return heading_rad(np.asarray(origin_m) - shoulder)
         others = [
-            self.object_position(b) for b in BOTTLES if b != target and self.holder(b) is None
+            self.object_position(b) for b in graspable if b != target and self.holder(b) is None
         ]
         try:
             direction = clear_approach(shoulder, origin_m, others)
@@ -89,26 +83,32 @@ class KitchenPlant:
         return heading_rad(direction)
 
     def surroundings(self, arm: str) -> Surroundings:
+        """The standing graspable objects as obstacles; the scene's first fixed object (the
+        pizza) as the disc a carried object passes above (none: only the table)."""
         positions = self.kitchen.positions()
-        obstacles = [positions[b] for b in BOTTLES if self.holder(b) is None]
+        scene = self.kitchen.scene
+        obstacles = [positions[b] for b in self.kitchen.graspable if self.holder(b) is None]
+        support = next((o for o in scene.objects.values() if not o.free), None)
+        table_z = scene.table_height_m
         return Surroundings(
             obstacles_m=np.array(obstacles).reshape(-1, 3),
-            pizza_m=positions[PIZZA],
-            pizza_radius_m=PIZZA_RADIUS_M,
-            table_z_m=TABLE_TOP_Z_M,
+            pizza_m=positions[support.name] if support else np.array([0.0, 0.0, table_z]),
+            pizza_radius_m=support.footprint_radius_m if support else 0.0,
+            table_z_m=table_z,
         )
 
     def carried(self, arm: str) -> Carried | None:
-        bottle = self.kitchen.held(arm)
-        if bottle is None:
+        held = self.kitchen.held(arm)
+        if held is None:
             return None
         hand_m, hand_rotation = self.measured_hand_pose(arm)
-        pose = self.kitchen.object_pose(bottle)
+        pose = self.kitchen.object_pose(held)
+        obj = self.kitchen.scene.objects[held]
         return Carried(
             hand_rotation.T @ (pose.position_m - hand_m),
             hand_rotation.T @ pose.rotation()[:, 2],
-            BOTTLE_HEIGHT_M / 2,
-            BOTTLE_RADIUS_M,
+            obj.half_height_m,
+            obj.footprint_radius_m,
         )
 
     def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
@@ -122,7 +122,11 @@ class KitchenPlant:
         self.controller.clear_target(arm)
 
     def set_gripper(self, arm: str, closed: bool) -> str | None:
-        before = {name: self.object_position(name) for name in BOTTLES if self.holder(name) is None}
+        before = {
+            name: self.object_position(name)
+            for name in self.kitchen.graspable
+            if self.holder(name) is None
+        }
         held = self.kitchen.set_gripper(arm, closed)
         if held is not None and held in before:
             self._taken_from[held] = before[held]

@@ -43,12 +43,6 @@ from sas.robot.controller import WholeBodyController
 from sas.sim.contacts import ArmContactMonitor, link_points
 from sas.sim.kitchen import KitchenSim
 from sas.sim.kitchen_plant import KitchenPlant
-from sas.sim.layout import (
-    BOTTLE_RADIUS_M,
-    BOTTLES,
-    PIZZA,
-    PIZZA_RADIUS_M,
-)
 from sas.sim.work_areas import WorkAreas
 from sas.sim.world_settings import MujocoWorldSettings
 from sas.world.behaviour import Behaviour
@@ -99,9 +93,9 @@ class MujocoWorld(KitchenPlant):
         }
         model = kitchen.model
         self._hand_body = {arm.name: model.body(arm.hand_body).id for arm in kitchen.robot.arms}
-        self._object_body = {name: model.body(name).id for name in (PIZZA, *BOTTLES)}
+        self._object_body = {name: model.body(name).id for name in kitchen.objects}
         start = kitchen.positions()
-        self._taken_from = {name: start[name].copy() for name in BOTTLES}
+        self._taken_from = {name: start[name].copy() for name in kitchen.graspable}
         self._behaviours: dict[str, Behaviour] = {}
         self.withdrawals = Withdrawals(self, work_areas.homes if work_areas is not None else {})
         self.shared_area = SharedArea(
@@ -219,12 +213,14 @@ class MujocoWorld(KitchenPlant):
         self._observers.append(observer)
 
     def move_object(self, name: str, position_m: FloatArray) -> None:
-        """Put bottle ``name`` upright at (x, y) of ``position_m`` (its z is the resting height),
-        at rest, unless a hand holds it: someone moved it on the table."""
+        """Put graspable object ``name`` (a bottle) upright at (x, y) of ``position_m`` (its z
+        is the resting height), at rest, unless a hand holds it: someone moved it on the
+        table."""
         import mujoco
 
-        if name not in BOTTLES:
-            raise InputError(f"no bottle {name!r} to move (bottles: {', '.join(BOTTLES)})")
+        graspable = self.kitchen.graspable
+        if name not in graspable:
+            raise InputError(f"no {name!r} to move (graspable: {', '.join(graspable)})")
         if self.holder(name) is not None:
             return
         model, data = self.kitchen.model, self.kitchen.data
@@ -271,7 +267,9 @@ class MujocoWorld(KitchenPlant):
         shared = self.work_areas.shared() if self.work_areas is not None else ()
         return [
             Spot(name, partial(self.object_position, name), radius)
-            for name, radius in ((PIZZA, PIZZA_RADIUS_M), *((b, BOTTLE_RADIUS_M) for b in BOTTLES))
+            for name, radius in (
+                (o.name, o.footprint_radius_m) for o in self.kitchen.scene.objects.values()
+            )
             if any(area.contains(self.object_position(name)) for area in shared)
         ]
 

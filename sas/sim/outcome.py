@@ -6,9 +6,9 @@ only when, after the objects have settled, the physics also shows that
 
 * every topping the task asks for (``O.used`` in the root's postcondition) was poured onto the
   pizza (the kitchen's pouring: mouth over the pizza disc, tilted, for a second);
-* every bottle stands upright (within ``upright_deg`` of the vertical), free of the hands,
-  within ``place_tolerance_m`` of where it was last taken from (a bottle never taken: of where
-  it stood at the start);
+* every bottle (graspable object) stands upright (within ``upright_deg`` of the vertical),
+  free of the hands, within ``place_tolerance_m`` of where it was last taken from (a bottle
+  never taken: of where it stood at the start);
 * nothing lies on the floor (every object's centre above the table top, over the table);
 * the arms never touched each other (no arm-against-arm contact episode).
 
@@ -23,8 +23,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from sas.sim.layout import BOTTLES, PIZZA, TABLE_TOP_Z_M, on_table
-
 if TYPE_CHECKING:
     from sas.sim.mujoco_world import MujocoWorld
 
@@ -38,10 +36,12 @@ class OutcomeRules:
     settle_s: float = 0.5
 
 
-def required_toppings(postcondition_atoms: Iterable[str]) -> frozenset[str]:
-    """The bottles whose ``O.used`` a postcondition reads."""
+def required_toppings(
+    postcondition_atoms: Iterable[str], graspable: Iterable[str]
+) -> frozenset[str]:
+    """The graspable objects (the bottles) whose ``O.used`` a postcondition reads."""
     wanted = frozenset(atom.removesuffix(".used") for atom in postcondition_atoms)
-    return frozenset(b for b in BOTTLES if b in wanted)
+    return frozenset(b for b in graspable if b in wanted)
 
 
 def physical_failures(
@@ -55,9 +55,9 @@ def physical_failures(
     missing = sorted(set(toppings) - kitchen.used)
     if missing:
         reasons.append(f"not poured onto the pizza: {', '.join(missing)}")
-    for bottle in BOTTLES:
+    for bottle in kitchen.graspable:
         position = world.object_position(bottle)
-        if not _on_table(position):
+        if not _on_table(world, position):
             reasons.append(f"{bottle} is on the floor (centre at z = {position[2]:.2f} m)")
             continue
         holder = world.holder(bottle)
@@ -73,14 +73,16 @@ def physical_failures(
                 f"{bottle} stands {off_m * 100:.1f} cm from where it was taken "
                 f"(tolerance {rules.place_tolerance_m * 100:.0f} cm)"
             )
-    pizza = world.object_position(PIZZA)
-    if not _on_table(pizza):
-        reasons.append(f"the pizza is on the floor (centre at z = {pizza[2]:.2f} m)")
+    for name in kitchen.objects:
+        position = world.object_position(name)
+        if name not in kitchen.graspable and not _on_table(world, position):
+            reasons.append(f"the {name} is on the floor (centre at z = {position[2]:.2f} m)")
     episodes = int(world.contacts.episodes)
     if episodes:
         reasons.append(f"the arms touched each other ({episodes} contact episodes)")
     return tuple(reasons)
 
 
-def _on_table(position_m: np.ndarray) -> bool:
-    return bool(position_m[2] > TABLE_TOP_Z_M) and on_table(position_m)
+def _on_table(world: MujocoWorld, position_m: np.ndarray) -> bool:
+    table = world.kitchen.table
+    return bool(position_m[2] > table.top_z_m) and table.holds(position_m)

@@ -12,11 +12,12 @@ from sas.experiment.recording import SHARED_SPACE, Recorder
 from sas.experiment.trial import Condition, Protocol, TrialConfig, TrialResult, run_trial
 from sas.resources import shipped_ltm
 from sas.scene import draw_positions, load_scene
-from sas.sim.layout import BOTTLES
 from sas.viz.run_timeline import read_timeline
 from sas.wm.alive import RunOutcome
 
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+
+BOTTLES = ("tomato", "oil", "cheese", "basil")  # the pizza scene's bottles
 
 
 def _symbolic(look_ahead: bool = True) -> TrialConfig:

@@ -17,11 +17,13 @@ from sas.faults.actuator import actuator_for
 from sas.faults.mujoco_actuator import MujocoActuator
 from sas.ltm import LTM, load_ltm
 from sas.scene import Scene, load_scene, scene_path_for
-from sas.sim.layout import BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 from sas.sim.mujoco_world import MujocoWorld
 from sas.teaching import TEACH_SEED
 from sas.teaching.teach import teach_pizza
 from sas.world.factory import WorldRequest, make_world
+
+BOTTLE_HEIGHT_M = 0.18  # the pizza scene's bottles
+TABLE_TOP_Z_M = 0.75  # the room's table top
 
 
 @pytest.fixture(scope="module")

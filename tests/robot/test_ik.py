@@ -19,11 +19,13 @@ from sas.robot.model import RobotModel
 from sas.robot.tasks.joint_range import JointRangeTask
 from sas.scene import load_scene
 from sas.sim.grasping import side_grasp_rotation
-from sas.sim.layout import BOTTLE_HEIGHT_M, TABLE_TOP_Z_M
 
 ONE_DEGREE = np.deg2rad(1.0)
 
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+
+BOTTLE_HEIGHT_M = 0.18  # the pizza scene's bottles
+TABLE_TOP_Z_M = 0.75  # the room's table top
 
 
 @st.composite

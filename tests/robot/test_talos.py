@@ -18,8 +18,9 @@ from sas.robot.description import ARM_DOF, RobotDescription
 from sas.robot.model import JointMap, RobotModel, joint_order_mismatches
 from sas.robot.talos import TalosNotInstalledError, convert_talos, talos
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES
 from tests.sim.scripted_pour import pick_and_pour
+
+BOTTLES = ("tomato", "oil", "cheese", "basil")  # the pizza scene's bottles
 
 
 @pytest.fixture(scope="module")

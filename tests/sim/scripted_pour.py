@@ -17,10 +17,12 @@ from sas.arrays import FloatArray
 from sas.robot.controller import WholeBodyController
 from sas.sim.grasping import clear_approach, reachable_pour_pose, side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA
 
 #: Height (m) a held bottle is lifted by before it moves: its bottom clears the others' caps.
 LIFT_M = 0.25
+
+BOTTLES = ("tomato", "oil", "cheese", "basil")  # the pizza scene's bottles
+PIZZA = "pizza"
 
 
 @dataclass

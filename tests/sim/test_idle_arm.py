@@ -9,13 +9,14 @@ from sas.execution.withdrawal import Withdrawals
 from sas.resources import shipped_ltm
 from sas.scene import draw_positions, load_scene
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.work_areas import WorkAreas
 
 SEED = 82  # the pizza at the inner edge of the central area, the oil next to it
 
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+
+PIZZA = "pizza"
 
 
 def _world(arms: tuple[str, ...]) -> MujocoWorld:

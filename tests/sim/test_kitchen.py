@@ -13,11 +13,13 @@ from sas.robot.model import RobotModel
 from sas.scene import draw_positions, load_scene
 from sas.sim.grasping import clear_approach, reachable_pour_pose, side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
-from sas.sim.layout import BOTTLES, PIZZA
 
 from .scripted_pour import LIFT_M, hold, move_to, pick_and_pour
 
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+
+BOTTLES = ("tomato", "oil", "cheese", "basil")  # the pizza scene's bottles
+PIZZA = "pizza"
 
 
 @pytest.fixture(scope="module")
@@ -116,8 +118,8 @@ def test_scripted_pick_and_pour_sets_taken_then_used() -> None:
     assert "right.oil.taken" in facts["poured"] and "oil.used" in facts["poured"]
     assert facts["released"] == {"oil.used", "left.hand.free", "right.hand.free"}
     assert kitchen.used == {"oil"}
-    assert kitchen.model.geom_rgba[kitchen.model.geom("oil_topping").id, 3] == 1.0
-    assert kitchen.model.geom_rgba[kitchen.model.geom("basil_topping").id, 3] == 0.0
+    assert kitchen.model.geom_rgba[kitchen.model.geom("pizza_oil_topping").id, 3] == 1.0
+    assert kitchen.model.geom_rgba[kitchen.model.geom("pizza_basil_topping").id, 3] == 0.0
 
 
 def test_a_held_bottle_upright_is_never_used() -> None:

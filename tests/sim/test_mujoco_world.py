@@ -23,13 +23,14 @@ from sas.primitives.rotations import rotation_about_z
 from sas.resources import shipped_ltm
 from sas.scene import load_scene
 from sas.sim.factory import from_request
-from sas.sim.layout import PIZZA
 from sas.sim.mujoco_world import MujocoWorld
 from sas.world.factory import WorldRequest, make_world
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
 from tests.experiment.learned_task import seed_with, teach_topping
 
 TASK = "add(left,tomato)"
+
+PIZZA = "pizza"
 
 
 @pytest.fixture(scope="module")
@@ -95,7 +96,7 @@ def test_a_learned_topping_is_executed_and_its_facts_come_from_physics(
     assert result.status.value == "done", result.reason
     kitchen = world.kitchen
     assert kitchen.used == {"tomato"}  # poured over the pizza, as the physics saw it
-    assert kitchen.model.geom_rgba[kitchen.model.geom("tomato_topping").id, 3] == 1.0
+    assert kitchen.model.geom_rgba[kitchen.model.geom("pizza_tomato_topping").id, 3] == 1.0
     assert kitchen.held("left") is None and "left.hand.free" in world.facts()
     end_m = world.object_position("tomato")
     assert np.linalg.norm(end_m[:2] - start_m[:2]) < 0.03  # put back where it was taken

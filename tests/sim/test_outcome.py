@@ -12,11 +12,12 @@ from sas.executive import Executive, ExecutiveConfig, run_until_done
 from sas.ltm import LTM, load_ltm
 from sas.resources import shipped_ltm
 from sas.scene import load_scene
-from sas.sim.layout import TABLE_Y_M
 from sas.sim.mujoco_world import MujocoWorld
 from sas.sim.outcome import physical_failures, required_toppings
 from sas.world.factory import WorldRequest, make_world
 from tests.experiment.learned_task import seed_with, teach_topping
+
+TABLE_Y_M = (-0.6, 0.6)  # the room's table top
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +42,8 @@ def _tip(world: MujocoWorld, bottle: str, angle_rad: float) -> None:
 
 def test_the_toppings_a_task_needs_are_read_from_its_postcondition() -> None:
     atoms = {"tomato.used", "oil.used", "left.hand.free", "pizza.used"}
-    assert required_toppings(atoms) == {"tomato", "oil"}
+    bottles = ("tomato", "oil", "cheese", "basil")
+    assert required_toppings(atoms, bottles) == {"tomato", "oil"}
 
 
 def test_a_run_that_put_its_bottle_back_succeeds(learned: LTM) -> None:
