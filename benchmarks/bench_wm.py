@@ -40,6 +40,7 @@ import py_trees
 
 from sas.executive import Executive
 from sas.ltm import LTM, ltm_from_text
+from sas.predicates.binding import HandFacts
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 
 LEAVES = 10
@@ -83,6 +84,10 @@ class BenchWorld:
     @property
     def arms(self) -> tuple[str, ...]:
         return self._arms
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        return HandFacts()  # nothing is ever held
 
     def time_s(self) -> float:
         return self._step * 0.01

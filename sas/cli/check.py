@@ -1,8 +1,11 @@
 """``sas check FILE...``: run the static checks of the schema language on each file.
 
 Each FILE is loaded as its own LTM (with its includes) and every diagnostic is printed as
-``FILE:LINE:COL: error|warning: message`` with the source line and a caret. Exit status 0 when no
-file has an error (warnings allowed), 1 when some file has one, 2 when a file cannot be read.
+``FILE:LINE:COL: error|warning: message`` with the source line and a caret. The facts a releaser
+may wait for without a postcondition making them are those its scene declares (``--scene``, or
+the ``.scene.toml`` next to the file or shipped with its name; the default bindings if none).
+Exit status 0 when no file has an error (warnings allowed), 1 when some file has one, 2 when a
+file cannot be read.
 """
 
 from __future__ import annotations
@@ -18,6 +21,9 @@ def register(subparsers: Any) -> None:
         description="Report every error and warning of each .schema file.",
     )
     parser.add_argument("files", nargs="+", metavar="FILE", help=".schema file to check")
+    parser.add_argument(
+        "--scene", metavar="FILE.scene.toml", help="scene of every FILE (default: each one's own)"
+    )
     parser.set_defaults(handler=run)
 
 
@@ -28,8 +34,9 @@ def run(args: argparse.Namespace) -> int:
 
     errors = warnings = 0
     for file in args.files:
+        declared = declared_facts(file, args.scene)
         with bulk_allocation(source_chars([file])):
-            _, diagnostics = check(load_files([file]))
+            _, diagnostics = check(load_files([file]), declared)
         for diagnostic in diagnostics:
             print(diagnostic)
             if diagnostic.severity is Severity.ERROR:
@@ -38,3 +45,16 @@ def run(args: argparse.Namespace) -> int:
                 warnings += 1
     print(f"{len(args.files)} file(s) checked: {errors} error(s), {warnings} warning(s)")
     return 1 if errors else 0
+
+
+def declared_facts(file: str, scene: str | None) -> tuple[str, ...]:
+    """The facts the scene of ``file`` declares (the default bindings' if it has none)."""
+    from sas.errors import InputError
+    from sas.ltm.shapes import DEFAULT_DECLARED
+    from sas.scene import load_scene, scene_path_for
+
+    try:
+        path = scene_path_for(file, scene)
+    except InputError:
+        return DEFAULT_DECLARED
+    return load_scene(path).declared_facts()

@@ -64,9 +64,9 @@ class Holder:
     """Who holds a resource: a running behaviour (node, task, arm), a hand, or a job it is
     promised to (node, task, arm, and ``why``).
 
-    An object in a hand (the world reports ``<arm>.<obj>.taken``) is held by that arm for as
-    long as it is in the hand: behaviours of the other arm cannot get it, the holding arm's can.
-    So is a promised object.
+    An object in a hand (the world reports the fact its scene binds to ``held``, the pizza's
+    ``<arm>.<obj>.taken``) is held by that arm for as long as it is in the hand: behaviours of
+    the other arm cannot get it, the holding arm's can. So is a promised object.
     """
 
     kind: HoldKind

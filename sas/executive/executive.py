@@ -92,6 +92,7 @@ class Executive:
         self._targets_for = (-1, -1)
         self._object_moves = 0
         self._in_hand: dict[str, str] = {}
+        self._hand_facts = world.hand_facts
         self._running: dict[str, int] = {}
         self._held_running: dict[Resource, Holder] = {}
         #: Per arm (declaration order), the node id of its running behaviour or NONE.
@@ -238,15 +239,11 @@ class Executive:
         return inputs, ended
 
     def _hand_fact(self, fact: str) -> tuple[str, str] | None:
-        """(arm, object) of an ``<arm>.<object>.taken`` fact of this run's arms and objects."""
-        parts = fact.split(".")
-        if (
-            len(parts) == 3
-            and parts[2] == "taken"
-            and parts[0] in self._arm_order
-            and parts[1] in self._object_index
-        ):
-            return parts[0], parts[1]
+        """(arm, object) of a fact saying one of this run's arms holds one of its objects (the
+        world's :attr:`~sas.world.protocol.World.hand_facts`, e.g. ``left.tomato.taken``)."""
+        held = self._hand_facts.held_in(fact)
+        if held is not None and held[0] in self._arm_order and held[1] in self._object_index:
+            return held
         return None
 
     def _read_positions(self, moved: Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:

@@ -81,7 +81,8 @@ def nominal_run(ltm: LTM, scene: Scene, seed: int, world_name: str) -> Nominal:
                 spans.append(Span(action, arm, target, held, start_s, report.time_s))
         facts = executive.facts()
         for spec in report.started:
-            held = next((b for b in SUBJECTS if f"{spec.arm}.{b}.taken" in facts), None)
+            holding = world.hand_facts.holding_fact
+            held = next((b for b in SUBJECTS if holding(spec.arm, b) in facts), None)
             open_spans[spec.node_id] = (spec.action, spec.arm, spec.target, held, report.time_s)
 
     run = supervise(executive, step_s(world_name), on_report=record)

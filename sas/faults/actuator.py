@@ -41,8 +41,9 @@ class FaultActuator(Protocol):
 class SymbolicActuator:
     """Faults on a :class:`~sas.world.symbolic.SymbolicWorld`, through its outside events.
 
-    A drop makes ``A.O.taken`` false (the world sets the object on the table under the hand) and
-    gives the arm back the facts it had at the start (``A.hand.free`` in the pizza scene). A
+    A drop makes the holding fact false (the scene's ``held`` binding, ``A.O.taken`` in the
+    pizza scene: the world sets the object on the table under the hand) and gives the arm back
+    the facts it had at the start (``A.hand.free`` in the pizza scene). A
     removed object needs nothing here: the injector hides it and refuses behaviours that use it.
     """
 
@@ -53,7 +54,9 @@ class SymbolicActuator:
         self.world.move_object(name, position_m)
 
     def drop_object(self, arm: str, name: str) -> None:
-        self.world.set_fact(f"{arm}.{name}.taken", False)
+        holding = self.world.hand_facts.holding_fact(arm, name)
+        if holding is not None:
+            self.world.set_fact(holding, False)
         for fact in self.world.scene.arms[arm].facts:
             self.world.set_fact(fact.replace("{A}", arm), True)
 

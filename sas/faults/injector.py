@@ -34,6 +34,7 @@ from sas.faults.spec import (
     Unreachable,
     fault_str,
 )
+from sas.predicates.binding import HandFacts
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World, WorldChanges
 
 
@@ -80,6 +81,10 @@ class FaultInjector:
     @property
     def arms(self) -> tuple[str, ...]:
         return self.inner.arms
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        return self.inner.hand_facts
 
     def time_s(self) -> float:
         return self.inner.time_s()
@@ -277,8 +282,10 @@ class FaultInjector:
         return ""
 
     def _holder(self, obj: str | None) -> str | None:
+        if obj is None:
+            return None
         facts = self.inner.facts()
         for arm in self.inner.arms:
-            if f"{arm}.{obj}.taken" in facts:
+            if self.inner.hand_facts.holding_fact(arm, obj) in facts:
                 return arm
         return None

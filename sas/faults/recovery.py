@@ -69,7 +69,7 @@ class Retargeter:
             target = spec.target if spec is not None else None
             if target is None or target not in moved or node_id not in self._aimed_at:
                 continue
-            if f"{arm}.{target}.taken" in facts:
+            if self.executive.world.hand_facts.holding_fact(arm, target) in facts:
                 continue  # carried by its own hand: it moves with the reach
             position = moved[target]
             if np.linalg.norm(position - self._aimed_at[node_id]) > RETARGET_TOLERANCE_M:

@@ -17,8 +17,10 @@ Each check reports :class:`~sas.ltm.diagnostics.Diagnostic` values at exact sour
   true (a leaf's postcondition is what it makes true; a primitive's effect is in the scene file,
   so a subtree with a primitive is assumed able to make anything true);
 * releaser nothing makes true (warning) - a releaser atom whose shape (variables as wildcards)
-  matches no atom of any postcondition in the LTM and none of :data:`WORLD_FACT_SHAPES`: a typo
-  such as ``A.cup.takn`` would otherwise leave its subtask waiting for ever.
+  matches no atom of any postcondition in the LTM and no fact the scene declares (its fact
+  bindings, arms' starting facts and verbs' effects; :data:`~sas.ltm.shapes.DEFAULT_DECLARED`
+  without a scene); the warning lists what is declared. A typo such as ``A.cup.takn`` would
+  otherwise leave its subtask waiting for ever.
 
 All checks are linear in the size of the files (each body item is unified only with the heads of
 its functor/arity; the descendant-atom sets are capped at :data:`MAX_TRACKED_ATOMS` shapes;
@@ -51,10 +53,11 @@ from sas.ltm.index import task_key
 from sas.ltm.loader import LoadedFiles
 from sas.ltm.repository import LTM
 from sas.ltm.shapes import (
-    WORLD_FACT_SHAPES,
+    DEFAULT_DECLARED,
     AtomShape,
     ShapeIndex,
     atom_shape,
+    declared_shapes,
     unreachable_atoms,
 )
 from sas.ltm.unify import canonical_str, variable_names, variables
@@ -63,13 +66,16 @@ from sas.ltm.unify import canonical_str, variable_names, variables
 MAX_TRACKED_ATOMS = 64
 
 
-def check(loaded: LoadedFiles) -> tuple[LTM | None, list[Diagnostic]]:
-    """Build the LTM of ``loaded`` and run every check; (None, diagnostics) on syntax errors."""
+def check(
+    loaded: LoadedFiles, declared: tuple[str, ...] = DEFAULT_DECLARED
+) -> tuple[LTM | None, list[Diagnostic]]:
+    """Build the LTM of ``loaded`` and run every check; (None, diagnostics) on syntax errors.
+    ``declared``: the fact templates the world makes true by itself (the scene's)."""
     diagnostics = list(loaded.diagnostics)
     if any(d.is_error for d in diagnostics):
         return None, _sorted(diagnostics, loaded)
     ltm = LTM(loaded.files, loaded.sources)
-    checker = _Checker(ltm, SourceLines(loaded.sources))
+    checker = _Checker(ltm, SourceLines(loaded.sources), declared)
     diagnostics.extend(checker.run())
     diagnostics = _sorted(diagnostics, loaded)
     ltm.diagnostics = tuple(diagnostics)
@@ -106,8 +112,9 @@ def _subterms(term: Term) -> Iterator[Term]:
 class _Checker:
     """One run of every check over one LTM; findings accumulate in ``found``."""
 
-    def __init__(self, ltm: LTM, lines: SourceLines) -> None:
+    def __init__(self, ltm: LTM, lines: SourceLines, declared: tuple[str, ...]) -> None:
         self.ltm = ltm
+        self.world_facts = declared
         self.lines = lines
         self.found: list[Diagnostic] = []
         #: For each schema (by position), its body items with the schemata each one matches.
@@ -360,7 +367,8 @@ class _Checker:
     # ---------------------------------------------------------------------- releasers
     def _check_releasers(self) -> None:
         """Warn about releaser atoms that no postcondition (nor the world) can make true."""
-        made = ShapeIndex(WORLD_FACT_SHAPES)
+        made = ShapeIndex(declared_shapes(self.world_facts))
+        listed = ", ".join(self.world_facts) or "nothing"
         for schema in self.ltm.schemas:
             for node in _conditions(schema.postcondition):
                 if isinstance(node, Atom):
@@ -378,5 +386,6 @@ class _Checker:
                         self.warning(
                             node,
                             f"nothing makes '{condition_str(node)}' true: no postcondition in "
-                            "the LTM mentions it (a typo?)",
+                            f"the LTM mentions it and the scene does not declare it (declared: "
+                            f"{listed}; a typo?)",
                         )

@@ -1,6 +1,7 @@
 """Atom shapes: atoms with their variables generalised away, and an index that matches them.
 
-The checks (:mod:`sas.ltm.checks`) ask whether some postcondition, or the world, can make a
+The checks (:mod:`sas.ltm.checks`) ask whether some postcondition, or the world (what the
+scene declares: its fact bindings, its arms' starting facts, its verbs' effects), can make a
 releaser's atom true, by shape: ``A.O.taken`` -> ``(None, None, "taken")``, where ``None``
 matches anything.
 """
@@ -8,19 +9,27 @@ matches anything.
 from __future__ import annotations
 
 from sas.language.ast import And, Atom, Condition, Const, Or
+from sas.predicates.binding import DEFAULT_FACTS, FactTemplate
 
 #: An atom with its variables generalised away: ``A.O.taken`` -> ``(None, None, "taken")``.
 AtomShape = tuple[str | None, ...]
 
-#: Facts the shipped worlds report by themselves, whatever the LTM's postconditions say (the
-#: symbolic world's default behaviours in :mod:`sas.scene`, the MuJoCo kitchen's physics):
-#: ``A.hand.free`` (holds at the start), ``A.O.taken`` and ``O.used``. A releaser may wait for
-#: them even when no postcondition mentions them.
-WORLD_FACT_SHAPES: tuple[AtomShape, ...] = (
-    (None, "hand", "free"),
-    (None, None, "taken"),
-    (None, "used"),
-)
+#: What a world declares when no scene is given: the fact shapes of the default bindings
+#: (:data:`~sas.predicates.binding.DEFAULT_FACTS`), ``{A}.hand.free`` and ``{A}.{O}.taken``.
+DEFAULT_DECLARED: tuple[str, ...] = tuple(DEFAULT_FACTS)
+
+
+def declared_shapes(templates: tuple[str, ...]) -> tuple[AtomShape, ...]:
+    """The shapes of fact templates such as ``{A}.{O}.taken`` (a malformed one matches
+    nothing)."""
+    shapes = []
+    for text in templates:
+        try:
+            shapes.append(FactTemplate.parse(text).shape)
+        except ValueError:
+            continue
+    return tuple(shapes)
+
 
 #: Atoms of at most this many parts are indexed by every subset of their parts (2**n keys);
 #: longer ones, which the language allows but no task uses, are compared one by one.

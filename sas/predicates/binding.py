@@ -191,6 +191,21 @@ class FactBindings:
         return HandFacts(holding, free)
 
 
+#: The bindings of a scene that declares none: holding and a free hand, as the shipped worlds
+#: have always named them.
+DEFAULT_FACTS: Mapping[str, Mapping[str, str]] = {
+    "{A}.hand.free": {"predicate": "hand_free"},
+    "{A}.{O}.taken": {"predicate": "held"},
+}
+
+
+def default_bindings() -> FactBindings:
+    """The bindings of :data:`DEFAULT_FACTS`."""
+    return read_bindings(
+        Fields({"facts": DEFAULT_FACTS}, "the default fact bindings").table("facts")
+    )
+
+
 def bindings_to_data(bindings: FactBindings) -> dict[str, dict[str, object]]:
     """The bindings as the ``[facts]`` table's data (inverse of :func:`read_bindings`)."""
     data: dict[str, dict[str, object]] = {}

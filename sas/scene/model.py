@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sas.predicates import FactBindings, HandFacts
+from sas.predicates.binding import FactBindings, HandFacts, default_bindings
 from sas.predicates.state import Geometry, ShapeKind
 
 
@@ -191,7 +191,9 @@ class Scene:
     """A whole scene: table, areas, arms, objects, action effects, teaching layouts and the
     ``[facts]`` bindings (:mod:`sas.predicates.binding`): which predicate makes each fact
     shape true in a world with a physical state (MuJoCo, the teaching world), and which shapes
-    mean "arm A holds O" and "A's hand is free" (:attr:`hand_facts`) everywhere."""
+    mean "arm A holds O" and "A's hand is free" (:attr:`hand_facts`) everywhere. A scene
+    without a ``[facts]`` table gets :data:`sas.predicates.binding.DEFAULT_FACTS`
+    (``{A}.hand.free`` and ``{A}.{O}.taken``)."""
 
     areas: Mapping[str, Area]
     arms: Mapping[str, ArmSpec]
@@ -205,12 +207,21 @@ class Scene:
     at_m: float = 0.02
     source: str = field(default="", compare=False)
     teaching: Mapping[str, TeachingLayout] = field(default_factory=dict)
-    facts: FactBindings = field(default_factory=FactBindings)
+    facts: FactBindings = field(default_factory=default_bindings)
 
     @property
     def hand_facts(self) -> HandFacts:
         """Which facts mean holding and a free hand (from the ``[facts]`` bindings)."""
         return self.facts.hand_facts
+
+    def declared_facts(self) -> tuple[str, ...]:
+        """The fact templates this scene can make true by itself: its bindings, its arms'
+        starting facts and its verbs' effects (what ``sas check`` accepts in a releaser)."""
+        found = [b.template.text for b in self.facts]
+        found += [fact for arm in self.arms.values() for fact in arm.facts]
+        for effect in self.actions.values():
+            found += [*effect.adds, *effect.holding_adds]
+        return tuple(dict.fromkeys(found))
 
     def area_of(self, position_m: np.ndarray) -> str | None:
         """Name of the area a position lies over, or ``None``."""

@@ -18,7 +18,7 @@ from typing import Any
 from sas.errors import InputError
 from sas.io.reading import MAX_SCENE_BYTES, read_bounded
 from sas.io.typed import Fields
-from sas.predicates.binding import bindings_to_data, read_bindings
+from sas.predicates.binding import bindings_to_data, default_bindings, read_bindings
 from sas.scene.checks import check_scene
 from sas.scene.model import (
     ActionEffect,
@@ -96,8 +96,7 @@ def scene_to_data(scene: Scene) -> dict[str, Any]:
             for e in scene.actions.values()
         },
     }
-    if len(scene.facts):
-        data["facts"] = bindings_to_data(scene.facts)
+    data["facts"] = bindings_to_data(scene.facts)
     if scene.teaching:
         data["teaching"] = {
             t.arm: {"jitter_m": t.jitter_m}
@@ -130,7 +129,7 @@ def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
         top.number("at_m", 0.02, 0.0, MAX_DISTANCE_M),
         source,
         teaching,
-        read_bindings(top.table("facts")),
+        read_bindings(top.table("facts")) if top.has("facts") else default_bindings(),
     )
     top.done()
     try:

@@ -10,9 +10,10 @@ resulting hand pose goes through the whole-body IK (:class:`~sas.robot.controlle
 WholeBodyController`, both arms and the torso together) to the joint position actuators, over
 2 ms physics steps; a learned grasp or release closes or opens the gripper.
 
-What the executive reads comes from the physics (:class:`~sas.sim.kitchen.KitchenSim`), never
-from what it asked for: ``A.O.taken`` while the weld between hand and bottle is active,
-``A.hand.free`` when it holds nothing, ``O.used`` once the bottle was poured over the pizza.
+What the executive reads comes from the physics (:class:`~sas.sim.kitchen.KitchenSim`, through
+the scene's fact bindings), never from what it asked for: the pizza scene's ``A.O.taken`` while
+the weld between hand and bottle is active, ``A.hand.free`` when it holds nothing, ``O.used``
+once the bottle was poured over the pizza.
 Positions are the hand frames and the objects' bodies; a position is reported as moved when it
 moved by more than ``position_tolerance_m`` since it was last reported.
 
@@ -37,6 +38,7 @@ from sas.execution.behaviours import HandCommand, PrimitiveMotion, Refusal
 from sas.execution.shared_area import SharedArea, Spot
 from sas.execution.withdrawal import Withdrawals
 from sas.language.ast import PrimitiveKind
+from sas.predicates.binding import HandFacts
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.robot.controller import WholeBodyController
@@ -124,6 +126,10 @@ class MujocoWorld(KitchenPlant):
     def arms(self) -> tuple[str, ...]:
         return self._arms
 
+    @property
+    def hand_facts(self) -> HandFacts:
+        return self.kitchen.fact_bindings.hand_facts
+
     def time_s(self) -> float:
         return self.kitchen.time_s
 
@@ -142,7 +148,8 @@ class MujocoWorld(KitchenPlant):
         was taken or let go, or moved beyond ``position_tolerance_m``."""
         if self.work_areas is None:
             return frozenset()
-        held = {fact.split(".")[1] for fact in physical if fact.endswith(".taken")}
+        held_in = self.hand_facts.held_in
+        held = {found[1] for fact in physical if (found := held_in(fact)) is not None}
         places = self.kitchen.data.xpos[list(self._object_body.values())]
         for k, name in enumerate(self._object_body):
             if name in held:

@@ -82,9 +82,9 @@ def check_resources(executive: Executive) -> None:
         _require(executive.wm[node_id].arm == arm, f"#{node_id} runs on the wrong arm {arm}")
     in_hand = {}
     for fact in executive.facts():
-        parts = fact.split(".")
-        if len(parts) == 3 and parts[2] == "taken" and parts[0] in executive.arms:
-            in_hand[parts[1]] = parts[0]
+        held = executive.world.hand_facts.held_in(fact)
+        if held is not None and held[0] in executive.arms:
+            in_hand[held[1]] = held[0]
     for node_id in running.values():
         record = executive.wm[node_id]
         for resource in record.resources:

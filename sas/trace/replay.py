@@ -22,6 +22,8 @@ from sas.executive.config import ExecutiveConfig
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 from sas.ltm import ltm_from_text
+from sas.predicates.binding import HandFacts, default_bindings
+from sas.scene import scene_from_data
 from sas.trace.format import cycle_line, outputs_of
 from sas.trace.reader import read_header, read_lines
 from sas.wm.node import NodeInfo
@@ -35,8 +37,9 @@ class TraceMismatchError(SasError):
 class ReplayWorld:
     """A :class:`~sas.world.protocol.World` that plays back the inputs of recorded cycles."""
 
-    def __init__(self, arms: tuple[str, ...]) -> None:
+    def __init__(self, arms: tuple[str, ...], hand_facts: HandFacts | None = None) -> None:
         self._arms = arms
+        self._hand_facts = hand_facts or default_bindings().hand_facts
         self._line: dict[str, Any] = {}
         self._facts: set[str] = set()
         self._positions: dict[str, np.ndarray] = {}
@@ -52,6 +55,11 @@ class ReplayWorld:
     @property
     def arms(self) -> tuple[str, ...]:
         return self._arms
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        """The recorded scene's (:data:`~sas.predicates.binding.DEFAULT_FACTS` if none)."""
+        return self._hand_facts
 
     def time_s(self) -> float:
         return float(self._line.get("t", 0.0))
@@ -107,7 +115,9 @@ class Replayer:
         try:
             ltm = ltm_from_text(header["ltm_text"], f"{source}#ltm")
             config = ExecutiveConfig.from_data(header["config"])
-            self.world = ReplayWorld(tuple(header["world_arms"]))
+            scene = header.get("scene")
+            hands = None if scene is None else scene_from_data(scene, f"{source}#scene").hand_facts
+            self.world = ReplayWorld(tuple(header["world_arms"]), hands)
             self.executive = Executive(ltm, self.world, config, header["task"])
         except _MALFORMED as error:
             raise InputError(f"{source}: malformed trace header: {error!r}") from error

@@ -23,6 +23,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from sas.language.ast import Condition, PrimitiveKind
+from sas.predicates.binding import HandFacts
 
 
 class BehaviourStatus(enum.Enum):
@@ -86,6 +87,11 @@ class World(Protocol):
     @property
     def arms(self) -> tuple[str, ...]:
         """Names of the arms this world has, e.g. ``("left", "right")``."""
+        ...
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        """Which facts mean "arm A holds O" and "A's hand is free" (the scene's bindings)."""
         ...
 
     def time_s(self) -> float:

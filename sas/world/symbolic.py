@@ -6,7 +6,8 @@ origin for a ``moves_to = "origin"`` action such as putting a bottle back) at th
 ``speed_m_s``, dwells ``duration_s``, and then the verb's effects from the scene apply to the
 facts (``take`` adds ``left.tomato.taken`` and removes ``left.hand.free``). So a duration is
 ``distance / speed + duration_s``. An object is carried by the hand of arm ``A`` while the fact
-``A.O.taken`` holds, and is set down on the table below the hand when it stops holding.
+the scene binds to ``held`` (:attr:`~sas.scene.Scene.hand_facts`; the pizza's
+``A.O.taken``) holds, and is set down on the table below the hand when it stops holding.
 
 Learned primitives (paper Sec. III-B) run by their kind, as the shipped scene says: a FOA
 (``moves_to = "approach"``) travels towards its target's work point and stops ``approach_m``
@@ -40,6 +41,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sas.errors import InputError
+from sas.predicates.binding import HandFacts
 from sas.scene import ActionEffect, MoveTarget, Scene, draw_positions
 from sas.scene.placement import all_in_area
 from sas.world.behaviour import Behaviour
@@ -150,6 +152,10 @@ class SymbolicWorld:
     @property
     def arms(self) -> tuple[str, ...]:
         return self._arms
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        return self.scene.hand_facts
 
     def time_s(self) -> float:
         return self._time_s
@@ -413,14 +419,16 @@ class SymbolicWorld:
         return best[1] if best is not None else None
 
     def _holder(self, name: str) -> str | None:
+        holding = self.scene.hand_facts.holding_fact
         for arm in self._arms:
-            if f"{arm}.{name}.taken" in self._facts:
+            if holding(arm, name) in self._facts:
                 return arm
         return None
 
     def _held_by(self, arm: str) -> str | None:
+        holding = self.scene.hand_facts.holding_fact
         for name in self._origins_m:
-            if f"{arm}.{name}.taken" in self._facts:
+            if holding(arm, name) in self._facts:
                 return name
         return None
 

@@ -68,6 +68,7 @@ def test_a_releaser_typo_is_a_located_warning_and_exits_0(
     out = capsys.readouterr().out
     assert (
         f"{path}:5:27: warning: nothing makes 'A.cup.takn' true: no postcondition in the LTM "
-        "mentions it (a typo?)"
+        "mentions it and the scene does not declare it (declared: {A}.hand.free, {A}.{O}.taken; "
+        "a typo?)"
     ) in out
     assert "1 file(s) checked: 0 error(s), 1 warning(s)" in out

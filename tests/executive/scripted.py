@@ -6,6 +6,7 @@ from collections.abc import Iterable, Mapping
 
 import numpy as np
 
+from sas.predicates.binding import HandFacts, default_bindings
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 
 
@@ -36,6 +37,11 @@ class ScriptedWorld:
     @property
     def arms(self) -> tuple[str, ...]:
         return self._arms
+
+    @property
+    def hand_facts(self) -> HandFacts:
+        """A scene's default: ``A.O.taken`` is holding, ``A.hand.free`` a free hand."""
+        return default_bindings().hand_facts
 
     def time_s(self) -> float:
         return self.time

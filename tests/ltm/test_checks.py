@@ -10,8 +10,9 @@ from sas.ltm import SchemaCheckError, load_ltm, ltm_from_text
 from sas.ltm.checks import check
 from sas.ltm.diagnostics import Diagnostic, Severity
 from sas.ltm.loader import load_text
-from sas.ltm.shapes import WORLD_FACT_SHAPES, AtomShape, ShapeIndex
+from sas.ltm.shapes import DEFAULT_DECLARED, AtomShape, ShapeIndex, declared_shapes
 from sas.resources import shipped_ltm
+from sas.scene import load_scene
 
 HEADER = "arms left, right.\nobjects pizza, tomato.\n"
 
@@ -179,7 +180,8 @@ def test_a_releaser_atom_no_postcondition_mentions_is_a_warning_at_the_atom() ->
     )
     assert located(diagnostic) == ("warning", 3, 40)
     assert diagnostic.message == (
-        "nothing makes 'left.tomato.takn' true: no postcondition in the LTM mentions it (a typo?)"
+        "nothing makes 'left.tomato.takn' true: no postcondition in the LTM mentions it and the "
+        "scene does not declare it (declared: {A}.hand.free, {A}.{O}.taken; a typo?)"
     )
 
 
@@ -190,7 +192,7 @@ def test_a_releaser_atom_no_postcondition_mentions_is_a_warning_at_the_atom() ->
         "A.pizza.ready",  # ... and so do the releaser's own variables
         "!left.pizza.ready",  # negated atoms are looked up alike
         "right.hand.free",  # a world fact that holds at the start: no postcondition needed
-        "pizza.used",
+        "right.pizza.taken",  # ... or one a default binding makes (holding)
     ],
 )
 def test_a_releaser_atom_some_postcondition_or_the_world_makes_true_is_fine(
@@ -201,6 +203,18 @@ def test_a_releaser_atom_some_postcondition_or_the_world_makes_true_is_fine(
         "schema(b(A), <>, A.pizza.ready & A.tomato.taken).\n"
     )
     assert findings(body) == []
+
+
+def test_a_releaser_may_wait_for_what_the_scene_declares() -> None:
+    """The pizza scene binds ``{O}.used`` to poured_onto: a releaser may wait for it with no
+    postcondition saying so; without that scene it is a warning listing what is declared."""
+    body = "schema(a, <(b(left), true), (b(A), pizza.used)>, true).\nschema(b(A), <>, true).\n"
+    declared = load_scene(shipped_ltm("pizza.scene.toml")).declared_facts()
+    assert "{O}.used" in declared
+    _, diagnostics = check(load_text(HEADER + body, "t.schema"), declared)
+    assert diagnostics == []
+    (warning,) = findings(body)
+    assert located(warning)[0] == "warning" and "(declared: {A}.hand.free" in warning.message
 
 
 def test_a_negated_releaser_typo_is_found_too() -> None:
@@ -230,7 +244,7 @@ def test_long_atoms_fall_back_to_comparing_one_by_one() -> None:
     index = ShapeIndex((long,))
     assert index.matches((None, *long[1:]))
     assert not index.matches((*long[:-1], "other"))
-    assert ShapeIndex(WORLD_FACT_SHAPES).matches(("left", "cup", "taken"))
+    assert ShapeIndex(declared_shapes(DEFAULT_DECLARED)).matches(("left", "cup", "taken"))
 
 
 def test_load_raises_with_all_diagnostics_and_keeps_warnings_on_success() -> None:
