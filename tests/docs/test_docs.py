@@ -76,3 +76,20 @@ def test_readme_symbolic_commands_run(tmp_path: Path, monkeypatch: pytest.Monkey
     for line in symbolic:
         assert main(shlex.split(line)[1:]) == 0, line
     assert (tmp_path / "wm.png").is_file() and (tmp_path / "gantt.png").is_file()
+
+
+def test_teaching_lists_every_predicate_with_its_roles_and_parameters() -> None:
+    from sas.predicates import PREDICATES
+
+    text = (ROOT / "docs" / "teaching.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| `(\w+)` \| ([\w, ]*) \|\s*(.*?)\s*\| .*\|$", text, re.M)
+    assert rows
+    assert [name for name, _, _ in rows] == list(PREDICATES)
+    for name, roles, parameters in rows:
+        predicate = PREDICATES[name]
+        assert roles.split(", ") == list(predicate.role_names), name
+        assert re.findall(r"`(\w+)` \(", parameters) == [p.name for p in predicate.parameters]
+        for p in predicate.parameters:
+            if p.default is not None:
+                given = re.search(rf"`{p.name}` \(([-\d.]+)\)", parameters)
+                assert given and float(given.group(1)) == p.default, (name, p.name)
