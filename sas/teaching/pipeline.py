@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from sas.errors import InputError
 from sas.language.ast import Term
 from sas.ltm import LTM
+from sas.predicates import FactBindings
 from sas.teaching.arm_manager import HandAction, Segment, SegmentationConfig
 from sas.teaching.binding import Binder, BindingConfig, BindingDecision
 from sas.teaching.events import Command
@@ -80,10 +81,12 @@ def teach_arm(
     binding: BindingConfig | None = None,
     progress: Callable[[int, int], None] | None = None,
     source: str | None = None,
+    facts: FactBindings | None = None,
 ) -> SessionOutcome:
     """Teach ``task`` (from ``base``, abstract or learned) to ``arm`` from one demonstration.
 
-    ``source`` names the demonstration in the learned file (default: the MVNX file).
+    ``source`` names the demonstration in the learned file (default: the MVNX file); ``facts``
+    are the task scene's fact bindings, which make the teaching world's facts.
     """
     abstract = abstract_view(base)
     missing = [name for name in abstract.objects if name not in scene.objects]
@@ -95,7 +98,7 @@ def teach_arm(
     binder = Binder(abstract, task, arm, binding)
     learner = _Learner(binder)
     result = run_session(
-        arm, capture, commands, scene.objects, geometry, segmentation, learner, progress
+        arm, capture, commands, scene.objects, geometry, segmentation, learner, progress, facts
     )
     unbound: list[Item] = list(binder.unbound)
     subtasks = []

@@ -19,6 +19,7 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
+from sas.predicates import FactBindings
 from sas.teaching.arm_manager import ArmManager, Emitted, HandAction, Segment, SegmentationConfig
 from sas.teaching.events import Command, CommandKind
 from sas.teaching.mvnx import MotionCapture
@@ -103,14 +104,16 @@ def run_session(
     config: SegmentationConfig | None = None,
     listener: SessionListener | None = None,
     progress: Callable[[int, int], None] | None = None,
+    facts: FactBindings | None = None,
 ) -> SessionResult:
     """Stream the demonstration of ``arm`` through its arm manager (see the module docstring).
 
     ``objects_m`` gives each object's position at the start (robot base frame). ``progress``
-    is called as ``progress(done, total)`` every second of demonstration.
+    is called as ``progress(done, total)`` every second of demonstration. ``facts``: the task
+    scene's fact bindings (default: the pizza scene's, :func:`sas.teaching.world.pizza_facts`).
     """
     hand = retarget_arm(capture, geometry or RobotGeometry.paper_rodyman(), arm)
-    world = TeachingWorld(objects_m, arms=(arm,))
+    world = TeachingWorld(objects_m, arms=(arm,), facts=facts)
     manager = ArmManager(arm, world.objects, config)
     by_sample = command_samples(commands, hand.times_s, arm, capture.frame_rate_hz)
     positions = hand.positions_m.tolist()
