@@ -36,6 +36,21 @@ def check_scene(scene: Scene) -> None:
     _check_fixed_places(scene)
     _check_room(scene)
     _check_teaching(scene)
+    _check_fact_constants(scene)
+
+
+def _check_fact_constants(scene: Scene) -> None:
+    """A fact binding's constant names an arm, object or area of the scene."""
+    names = {"arm": tuple(scene.arms), "object": tuple(scene.objects), "area": tuple(scene.areas)}
+    for binding in scene.facts:
+        kinds = dict(binding.predicate.roles)
+        for role, is_variable, value in binding.fillers:
+            kind = kinds[role].value
+            if not is_variable and value not in names[kind]:
+                raise ValueError(
+                    f"facts.{binding.template.text!r}.{role}: no {kind} {value!r} "
+                    f"({kind}s: {', '.join(names[kind]) or 'none'})"
+                )
 
 
 def _check_object(scene: Scene, obj: ObjectSpec, known: str) -> None:

@@ -224,3 +224,18 @@ def test_the_areas_of_objects_with_several_must_have_room() -> None:
     )
     with pytest.raises(InputError, match=re.escape("have room for 2 more object(s), not the 3")):
         scene_from_text(text, "full.scene.toml")
+
+
+def test_a_fact_binding_naming_no_object_of_the_scene_is_an_error() -> None:
+    text = shipped_ltm("pizza.scene.toml").read_text(encoding="utf-8")
+    with pytest.raises(
+        InputError, match=r"facts\.'\{O\}\.used'\.onto: no object 'pizzza' \(objects: pizza, tomato"
+    ):
+        scene_from_text(text.replace('onto = "pizza"', 'onto = "pizzza"'), "p.scene.toml")
+    with pytest.raises(InputError, match=r"facts\.'\{O\}\.used'\.tilt_deg: must be in \[0, 180\]"):
+        scene_from_text(text.replace("tilt_deg = 100.0", "tilt_deg = 200.0"), "p.scene.toml")
+    with pytest.raises(InputError, match=r"facts\.'\{O\}\.used': unknown key tilt \(known: for_s"):
+        scene_from_text(text.replace("tilt_deg = 100.0", "tilt = 100.0"), "p.scene.toml")
+    scene = scene_from_text(text, "p.scene.toml")
+    assert scene.hand_facts.holding_fact("left", "oil") == "left.oil.taken"
+    assert scene_from_data(scene_to_data(scene)) == scene
