@@ -50,11 +50,12 @@ def run(args: argparse.Namespace) -> int:
 def declared_facts(file: str, scene: str | None) -> tuple[str, ...]:
     """The facts the scene of ``file`` declares (the default bindings' if it has none)."""
     from sas.errors import InputError
+    from sas.ltm.declared import scene_declared_facts
     from sas.ltm.shapes import DEFAULT_DECLARED
-    from sas.scene import load_scene, scene_path_for
+    from sas.resources import scene_path_for
 
     try:
         path = scene_path_for(file, scene)
     except InputError:
         return DEFAULT_DECLARED
-    return load_scene(path).declared_facts()
+    return scene_declared_facts(path)

@@ -9,7 +9,7 @@ matches anything.
 from __future__ import annotations
 
 from sas.language.ast import And, Atom, Condition, Const, Or
-from sas.predicates.binding import DEFAULT_FACTS, FactTemplate
+from sas.predicates.template import DEFAULT_FACTS, FactTemplate
 
 #: An atom with its variables generalised away: ``A.O.taken`` -> ``(None, None, "taken")``.
 AtomShape = tuple[str | None, ...]

@@ -26,72 +26,15 @@ variables says which fact means "arm A holds object O", and the one whose predic
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from sas.io.typed import Fields
 from sas.predicates.library import PREDICATES, Predicate, RoleKind
+from sas.predicates.template import DEFAULT_FACTS, NAME, VARIABLE, FactTemplate
 
-_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-_VARIABLE = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 #: The longest a binding may make a test wait (for_s), s.
 MAX_FOR_S = 3600.0
-
-
-@dataclass(frozen=True)
-class FactTemplate:
-    """A dotted fact shape such as ``{A}.{O}.taken``: parts that are constants or variables."""
-
-    text: str
-    parts: tuple[tuple[bool, str], ...]  # (is a variable, name)
-
-    @classmethod
-    def parse(cls, text: str) -> FactTemplate:
-        """The template of ``text``; :class:`ValueError` saying why it is no fact shape."""
-        parts: list[tuple[bool, str]] = []
-        for part in text.split("."):
-            variable = _VARIABLE.fullmatch(part)
-            if variable is not None:
-                parts.append((True, variable.group(1)))
-            elif _NAME.fullmatch(part):
-                parts.append((False, part))
-            else:
-                raise ValueError(
-                    f"{text!r} is no fact shape: each dotted part is a name or a {{Variable}}"
-                )
-        return cls(text, tuple(parts))
-
-    @property
-    def variables(self) -> tuple[str, ...]:
-        seen: list[str] = []
-        for is_variable, name in self.parts:
-            if is_variable and name not in seen:
-                seen.append(name)
-        return tuple(seen)
-
-    @property
-    def shape(self) -> tuple[str | None, ...]:
-        """The shape the checker matches atoms with: variables are ``None``."""
-        return tuple(None if is_variable else name for is_variable, name in self.parts)
-
-    def ground(self, values: Mapping[str, str]) -> str:
-        """The fact with every variable replaced by its value."""
-        return ".".join(values[name] if is_var else name for is_var, name in self.parts)
-
-    def match(self, fact: str) -> dict[str, str] | None:
-        """The variables' values if ``fact`` has this shape, else ``None``."""
-        pieces = fact.split(".")
-        if len(pieces) != len(self.parts):
-            return None
-        values: dict[str, str] = {}
-        for piece, (is_variable, name) in zip(pieces, self.parts, strict=True):
-            if not is_variable:
-                if piece != name:
-                    return None
-            elif values.setdefault(name, piece) != piece:
-                return None
-        return values
 
 
 @dataclass(frozen=True)
@@ -191,14 +134,6 @@ class FactBindings:
         return HandFacts(holding, free)
 
 
-#: The bindings of a scene that declares none: holding and a free hand, as the shipped worlds
-#: have always named them.
-DEFAULT_FACTS: Mapping[str, Mapping[str, str]] = {
-    "{A}.hand.free": {"predicate": "hand_free"},
-    "{A}.{O}.taken": {"predicate": "held"},
-}
-
-
 def default_bindings() -> FactBindings:
     """The bindings of :data:`DEFAULT_FACTS`."""
     return read_bindings(
@@ -246,12 +181,12 @@ def _binding(text: str, spec: Fields) -> FactBinding:
     for role, _ in chosen.roles:
         if spec.has(role):
             value = spec.string(role)
-            variable = _VARIABLE.fullmatch(value)
+            variable = VARIABLE.fullmatch(value)
             if variable is not None:
                 if variable.group(1) not in template.variables:
                     raise spec.error(f"{value} is not a variable of {text}", role)
                 given[role] = (True, variable.group(1))
-            elif _NAME.fullmatch(value):
+            elif NAME.fullmatch(value):
                 given[role] = (False, value)
             else:
                 raise spec.error(f"must be a name or a {{Variable}} of {text}, not {value!r}", role)

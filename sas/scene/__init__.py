@@ -3,10 +3,11 @@
 
 :mod:`sas.scene.model` holds the dataclasses, :mod:`sas.scene.reading` reads a file strictly
 (:mod:`sas.scene.objects` its objects, :mod:`sas.scene.checks` the whole), :mod:`sas.scene.
-placement` draws layouts and :mod:`sas.scene.finding` finds the scene of a task file.
+placement` draws layouts; the scene of a task file is found by :func:`sas.resources.
+scene_path_for` (numpy-free, for ``sas check``), which this package passes on.
 """
 
-from sas.scene.finding import SCENE_SUFFIX, scene_path_for, scene_sibling
+from sas.resources import SCENE_SUFFIX, scene_path_for, scene_sibling
 from sas.scene.model import (
     ActionEffect,
     Area,

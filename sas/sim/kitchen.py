@@ -30,7 +30,7 @@ import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.predicates import FactMonitor
+from sas.predicates.monitor import FactMonitor
 from sas.predicates.state import ShapeKind
 from sas.resources import shipped_ltm
 from sas.robot.description import RobotDescription, rodyman

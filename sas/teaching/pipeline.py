@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from sas.errors import InputError
 from sas.language.ast import Term
 from sas.ltm import LTM
-from sas.predicates import FactBindings
+from sas.predicates.binding import FactBindings
 from sas.teaching.arm_manager import HandAction, Segment, SegmentationConfig
 from sas.teaching.binding import Binder, BindingConfig, BindingDecision
 from sas.teaching.events import Command

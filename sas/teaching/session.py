@@ -19,7 +19,7 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
-from sas.predicates import FactBindings
+from sas.predicates.binding import FactBindings
 from sas.teaching.arm_manager import ArmManager, Emitted, HandAction, Segment, SegmentationConfig
 from sas.teaching.events import Command, CommandKind
 from sas.teaching.mvnx import MotionCapture

@@ -22,7 +22,7 @@ from sas.language.ast import Compound, Const, Term
 from sas.language.parser import parse_task
 from sas.ltm import LTM, load_ltm
 from sas.ltm.learned import load_learned_ltm
-from sas.predicates import FactBindings
+from sas.predicates.binding import FactBindings
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.resources import shipped_ltm
 from sas.scene import load_scene, scene_path_for, scene_sibling

@@ -23,7 +23,9 @@ import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
-from sas.predicates import FactBindings, FactMonitor, Geometry, Region
+from sas.predicates.binding import FactBindings
+from sas.predicates.monitor import FactMonitor
+from sas.predicates.state import Geometry, Region
 from sas.resources import shipped_ltm
 from sas.scene import load_scene
 

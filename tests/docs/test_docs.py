@@ -79,7 +79,7 @@ def test_readme_symbolic_commands_run(tmp_path: Path, monkeypatch: pytest.Monkey
 
 
 def test_teaching_lists_every_predicate_with_its_roles_and_parameters() -> None:
-    from sas.predicates import PREDICATES
+    from sas.predicates.library import PREDICATES
 
     text = (ROOT / "docs" / "teaching.md").read_text(encoding="utf-8")
     rows = re.findall(r"^\| `(\w+)` \| ([\w, ]*) \|\s*(.*?)\s*\| .*\|$", text, re.M)

@@ -8,11 +8,11 @@ from hypothesis import strategies as st
 
 from sas.ltm import SchemaCheckError, load_ltm, ltm_from_text
 from sas.ltm.checks import check
+from sas.ltm.declared import scene_declared_facts
 from sas.ltm.diagnostics import Diagnostic, Severity
 from sas.ltm.loader import load_text
 from sas.ltm.shapes import DEFAULT_DECLARED, AtomShape, ShapeIndex, declared_shapes
 from sas.resources import shipped_ltm
-from sas.scene import load_scene
 
 HEADER = "arms left, right.\nobjects pizza, tomato.\n"
 
@@ -209,7 +209,7 @@ def test_a_releaser_may_wait_for_what_the_scene_declares() -> None:
     """The pizza scene binds ``{O}.used`` to poured_onto: a releaser may wait for it with no
     postcondition saying so; without that scene it is a warning listing what is declared."""
     body = "schema(a, <(b(left), true), (b(A), pizza.used)>, true).\nschema(b(A), <>, true).\n"
-    declared = load_scene(shipped_ltm("pizza.scene.toml")).declared_facts()
+    declared = scene_declared_facts(shipped_ltm("pizza.scene.toml"))
     assert "{O}.used" in declared
     _, diagnostics = check(load_text(HEADER + body, "t.schema"), declared)
     assert diagnostics == []

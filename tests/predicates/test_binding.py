@@ -10,7 +10,9 @@ import pytest
 
 from sas.errors import InputError
 from sas.io.typed import Fields
-from sas.predicates import FactMonitor, Geometry, Snapshot, read_bindings
+from sas.predicates.binding import read_bindings
+from sas.predicates.monitor import FactMonitor
+from sas.predicates.state import Geometry, Snapshot
 
 PIZZA_LIKE = """
 [facts."{A}.hand.free"]

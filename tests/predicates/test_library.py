@@ -10,8 +10,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from sas.predicates import Geometry, Snapshot
 from sas.predicates.library import PREDICATES, Parameter, predicate, register_predicate
+from sas.predicates.state import Geometry, Snapshot
 from sas.scene import Area
 
 BIN = Geometry.container((0.30, 0.20, 0.12), wall_m=0.01)

@@ -10,7 +10,9 @@ import mujoco
 import numpy as np
 
 from sas.io.typed import Fields
-from sas.predicates import FactMonitor, Geometry, read_bindings
+from sas.predicates.binding import read_bindings
+from sas.predicates.monitor import FactMonitor
+from sas.predicates.state import Geometry
 from sas.sim.physical_state import BodyState
 
 BINDINGS = """

@@ -9,7 +9,8 @@ import tomllib
 import numpy as np
 
 from sas.io.typed import Fields
-from sas.predicates import Geometry, read_bindings
+from sas.predicates.binding import read_bindings
+from sas.predicates.state import Geometry
 from sas.teaching.world import TeachingWorld
 
 BINDINGS = """
