@@ -107,7 +107,7 @@ def run(args: argparse.Namespace) -> int:
     from sas.language.parser import parse_task
     from sas.resources import shipped_ltm
     from sas.teaching.arm_manager import SegmentationConfig
-    from sas.teaching.teach import open_base, prepare_output, task_facts, write_taught
+    from sas.teaching.teach import open_base, prepare_output, task_scene_of, write_taught
 
     console = Console()
     base_path = Path(args.ltm) if args.ltm else shipped_ltm("pizza.schema")
@@ -119,19 +119,19 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"{out} exists: pass --out {out} to replace it, or another --out")
     prepare_output(out)
     segmentation = SegmentationConfig(args.radius, args.hysteresis)
-    facts = task_facts(base_path)
+    task_scene = task_scene_of(base_path)
     if args.synthetic:
         if args.demo or args.events:
             raise InputError("--synthetic makes its own demonstrations: drop --demo/--events")
         if args.arm:
             raise InputError("--arm goes with --demo; the synthetic teacher takes --arms")
-        outcomes = _synthetic(args, base, task, segmentation, facts, console)
+        outcomes = _synthetic(args, base, task, segmentation, task_scene, console)
     else:
         if _scripts_given(args):
             raise InputError("--script demonstrates with the synthetic teacher: add --synthetic")
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
-        outcomes = [_recorded(args, base, task, segmentation, facts, console)]
+        outcomes = [_recorded(args, base, task, segmentation, task_scene, console)]
     write_taught(out, base_path, base, outcomes, parameters)
     for outcome in outcomes:
         _summary(outcome, console, args.verbose)
@@ -159,7 +159,7 @@ def _progress(console: Any, label: str) -> tuple[Any, Any]:
 
 
 def _teach(
-    base: Any, task: Any, demonstration: Any, segmentation: Any, facts: Any, console: Any
+    base: Any, task: Any, demonstration: Any, segmentation: Any, task_scene: Any, console: Any
 ) -> Any:
     from sas.teaching.teach import teach_demonstration
 
@@ -171,12 +171,12 @@ def _teach(
             demonstration,
             segmentation,
             progress=lambda done, total: bar.update(handle, completed=done, total=total),
-            facts=facts,
+            task_scene=task_scene,
         )
 
 
 def _recorded(
-    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, facts: Any, console: Any
+    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, task_scene: Any, console: Any
 ) -> Any:
     from sas.teaching.scene import read_scene, teaching_scene
     from sas.teaching.teach import recorded_demonstration
@@ -185,7 +185,7 @@ def _recorded(
         raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")
     scene = read_scene(args.scene) if args.scene else teaching_scene(args.arm)
     demonstration = recorded_demonstration(args.arm, args.demo, args.events, scene)
-    return _teach(base, task, demonstration, segmentation, facts, console)
+    return _teach(base, task, demonstration, segmentation, task_scene, console)
 
 
 def _scripts_given(args: argparse.Namespace) -> bool:
@@ -199,7 +199,7 @@ def _script_of(args: argparse.Namespace, arm: str) -> str | None:
 
 
 def _synthetic(
-    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, facts: Any, console: Any
+    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, task_scene: Any, console: Any
 ) -> list[Any]:
     from sas.teaching.scene import read_scene
     from sas.teaching.teach import check_scripts, synthetic_demonstration
@@ -219,7 +219,7 @@ def _synthetic(
         folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
         for k, arm in enumerate(arms):
             demonstration = synthetic_demonstration(arm, folder, args.seed + k, scripts[arm], scene)
-            outcomes.append(_teach(base, task, demonstration, segmentation, facts, console))
+            outcomes.append(_teach(base, task, demonstration, segmentation, task_scene, console))
     return outcomes
 
 

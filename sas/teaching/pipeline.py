@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from sas.errors import InputError
 from sas.language.ast import Term
 from sas.ltm import LTM
-from sas.predicates.binding import FactBindings
+from sas.scene import Scene
 from sas.teaching.arm_manager import HandAction, Segment, SegmentationConfig
 from sas.teaching.binding import Binder, BindingConfig, BindingDecision
 from sas.teaching.events import Command
@@ -81,12 +81,12 @@ def teach_arm(
     binding: BindingConfig | None = None,
     progress: Callable[[int, int], None] | None = None,
     source: str | None = None,
-    facts: FactBindings | None = None,
+    task_scene: Scene | None = None,
 ) -> SessionOutcome:
     """Teach ``task`` (from ``base``, abstract or learned) to ``arm`` from one demonstration.
 
-    ``source`` names the demonstration in the learned file (default: the MVNX file); ``facts``
-    are the task scene's fact bindings, which make the teaching world's facts.
+    ``source`` names the demonstration in the learned file (default: the MVNX file); ``task_scene``
+    is the task's scene, whose fact bindings make the teaching world's facts.
     """
     abstract = abstract_view(base)
     missing = [name for name in abstract.objects if name not in scene.objects]
@@ -98,7 +98,7 @@ def teach_arm(
     binder = Binder(abstract, task, arm, binding)
     learner = _Learner(binder)
     result = run_session(
-        arm, capture, commands, scene.objects, geometry, segmentation, learner, progress, facts
+        arm, capture, commands, scene.objects, geometry, segmentation, learner, progress, task_scene
     )
     unbound: list[Item] = list(binder.unbound)
     subtasks = []

@@ -19,7 +19,7 @@ import numpy as np
 
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
-from sas.predicates.binding import FactBindings
+from sas.scene import Scene
 from sas.teaching.arm_manager import ArmManager, Emitted, HandAction, Segment, SegmentationConfig
 from sas.teaching.events import Command, CommandKind
 from sas.teaching.mvnx import MotionCapture
@@ -104,16 +104,20 @@ def run_session(
     config: SegmentationConfig | None = None,
     listener: SessionListener | None = None,
     progress: Callable[[int, int], None] | None = None,
-    facts: FactBindings | None = None,
+    task_scene: Scene | None = None,
 ) -> SessionResult:
     """Stream the demonstration of ``arm`` through its arm manager (see the module docstring).
 
     ``objects_m`` gives each object's position at the start (robot base frame). ``progress``
-    is called as ``progress(done, total)`` every second of demonstration. ``facts``: the task
-    scene's fact bindings (default: the pizza scene's, :func:`sas.teaching.world.pizza_facts`).
+    is called as ``progress(done, total)`` every second of demonstration. ``task_scene``: the
+    task's scene, whose fact bindings, shapes and areas make the teaching world's facts
+    (default: the pizza scene's bindings, :func:`sas.teaching.world.pizza_facts`).
     """
     hand = retarget_arm(capture, geometry or RobotGeometry.paper_rodyman(), arm)
-    world = TeachingWorld(objects_m, arms=(arm,), facts=facts)
+    if task_scene is None:
+        world = TeachingWorld(objects_m, arms=(arm,))
+    else:
+        world = TeachingWorld.of_scene(task_scene, objects_m, (arm,))
     manager = ArmManager(arm, world.objects, config)
     by_sample = command_samples(commands, hand.times_s, arm, capture.frame_rate_hz)
     positions = hand.positions_m.tolist()

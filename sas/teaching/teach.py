@@ -22,10 +22,9 @@ from sas.language.ast import Compound, Const, Term
 from sas.language.parser import parse_task
 from sas.ltm import LTM, load_ltm
 from sas.ltm.learned import load_learned_ltm
-from sas.predicates.binding import FactBindings
 from sas.primitives.base import Primitive as MotionPrimitive
 from sas.resources import shipped_ltm
-from sas.scene import load_scene, scene_path_for, scene_sibling
+from sas.scene import Scene, load_scene, scene_path_for, scene_sibling
 from sas.teaching import TEACH_SEED
 from sas.teaching.arm_manager import SegmentationConfig
 from sas.teaching.events import check_cue_names, read_events
@@ -121,10 +120,10 @@ def teach_demonstration(
     demonstration: Demonstration,
     segmentation: SegmentationConfig | None = None,
     progress: Progress | None = None,
-    facts: FactBindings | None = None,
+    task_scene: Scene | None = None,
 ) -> SessionOutcome:
     """One arm's session on ``demonstration``: segments learned and bound to ``task``, its facts
-    made by ``facts`` (the task scene's bindings: :func:`task_facts`). A cue naming no object or
+    made by ``task_scene``'s bindings (:func:`task_scene_of`). A cue naming no object or
     task of ``base`` is an :class:`InputError` before the session starts."""
     capture = read_mvnx(demonstration.mvnx_path)
     commands = read_events(demonstration.events_path, base.arms)
@@ -139,18 +138,18 @@ def teach_demonstration(
         segmentation=segmentation,
         progress=progress,
         source=demonstration.source,
-        facts=facts,
+        task_scene=task_scene,
     )
 
 
-def task_facts(task_file: str | Path) -> FactBindings | None:
-    """The fact bindings of the scene of ``task_file`` (next to it or shipped with its name);
-    ``None`` if it has none (the teaching world then takes the pizza scene's)."""
+def task_scene_of(task_file: str | Path) -> Scene | None:
+    """The scene of ``task_file`` (next to it or shipped with its name); ``None`` if it has
+    none (the teaching world then takes the pizza scene's bindings)."""
     try:
         path = scene_path_for(task_file)
     except InputError:
         return None
-    return load_scene(path).facts
+    return load_scene(path)
 
 
 def task_names(ltm: LTM) -> set[str]:
@@ -199,10 +198,13 @@ def teach_pizza(folder: str | Path, teach_seed: int = TEACH_SEED) -> Path:
     check_task(base, task)
     prepare_output(schema)
     with tempfile.TemporaryDirectory() as scratch:
-        facts = task_facts(base_path)
+        task_scene = task_scene_of(base_path)
         outcomes = [
             teach_demonstration(
-                base, task, synthetic_demonstration(arm, scratch, teach_seed + k), facts=facts
+                base,
+                task,
+                synthetic_demonstration(arm, scratch, teach_seed + k),
+                task_scene=task_scene,
             )
             for k, arm in enumerate(base.arms)
         ]

@@ -27,7 +27,7 @@ from sas.predicates.binding import FactBindings
 from sas.predicates.monitor import FactMonitor
 from sas.predicates.state import Geometry, Region
 from sas.resources import shipped_ltm
-from sas.scene import load_scene
+from sas.scene import Scene, load_scene
 
 
 def pizza_facts() -> FactBindings:
@@ -68,6 +68,15 @@ class TeachingWorld:
             pizza_facts() if facts is None else facts, self.arms, self.objects, self.regions
         )
         self._facts = self.monitor.facts(self)
+
+    @classmethod
+    def of_scene(
+        cls, scene: Scene, objects_m: Mapping[str, Sequence[float]], arms: Sequence[str]
+    ) -> TeachingWorld:
+        """The teaching world of ``scene``'s task: its fact bindings, its objects' shapes and its
+        areas, the objects at ``objects_m``."""
+        geometries = {n: o.geometry() for n, o in scene.objects.items() if n in objects_m}
+        return cls(objects_m, arms, scene.facts, geometries, scene.areas)
 
     # ------------------------------------------------------------ the physical state
 

@@ -10,7 +10,8 @@ import numpy as np
 
 from sas.io.typed import Fields
 from sas.predicates.binding import read_bindings
-from sas.predicates.state import Geometry
+from sas.predicates.state import Geometry, ShapeKind
+from sas.scene import scene_from_text
 from sas.teaching.world import TeachingWorld
 
 BINDINGS = """
@@ -79,3 +80,50 @@ def test_an_object_let_go_beside_or_above_its_target_is_not_on_or_in_it() -> Non
     t = carry(taught, "cup", (0.65, -0.30, 0.80), 0.0)  # beyond the bin's wall
     carry(taught, "blue", (0.55, 0.0, 0.86), t)  # 3.5 cm above red: not resting on it
     assert taught.facts() == {"left.hand.free"}
+
+
+SCENE = """
+[areas.left]
+min_m = [0.30, 0.15]
+max_m = [0.60, 0.45]
+
+[areas.right]
+min_m = [0.30, -0.45]
+max_m = [0.60, -0.15]
+
+[arms.left]
+home_m = [0.25, 0.30, 0.95]
+reaches = ["left", "right"]
+
+[objects.cup]
+areas = ["left"]
+shape = "cylinder"
+radius_m = 0.03
+height_m = 0.10
+
+[objects.bin]
+areas = ["right"]
+shape = "container"
+size_m = [0.30, 0.20, 0.12]
+wall_m = 0.01
+free = false
+
+[facts."{O}.in.{C}"]
+predicate = "inside"
+
+[facts."{O}.over.{R}"]
+predicate = "in_area"
+
+[facts."{A}.holds.{O}"]
+predicate = "held"
+"""
+
+
+def test_the_teaching_world_of_a_scene_takes_its_bindings_shapes_and_areas() -> None:
+    scene = scene_from_text(SCENE, "cup.scene.toml")
+    taught = TeachingWorld.of_scene(scene, {"cup": START["cup"], "bin": START["bin"]}, ("left",))
+    assert taught.geometry("bin").kind is ShapeKind.CONTAINER
+    taught.observe()
+    assert taught.facts() == {"cup.over.left", "bin.over.right"}
+    carry(taught, "cup", (0.47, -0.31, 0.80), 0.0)
+    assert taught.facts() == {"cup.in.bin", "cup.over.right", "bin.over.right"}
