@@ -121,7 +121,10 @@ def _number(params: Params, key: str) -> float:
 
 def holder(state: PhysicalState, name: str) -> str | None:
     """The arm holding object ``name``, if any."""
-    return next((arm for arm in state.arms if state.held_by(arm) == name), None)
+    for arm in state.arms:
+        if state.held_by(arm) == name:
+            return arm
+    return None
 
 
 @register_predicate("held", {"arm": "arm", "object": "object"})

@@ -30,9 +30,6 @@ class GroundFact:
     binding: FactBinding
     of: Mapping[str, str]
 
-    def holds(self, state: PhysicalState) -> bool:
-        return self.binding.predicate.test(state, self.of, self.binding.params)
-
 
 def ground(
     bindings: FactBindings, arms: Iterable[str], objects: Iterable[str], areas: Iterable[str]
@@ -70,7 +67,12 @@ class FactMonitor:
         areas: Iterable[str] = (),
     ) -> None:
         self.ground_facts = ground(bindings, arms, objects, areas)
-        self._instant = tuple(g for g in self.ground_facts if not g.binding.timed)
+        # (fact, test, roles, parameters): asked every control step, so looked up once.
+        self._instant = tuple(
+            (g.fact, g.binding.predicate.test, g.of, g.binding.params)
+            for g in self.ground_facts
+            if not g.binding.timed
+        )
         self._timed = tuple(g for g in self.ground_facts if g.binding.timed)
         self._held_s: dict[str, float] = {}
         self._true: set[str] = set()
@@ -83,25 +85,22 @@ class FactMonitor:
             fact = item.fact
             if fact in self._latched:
                 continue
-            if not item.holds(state):
+            binding = item.binding
+            if not binding.predicate.test(state, item.of, binding.params):
                 self._held_s.pop(fact, None)
                 self._true.discard(fact)
                 continue
             held_s = self._held_s.get(fact, 0.0) + elapsed_s
             self._held_s[fact] = held_s
-            if held_s >= item.binding.for_s - TIME_SLACK_S and fact not in self._true:
+            if held_s >= binding.for_s - TIME_SLACK_S and fact not in self._true:
                 self._true.add(fact)
                 became.append(item)
-                if item.binding.latched:
+                if binding.latched:
                     self._latched.add(fact)
         return became
 
     def facts(self, state: PhysicalState) -> frozenset[str]:
         """The facts that hold now: the untimed ones tested on ``state``, the timed ones as the
         last :meth:`update` left them."""
-        now = {g.fact for g in self._instant if g.holds(state)}
-        return frozenset(now | self._true)
-
-    def true_timed(self) -> frozenset[str]:
-        """The timed facts true now."""
-        return frozenset(self._true)
+        now = [fact for fact, test, of, params in self._instant if test(state, of, params)]
+        return frozenset(now).union(self._true)
