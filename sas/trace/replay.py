@@ -21,9 +21,9 @@ from sas.errors import InputError, SasError
 from sas.executive.config import ExecutiveConfig
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
+from sas.io.typed import Fields
 from sas.ltm import ltm_from_text
-from sas.predicates.binding import HandFacts, default_bindings
-from sas.scene import scene_from_data
+from sas.predicates.binding import HandFacts, default_bindings, read_bindings
 from sas.trace.format import cycle_line, outputs_of
 from sas.trace.reader import read_header, read_lines
 from sas.wm.node import NodeInfo
@@ -103,6 +103,14 @@ class ReplayWorld:
 _MALFORMED = (KeyError, TypeError, ValueError, AttributeError, IndexError)
 
 
+def _recorded_hand_facts(scene: Any, source: str) -> HandFacts | None:
+    """Holding and a free hand as the recorded scene's ``[facts]`` bound them (``None``: the
+    default bindings). Only that table is read: the recorded run's world checked the rest."""
+    if not isinstance(scene, Mapping) or "facts" not in scene:
+        return None
+    return read_bindings(Fields({"facts": scene["facts"]}, source).table("facts")).hand_facts
+
+
 class Replayer:
     """A fresh executive built from a trace header, fed recorded cycle lines one at a time.
 
@@ -115,8 +123,7 @@ class Replayer:
         try:
             ltm = ltm_from_text(header["ltm_text"], f"{source}#ltm")
             config = ExecutiveConfig.from_data(header["config"])
-            scene = header.get("scene")
-            hands = None if scene is None else scene_from_data(scene, f"{source}#scene").hand_facts
+            hands = _recorded_hand_facts(header.get("scene"), f"{source}#scene")
             self.world = ReplayWorld(tuple(header["world_arms"]), hands)
             self.executive = Executive(ltm, self.world, config, header["task"])
         except _MALFORMED as error:
