@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, length
 from sas.execution.clearance import Arch, arch
 from sas.execution.frames import SegmentFrame, segment_frame
 from sas.execution.plant import Plant
@@ -156,7 +156,7 @@ class PrimitiveMotion(Behaviour):
             self._send()
             return BehaviourStatus.RUNNING
         measured_m = self.plant.measured_hand_position(self.spec.arm)
-        error_m = float(np.linalg.norm(measured_m - self._target_m))
+        error_m = length(measured_m - self._target_m)
         self._lagging_s = (
             self._lagging_s + period if error_m > self.settings.tracking_limit_m else 0.0
         )
@@ -171,7 +171,7 @@ class PrimitiveMotion(Behaviour):
         local = self._positions_m[min(self._step, len(self._positions_m) - 1)]
         finished = (
             elapsed >= self.duration_s - 1e-9
-            and float(np.linalg.norm(local - self.arch.goal_m)) <= self.settings.goal_tolerance_m
+            and length(local - self.arch.goal_m) <= self.settings.goal_tolerance_m
             and error_m <= self.settings.hand_tolerance_m
         )
         angle = self._angle_error() if finished or self._lagging_s > 0.0 else 0.0

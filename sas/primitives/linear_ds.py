@@ -36,6 +36,7 @@ import numpy as np
 import numpy.typing as npt
 
 from sas.arrays import FloatArray
+from sas.arrays import length as vector_length
 from sas.errors import InputError
 from sas.primitives.base import (
     PrimitiveState,
@@ -209,12 +210,12 @@ class LinearDS:
             here, there = attractors[index - 1], attractors[index]
             unlimited = there + transition @ (position - here) - lag @ (there - here)
             displacement = unlimited - position
-            length = float(np.linalg.norm(displacement))
+            length = vector_length(displacement)
             if length > limit:
                 displacement *= limit / length
             position = position + displacement
             velocity = pull @ (position - there)
-            speed = float(np.linalg.norm(velocity))
+            speed = vector_length(velocity)
             if speed > self.max_speed:
                 velocity *= self.max_speed / speed
             positions[index], velocities[index] = position, velocity
