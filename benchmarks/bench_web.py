@@ -149,21 +149,28 @@ def live(seconds: float, browser: bool) -> None:
 
 
 def kept(executive: Executive, world: BenchWorld, cycles: int = 200) -> None:
-    """What a session keeps in memory per cycle of a live run (its lines go to disk)."""
+    """What a session keeps in memory per cycle of a live run (its lines go to disk): the
+    memory grown over ``cycles`` cycles with the feed less that grown without it (the
+    executive's own working arrays, alive at the end of either)."""
     session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
     feed = LiveFeed(session, executive)
     feed(executive.cycle())
-    tracemalloc.start()
-    before = tracemalloc.get_traced_memory()[0]
-    for _ in range(cycles):
-        world.advance(0.01)
-        feed(executive.cycle())
-    grown = tracemalloc.get_traced_memory()[0] - before
-    tracemalloc.stop()
+    grown = []
+    for then in (None, feed):
+        tracemalloc.start()
+        before = tracemalloc.get_traced_memory()[0]
+        for _ in range(cycles):
+            world.advance(0.01)
+            report = executive.cycle()
+            if then is not None:
+                then(report)
+        grown.append(tracemalloc.get_traced_memory()[0] - before)
+        tracemalloc.stop()
     on_disk = session.lines.bytes_on_disk / (cycles + 1)
     print(
-        f"  memory a session keeps per cycle: {grown / cycles:.0f} B "
-        f"(the cycle's line, on disk: {on_disk / 1e3:.1f} kB)"
+        f"  memory a session keeps per cycle: {(grown[1] - grown[0]) / cycles:.0f} B "
+        f"(the executive alone grew {grown[0] / cycles:.0f} B a cycle, working arrays); "
+        f"its line, on disk: {on_disk / 1e3:.1f} kB"
     )
 
 
