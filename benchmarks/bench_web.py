@@ -18,6 +18,7 @@ Run: ``python benchmarks/bench_web.py --trace robot.jsonl [--seconds S] [--no-br
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import random
 import statistics
@@ -91,6 +92,7 @@ def chromium() -> Iterator[Any]:
 
 def live(seconds: float, browser: bool) -> None:
     executive, world = bench_executive()
+    gc.freeze()  # as sas run --serve does once the run is built
     nodes = len(executive.wm)
     session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
     feed = LiveFeed(session, executive)

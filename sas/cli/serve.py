@@ -8,6 +8,7 @@ Ctrl-C. The server needs the ``web`` extra (aiohttp); it is imported only here, 
 from __future__ import annotations
 
 import argparse
+import gc
 import sys
 from collections.abc import Callable
 from types import TracebackType
@@ -106,6 +107,10 @@ class ServedRun:
         from sas.web.session import LiveFeed, Session
 
         server_class = web_server()
+        # What exists now (the LTM, the executive, its WM) lives as long as the run: the
+        # collector need not walk it again every time the page's samples trigger a full
+        # collection (a second each on a 10,000-node WM).
+        gc.freeze()
         self.session = Session(self.header, self.args.file, live=True)
         self._feed = LiveFeed(self.session, self.executive)
         world = self.world
