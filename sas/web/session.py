@@ -65,6 +65,9 @@ class Session:
         self.version = 0
         #: How many pages watch (set by the server): a live WM is sampled only while one does.
         self.watching = 0
+        #: A page has been sent the latest sample (or none was taken yet): take the next one.
+        #: A sample no page will be sent in time is not taken (a slow page, a page scrubbing).
+        self.sample_wanted = True
 
     @property
     def arms(self) -> tuple[str, ...]:
@@ -109,6 +112,7 @@ class Session:
         """Show ``sample`` as the live WM."""
         with self._lock:
             self._live = LiveSample(cycle, time_s, sample)
+            self.sample_wanted = False
         self._bump()
 
     def publish_frame(self, jpeg: bytes) -> None:
@@ -167,9 +171,9 @@ def trace_session(path: str | Path, source: str | None = None) -> Session:
 
 class LiveFeed:
     """The run's ``on_report`` feeding a session: every cycle's line, and while a page watches
-    a sample of the WM at most ``rows_hz`` times a second of wall time, less often when taking
-    it takes long (a large WM: at most a fifth of the run thread's processor time); a sample of
-    the last cycle always."""
+    a sample of the WM at most ``rows_hz`` times a second of wall time, and only once a page
+    was sent the last one; less often when taking it takes long (a large WM: at most a fifth
+    of the run thread's processor time); a sample of the last cycle always."""
 
     def __init__(
         self,
@@ -192,7 +196,9 @@ class LiveFeed:
         self.session.add_report(report)
         now = self.clock()
         ended = report.outcome.value != "running"
-        if not ended and (not self.session.watching or now - self._sampled_at < self._gap_s):
+        session = self.session
+        wanted = session.watching and session.sample_wanted
+        if not ended and (not wanted or now - self._sampled_at < self._gap_s):
             return
         self._sampled_at = now
         self.samples += 1

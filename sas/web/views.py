@@ -98,6 +98,7 @@ class Viewer:
         if self.follow and live is not None and live.cycle != self._live_cycle:
             self._live_cycle = live.cycle
             messages.append(self.wm(live.cycle, live.time_s, live.sample))
+            session.sample_wanted = True
         frame = session.frame
         if frame is not None and frame[0] != self._frame:
             self._frame = frame[0]

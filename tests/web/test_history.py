@@ -167,16 +167,24 @@ def test_a_live_wm_is_sampled_only_while_a_page_watches(pizza_trace: Path) -> No
 
     scene = load_scene(ROOT / "ltm" / "pizza.scene.toml")
     samples = []
-    for watching in (0, 1):
+    for watching, taken in ((0, False), (1, False), (1, True)):
         executive = Executive(load_ltm(PIZZA), SymbolicWorld(scene, 2))
         session = Session(trace_header(executive, "symbolic", 2, scene), "live", live=True)
         session.watching = watching
         lines = session.lines  # a clock a second ahead at every cycle (a cycle line each)
         feed = LiveFeed(session, executive, clock=lambda lines=lines: float(len(lines)))
-        result = run_until_done(executive, on_report=feed)
+        viewer = Viewer(session)
+
+        def observe(report: Any, feed: Any = feed, viewer: Any = viewer, taken: bool = taken):
+            feed(report)
+            if taken:  # a page is sent each sample
+                viewer.catch_up()
+
+        result = run_until_done(executive, on_report=observe)
         assert len(session.lines) == result.cycles
         live = session.live_sample
         assert live is not None and live.cycle == result.cycles - 1
         samples.append(feed.samples)
-    assert samples[0] == 1  # the last cycle only
-    assert samples[1] == result.cycles  # a second between cycles: every one is sampled
+    assert samples[0] == 1  # no page: the last cycle only
+    assert samples[1] == 2  # a page that is sent nothing: the first and the last
+    assert samples[2] == result.cycles  # a second between cycles, each sent: every one
