@@ -96,18 +96,25 @@ def live(seconds: float, browser: bool) -> None:
     nodes = len(executive.wm)
     session = Session(trace_header(executive, "bench", 0), "<bench>", live=True)
     feed = LiveFeed(session, executive)
+    viewer = Viewer(session)
+
+    def fed_and_sent(report: Any) -> None:
+        feed(report)
+        viewer.catch_up()  # what the server makes of it for a page, less the JSON and sending
+
     rates: dict[str, list[float]] = {"alone": [], "no page": [], "watching": []}
     for _ in range(3):  # interleaved, the medians: the machine is noisy
         rates["alone"].append(cycles_per_s(executive, world, seconds / 3, None))
         rates["no page"].append(cycles_per_s(executive, world, seconds / 3, feed))
         session.watching = 1  # as the server says when a page is open
-        rates["watching"].append(cycles_per_s(executive, world, seconds / 3, feed))
+        rates["watching"].append(cycles_per_s(executive, world, seconds / 3, fed_and_sent))
         session.watching = 0
     alone, fed, watched = (statistics.median(rates[key]) for key in rates)
     print(f"live, {nodes} nodes, every hand moving every cycle")
     print(
         f"  cycles/s alone {alone:.1f}; with the page's feed (a line a cycle), no page "
-        f"{fed:.1f} (ratio {fed / alone:.2f}), sampled for a page {watched:.1f} "
+        f"{fed:.1f} (ratio {fed / alone:.2f}), sampled and diffed for a page (no server) "
+        f"{watched:.1f} "
         f"(ratio {watched / alone:.2f})"
     )
     kept(executive, world)
