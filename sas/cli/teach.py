@@ -12,7 +12,8 @@ subtasks, with a progress bar, then writes the learned LTM (``.schema`` + ``.pri
 and prints a summary per subtask. ``--synthetic`` teaches each arm in its own session (both by
 default) and merges them into one learned LTM; ``--script`` (or ``--script-left``,
 ``--script-right``) says what it demonstrates (:mod:`sas.teaching.script`) and ``--scene`` where
-the objects are, so that a task of one's own can be taught (default: the whole pizza).
+the objects are, so that a task of one's own can be taught (default: the whole pizza, where
+the task's scene file puts the objects: :func:`sas.scene.teaching_positions`).
 ``--ltm`` may be a learned LTM: teaching then extends it (another arm, another topping) and keeps
 what it had.
 """
@@ -43,7 +44,8 @@ def register(subparsers: Any) -> None:
         "--scene",
         metavar="FILE.json",
         help="object positions during the demonstration (with --synthetic: where the teacher "
-        "finds the objects of its script; default: the pizza bottles on the arm's side)",
+        "finds the objects of its script; default: the task's .scene.toml, its teaching "
+        "layout of the arm, else its drawn layout: the pizza's bottles on the arm's side)",
     )
     parser.add_argument(
         "--ltm",
@@ -183,7 +185,7 @@ def _recorded(
 
     if args.arm not in base.arms:
         raise InputError(f"unknown arm {args.arm!r} (arms: {', '.join(base.arms)})")
-    scene = read_scene(args.scene) if args.scene else teaching_scene(args.arm)
+    scene = read_scene(args.scene) if args.scene else teaching_scene(args.arm, 0, task_scene)
     demonstration = recorded_demonstration(args.arm, args.demo, args.events, scene)
     return _teach(base, task, demonstration, segmentation, task_scene, console)
 
@@ -201,7 +203,7 @@ def _script_of(args: argparse.Namespace, arm: str) -> str | None:
 def _synthetic(
     args: argparse.Namespace, base: Any, task: Any, segmentation: Any, task_scene: Any, console: Any
 ) -> list[Any]:
-    from sas.teaching.scene import read_scene
+    from sas.teaching.scene import read_scene, teaching_scene
     from sas.teaching.teach import check_scripts, synthetic_demonstration
 
     arms = list(base.arms) if args.arms == "both" else [args.arms]
@@ -213,12 +215,14 @@ def _synthetic(
             raise InputError(f"--script-{arm} given but the teacher demonstrates {args.arms}")
     scripts = {arm: _script_of(args, arm) for arm in arms}
     check_scripts(base, scripts, args.task)
-    scene = read_scene(args.scene) if args.scene else None
+    given = read_scene(args.scene) if args.scene else None
     outcomes = []
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
         for k, arm in enumerate(arms):
-            demonstration = synthetic_demonstration(arm, folder, args.seed + k, scripts[arm], scene)
+            seed = args.seed + k
+            scene = given or teaching_scene(arm, seed, task_scene)
+            demonstration = synthetic_demonstration(arm, folder, seed, scripts[arm], scene)
             outcomes.append(_teach(base, task, demonstration, segmentation, task_scene, console))
     return outcomes
 

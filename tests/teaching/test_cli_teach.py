@@ -107,3 +107,27 @@ def test_a_missing_demonstration_file_exits_2(
     )  # fmt: skip
     assert status == 2
     assert "none.mvnx: cannot read" in capsys.readouterr().err
+
+
+def test_the_synthetic_teacher_sets_the_table_from_the_tasks_scene(tmp_path: Path) -> None:
+    """Without --scene the teacher takes its layout from the task's .scene.toml (here the
+    pizza's, with the left arm's tomato moved 3 cm), not from a layout of its own."""
+    from sas.resources import shipped_ltm
+    from sas.teaching.scene import read_scene
+
+    task = tmp_path / "mine.schema"
+    task.write_bytes(shipped_ltm("pizza.schema").read_bytes())
+    scene = shipped_ltm("pizza.scene.toml").read_text(encoding="utf-8")
+    moved = scene.replace("tomato = [0.34, 0.43]", "tomato = [0.37, 0.43]")
+    assert moved != scene
+    (tmp_path / "mine.scene.toml").write_text(moved, encoding="utf-8")
+    demos = tmp_path / "demos"
+    status = main(
+        ["teach", "--synthetic", "--ltm", str(task), "--arms", "left",
+         "--script", "take tomato, pour on pizza, put it back", "--keep-demos", str(demos),
+         "--out", str(tmp_path / "learned.schema")]
+    )  # fmt: skip
+    assert status == 0
+    x, y, _ = read_scene(demos / "synthetic_left_0.scene.json").objects["tomato"]
+    assert abs(x - 0.37) <= 0.015 and abs(y - 0.43) <= 0.015
+    assert (tmp_path / "learned.scene.toml").read_text(encoding="utf-8") == moved
