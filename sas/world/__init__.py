@@ -1,4 +1,4 @@
-"""Worlds the executive runs on: the :class:`World` protocol, scenes as data, the symbolic world."""
+"""Worlds the executive runs on: the :class:`World` protocol, the symbolic world, worlds by name."""
 
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World, WorldChanges
 
