@@ -17,6 +17,7 @@ import os
 import stat
 import tempfile
 from collections.abc import Iterator
+from contextlib import AbstractContextManager
 from pathlib import Path
 from typing import IO, Any
 
@@ -49,6 +50,35 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w") -> Iterator[IO[An
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp_name)
         raise
+
+
+class AtomicFile:
+    """A file written over a long time (a trace, a run's frames) that appears at its path only
+    when :meth:`commit` is called, and never if :meth:`discard` is: :func:`atomic_open` held
+    open across calls instead of one ``with`` block."""
+
+    def __init__(self, path: str | os.PathLike[str], mode: str = "w") -> None:
+        self._context: AbstractContextManager[IO[Any]] = atomic_open(path, mode)
+        #: The open temporary file.
+        self.handle: IO[Any] = self._context.__enter__()
+        self.closed = False
+
+    def commit(self) -> None:
+        """Flush the file and rename it over its path (once; later calls do nothing)."""
+        if not self.closed:
+            self.closed = True
+            self._context.__exit__(None, None, None)
+
+    def discard(self, error: BaseException) -> None:
+        """Remove the temporary file because of ``error``; the path keeps what it had."""
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            self._context.__exit__(type(error), error, error.__traceback__)
+        except BaseException as raised:
+            if raised is not error:
+                raise
 
 
 #: What a file that is not a regular one is, for error messages, by its mode's test.

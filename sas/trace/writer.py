@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import os
-from contextlib import AbstractContextManager
 from pathlib import Path
 from types import TracebackType
 from typing import IO, Any, cast
@@ -19,7 +18,7 @@ from typing import IO, Any, cast
 from sas.executive.executive import Executive
 from sas.executive.report import CycleReport
 from sas.executive.run import RunResult
-from sas.io.atomic import atomic_open
+from sas.io.atomic import AtomicFile
 from sas.language.ast import ArmsDecl, ObjectsDecl, Statement
 from sas.language.printer import statement_str
 from sas.ltm import LTM, term_str
@@ -70,9 +69,8 @@ class TraceWriter:
 
     def __init__(self, path: str | os.PathLike[str], header: dict[str, Any]) -> None:
         self.path = Path(path)
-        self._context: AbstractContextManager[IO[str] | IO[bytes]] = atomic_open(self.path, "w")
-        self._handle = cast(IO[str], self._context.__enter__())
-        self._closed = False
+        self._file = AtomicFile(self.path, "w")
+        self._handle = cast(IO[str], self._file.handle)
         self._cycles = 0
         self._time_s = 0.0
         #: Cycles kept when an interrupt ended the run (None: not interrupted).
@@ -87,7 +85,7 @@ class TraceWriter:
 
     def close(self, result: RunResult | None = None) -> None:
         """Write the end line (if ``result``) and make the trace appear at its path."""
-        if self._closed:
+        if self._file.closed:
             return
         if result is not None:
             self._line(
@@ -99,18 +97,11 @@ class TraceWriter:
                     "reason": result.reason,
                 }
             )
-        self._closed = True
-        self._context.__exit__(None, None, None)
+        self._file.commit()
 
     def discard(self, error: BaseException) -> None:
         """Abandon the trace: the temporary file is removed, the target left as it was."""
-        if not self._closed:
-            self._closed = True
-            try:
-                self._context.__exit__(type(error), error, error.__traceback__)
-            except BaseException as raised:
-                if raised is not error:
-                    raise
+        self._file.discard(error)
 
     def __enter__(self) -> TraceWriter:
         return self
@@ -123,7 +114,7 @@ class TraceWriter:
     ) -> None:
         if error is None:
             self.close()
-        elif isinstance(error, KeyboardInterrupt) and not self._closed:
+        elif isinstance(error, KeyboardInterrupt) and not self._file.closed:
             self.kept_cycles = self._cycles
             self._line(
                 {
@@ -134,8 +125,7 @@ class TraceWriter:
                     "reason": "interrupted",
                 }
             )
-            self._closed = True
-            self._context.__exit__(None, None, None)
+            self._file.commit()
         else:
             self.discard(error)
 

@@ -16,13 +16,12 @@ import bisect
 import json
 import threading
 import zipfile
-from contextlib import AbstractContextManager
 from pathlib import Path
 from types import TracebackType
 from typing import IO, Any, cast
 
 from sas.errors import InputError
-from sas.io.atomic import atomic_open
+from sas.io.atomic import AtomicFile
 
 #: Version of the frames file written by this sas.
 FRAMES_VERSION = 1
@@ -48,12 +47,10 @@ class FrameWriter:
 
     def __init__(self, path: str | Path, header: dict[str, Any], fps: float) -> None:
         self.path = Path(path)
-        self._context: AbstractContextManager[IO[Any]] = atomic_open(self.path, "wb")
-        handle = cast(IO[bytes], self._context.__enter__())
-        self._zip = zipfile.ZipFile(handle, "w", zipfile.ZIP_STORED)
+        self._file = AtomicFile(self.path, "wb")
+        self._zip = zipfile.ZipFile(cast(IO[bytes], self._file.handle), "w", zipfile.ZIP_STORED)
         self._index = {"version": FRAMES_VERSION, **_run_of(header), "fps": fps}
         self.times: list[float] = []
-        self._closed = False
 
     def add(self, time_s: float, jpeg: bytes) -> None:
         """Keep one frame of world time ``time_s`` (not before the last one's)."""
@@ -61,23 +58,17 @@ class FrameWriter:
         self.times.append(time_s)
 
     def close(self) -> None:
-        if self._closed:
+        if self._file.closed:
             return
-        self._closed = True
         self._zip.writestr(_INDEX, json.dumps({**self._index, "times": self.times}))
         self._zip.close()
-        self._context.__exit__(None, None, None)
+        self._file.commit()
 
     def discard(self, error: BaseException) -> None:
-        if self._closed:
+        if self._file.closed:
             return
-        self._closed = True
         self._zip.close()
-        try:
-            self._context.__exit__(type(error), error, error.__traceback__)
-        except BaseException as raised:
-            if raised is not error:
-                raise
+        self._file.discard(error)
 
     def __enter__(self) -> FrameWriter:
         return self
