@@ -1,17 +1,12 @@
-"""The tidy task end to end on the robot: taught by the synthetic teacher (both arms, teacher
-seed 0), run in MuJoCo with one arm and, by ``sas experiment table``, with both, judged from the
-physics: the blocks stacked on the base, the ball and the can in the bin, all at rest, nothing
-held.
-
-The robot's palm does not fit into the bin, so the drop lets go 10 cm over the bin's floor
-(``gap_m = 0.10``; the shipped scene's 1 cm jams the palm on the walls), and the proximity
-radius is 0.12 m so that the can's carry ends inside the bin's sphere and is bound to the bin
-(docs/execution.md, *The tidy task on the robot*)."""
+"""The tidy task end to end on the robot: the shipped task and scene taught as shipped by the
+synthetic teacher (both arms, teacher seed 0), run in MuJoCo with one arm and, by ``sas
+experiment table``, with both, judged from the physics: the blocks stacked on the base, the ball
+and the can in the bin, all at rest, nothing held (docs/execution.md, *The tidy task on the
+robot*)."""
 
 from __future__ import annotations
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
@@ -24,21 +19,11 @@ from sas.resources import shipped_ltm
 SEED = 3  # a scene of the tuning seeds 0-19 (docs/execution.md)
 
 
-DROP = 'template = "place_into"'
-DROP_OVER_THE_RIM = 'template = { motion = "place_into", gap_m = 0.10 }'
-
-
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    task = tmp_path_factory.mktemp("task")
-    shutil.copyfile(shipped_ltm("tidy.schema"), task / "tidy.schema")
-    scene = shipped_ltm("tidy.scene.toml").read_text(encoding="utf-8")
-    assert scene.count(DROP) == 1
-    (task / "tidy.scene.toml").write_text(scene.replace(DROP, DROP_OVER_THE_RIM), "utf-8")
     schema = tmp_path_factory.mktemp("tidy") / "learned.schema"
-    arguments = ["teach", "--synthetic", "--ltm", str(task / "tidy.schema")]
-    arguments += ["--task", "tidy", "--radius", "0.12", "--out", str(schema)]
-    assert main(arguments) == 0
+    arguments = ["teach", "--synthetic", "--ltm", str(shipped_ltm("tidy.schema"))]
+    assert main([*arguments, "--out", str(schema)]) == 0
     return schema
 
 
