@@ -70,6 +70,16 @@ class Plant(Protocol):
         """Stop driving ``arm``: its hand keeps its current commanded pose."""
         ...
 
+    def follow(self, follower: str, leader: str) -> None:
+        """Keep ``follower``'s hand at its grip on the object both hands hold while
+        ``leader``'s moves it (until :meth:`hold_arm` of the follower)."""
+        ...
+
+    def coupling_error(self, follower: str) -> tuple[float, float]:
+        """How far the following hand is from its pose relative to its leader's hand now:
+        position (m) and angle (rad)."""
+        ...
+
     def set_gripper(self, arm: str, closed: bool) -> str | None:
         """Close or open ``arm``'s gripper; returns what the hand now holds (``None``: nothing)."""
         ...

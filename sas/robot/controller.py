@@ -14,6 +14,13 @@ Each control step (100 Hz by default, over a 2 ms physics step) the controller
 When the local step gets stuck on a goal (see :class:`ControllerSettings`), the controller
 re-plans with a full IK solve and moves there in joint space, then resumes tracking.
 
+Two hands holding one object are *coupled* (:meth:`WholeBodyController.couple`): the follower
+has no goal of its own; each control step its task is derived from the leader's commanded pose
+(after the ramp) and the follower's fixed pose in the leader's hand frame (the two grips on the
+held object), so both hands move as one rigid body and the object is not torn between its two
+welds. While hands are coupled no re-plan happens: a joint-space move keeps neither hand on a
+path, so it would tear the object.
+
 The caller then steps the physics by :attr:`WholeBodyController.substeps`.
 """
 
@@ -35,6 +42,22 @@ from sas.robot.model import JointMap, RobotModel, norm
 
 _IDENTITY = np.eye(3)
 _IDENTITY.flags.writeable = False
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A follower hand kept at a fixed pose in its leader's hand frame: position (3,) m and
+    rotation (3, 3) of the follower's hand frame expressed in the leader's."""
+
+    leader: str
+    position_m: FloatArray
+    rotation: FloatArray
+
+    def follower_pose(self, leader_m: FloatArray, leader_rotation: FloatArray) -> HandTarget:
+        """The follower's pose when the leader's hand is at ``leader_m``, ``leader_rotation``."""
+        return HandTarget(
+            leader_m + leader_rotation @ self.position_m, leader_rotation @ self.rotation
+        )
 
 
 class SimulatedRobot(Protocol):
@@ -97,6 +120,7 @@ class WholeBodyController:
         self._goals: dict[str, HandTarget] = {}
         self._commanded: dict[str, HandTarget] = {}
         self._holds = {arm: self._current_pose(arm) for arm in sim.robot.arm_names}
+        self._couplings: dict[str, Coupling] = {}
         self._plan: FloatArray | None = None
         self._stalled = 0
         self._last_error = np.inf
@@ -124,9 +148,32 @@ class WholeBodyController:
             self._commanded[arm] = self._current_pose(arm)
         self._goals[arm] = HandTarget(position, matrix)
 
+    def couple(
+        self, follower: str, leader: str, position_m: FloatArray, rotation: FloatArray
+    ) -> None:
+        """Keep ``follower``'s hand at ``position_m`` (3,) and ``rotation`` (3, 3) in
+        ``leader``'s hand frame from now on (see the module docstring), until
+        :meth:`clear_target` of the follower; its own goal, if any, is dropped."""
+        self.sim.robot.arm(follower)
+        self.sim.robot.arm(leader)
+        if follower == leader or leader in self._couplings:
+            raise InputError(f"{follower} cannot follow {leader}: a leader follows no one")
+        self._goals.pop(follower, None)
+        self._commanded.pop(follower, None)
+        self._plan = None
+        self._couplings[follower] = Coupling(
+            leader, np.asarray(position_m, dtype=np.float64), np.asarray(rotation, np.float64)
+        )
+
+    def coupling(self, follower: str) -> Coupling | None:
+        """How ``follower`` follows its leader, ``None`` if it is not coupled."""
+        return self._couplings.get(follower)
+
     def clear_target(self, arm: str) -> None:
-        """Stop moving ``arm``: its hand holds its current commanded pose from now on."""
+        """Stop moving ``arm``: its hand holds its current commanded pose from now on (a
+        coupled follower is uncoupled)."""
         self.sim.robot.arm(arm)
+        self._couplings.pop(arm, None)
         self._goals.pop(arm, None)
         self._commanded.pop(arm, None)
         self._holds[arm] = self._current_pose(arm)
@@ -141,7 +188,7 @@ class WholeBodyController:
 
         Without any goal nothing moves and the IK is skipped.
         """
-        if not self._goals:
+        if not self._goals and not self._couplings:
             return self.ik.report(self.q_command, self._goals, 0)
         if self._plan is not None:
             self._follow_plan()
@@ -151,13 +198,23 @@ class WholeBodyController:
                 self.q_command = self.ik.step(self.q_command, self._tasks())
         self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
         report = self.ik.report(self.q_command, self._goals, self.settings.iterations_per_update)
-        if self._plan is None:
+        if self._plan is None and not self._couplings:
             self._watch_for_stall(report)
         return report
 
     def _tasks(self) -> dict[str, HandTarget]:
-        """Every arm's task: its ramped goal if it has one, else its hold pose."""
-        return {arm: self._commanded.get(arm, hold) for arm, hold in self._holds.items()}
+        """Every arm's task: its ramped goal if it has one, else its hold pose; a coupled
+        follower's derived from its leader's task."""
+        tasks = {arm: self._commanded.get(arm, hold) for arm, hold in self._holds.items()}
+        for follower, coupling in self._couplings.items():
+            leader = tasks[coupling.leader]
+            rotation = leader.rotation
+            if rotation is None:
+                _, rotation = self.robot.frame_pose(
+                    self.q_command, self.sim.robot.arm(coupling.leader).hand_body
+                )
+            tasks[follower] = coupling.follower_pose(leader.position_m, rotation)
+        return tasks
 
     def _goal_key(self) -> tuple[float, ...]:
         """The goals as numbers, to recognise a goal already found unreachable."""

@@ -8,7 +8,14 @@ Grasping is a weld, not friction: when a gripper closes with its hand frame with
 between that hand and that object is activated with the relative pose they have at that instant
 (so the object does not jump), and the object stops colliding with the robot; closing far from
 every graspable object grasps nothing; opening deactivates the weld and the object falls under
-gravity.
+gravity. An open container (a tray) is grasped at its rim: within the tolerance of its outer box.
+
+Two hands may hold one object: each arm has its own weld to each object, and a hand that closes
+on an object another hand holds welds it too (a second grasp: a handover's receiver, a
+two-handed lift). Opening one of two hands deactivates only its weld: the object stays welded to
+the other hand (the handover's giver lets go), and collides with the robot again only once no
+hand holds it. Two active welds hold the object rigidly only while the hands keep the relative
+pose they had when the second closed (:meth:`sas.robot.controller.WholeBodyController.couple`).
 
 Facts (strings, as the executive reads them) come from the scene's fact bindings evaluated on
 the physics (:mod:`sas.predicates`, on :class:`~sas.sim.physical_state.BodyState`): the pizza
@@ -102,6 +109,12 @@ class KitchenSim:
             for name in self.graspable
         }
         self._half_length_m = {name: _axis_half_m(scene.objects[name]) for name in self.graspable}
+        self._rim_half_m = {
+            name: np.asarray(shape.size_m, dtype=np.float64) / 2
+            for name in self.graspable
+            if (shape := scene.objects[name].shape) is not None
+            and shape.kind is ShapeKind.CONTAINER
+        }
         self._shown_geoms: dict[str, list[int]] = {}
         for obj in scene.objects.values():
             for part in obj.parts:
@@ -210,6 +223,19 @@ class KitchenSim:
         self.robot.arm(arm)
         return self._held.get(arm)
 
+    def grip(self, arm: str) -> Pose:
+        """How ``arm``'s weld holds its object: the object's pose in the hand's frame (position
+        (3,) m, quaternion (w, x, y, z)); :class:`InputError` if the hand is free."""
+        held = self.held(arm)
+        if held is None:
+            raise InputError(f"the {arm} hand holds nothing")
+        data = self.model.eq_data[self._weld[(arm, held)]]
+        return Pose(data[3:6].copy(), data[6:10].copy())
+
+    def holders(self, name: str) -> tuple[str, ...]:
+        """The arms whose hands hold object ``name``, in the robot's order (empty: none)."""
+        return tuple(arm for arm in self.robot.arm_names if self._held.get(arm) == name)
+
     @property
     def used(self) -> frozenset[str]:
         """Objects poured so far (a ``poured_onto`` fact became true)."""
@@ -270,19 +296,24 @@ class KitchenSim:
             self._origins[name] = self.data.xpos[self._body[name]].copy()
 
     def _graspable(self, arm: str) -> str | None:
-        """The graspable object, not held, whose axis segment (its own z axis between its
-        bottom and top; a sphere's centre) is nearest the hand, if within tolerance."""
+        """The graspable object whose axis segment (its own z axis between its bottom and
+        top; a sphere's centre; an open container's outer box) is nearest the hand, if within
+        tolerance; it may be in the other hand already (a second grasp)."""
         hand = self.data.xpos[self._body[self.robot.arm(arm).hand_body]]
         best, best_distance = None, self.settings.grasp_tolerance_m
         for name in self.graspable:
-            if name in self._held.values():
-                continue
             body = self._body[name]
-            axis = self.data.xmat[body].reshape(3, 3)[:, 2]
+            frame = self.data.xmat[body].reshape(3, 3)
             offset = hand - self.data.xpos[body]
-            half = self._half_length_m[name]
-            along = float(np.clip(offset @ axis, -half, half))
-            distance = float(np.linalg.norm(offset - along * axis))
+            rim = self._rim_half_m.get(name)
+            if rim is not None:
+                outside = np.maximum(np.abs(frame.T @ offset) - rim, 0.0)
+                distance = float(np.linalg.norm(outside))
+            else:
+                axis = frame[:, 2]
+                half = self._half_length_m[name]
+                along = float(np.clip(offset @ axis, -half, half))
+                distance = float(np.linalg.norm(offset - along * axis))
             if distance <= best_distance:
                 best, best_distance = name, distance
         return best
@@ -301,7 +332,8 @@ class KitchenSim:
         self.model.eq_data[weld, 6:10] = relative_quat
         self.data.eq_active[weld] = 1
         self.model.geom_conaffinity[self._grasp_geoms[bottle]] = _HELD_CONAFFINITY
-        self._origins[bottle] = self.data.xpos[body].copy()
+        if not self.holders(bottle):
+            self._origins[bottle] = self.data.xpos[body].copy()
         self._held[arm] = bottle
 
     def _release(self, arm: str) -> None:
@@ -309,7 +341,8 @@ class KitchenSim:
         if bottle is None:
             return
         self.data.eq_active[self._weld[(arm, bottle)]] = 0
-        self.model.geom_conaffinity[self._grasp_geoms[bottle]] = OBJECT_CONAFFINITY
+        if not self.holders(bottle):
+            self.model.geom_conaffinity[self._grasp_geoms[bottle]] = OBJECT_CONAFFINITY
 
 
 def _relates_objects(binding: FactBinding) -> bool:

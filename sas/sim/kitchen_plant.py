@@ -33,6 +33,7 @@ class KitchenPlant:
     _hand_body: dict[str, int]
     _object_body: dict[str, int]
     _taken_from: dict[str, FloatArray]
+    _behaviours: dict[str, Behaviour]
 
     @property
     def control_period_s(self) -> float:
@@ -118,6 +119,11 @@ class KitchenPlant:
         )
 
     def shared_area_blocker(self, behaviour: Behaviour, target_m: FloatArray) -> str | None:
+        """As the Plant protocol says; never for a part of a two-arm behaviour, which runs on
+        both arms there are (the arm it would wait for is its partner)."""
+        running = self._behaviours.get(behaviour.spec.arm)
+        if running is not None and running.spec.followers:
+            return None
         hand_m = self.measured_hand_position(behaviour.spec.arm)
         return self.shared_area.blocker(behaviour, target_m, hand_m)
 
@@ -126,6 +132,37 @@ class KitchenPlant:
 
     def hold_arm(self, arm: str) -> None:
         self.controller.clear_target(arm)
+
+    def follow(self, follower: str, leader: str) -> None:
+        """Couple the two hands (:meth:`WholeBodyController.couple`) at the pose the two welds
+        hold the object at: the follower's hand frame in the leader's, ``G_L G_F⁻¹`` with
+        ``G`` each hand's grip (the object's pose in its hand frame)."""
+        held = self.kitchen.held(follower)
+        if held is None or self.kitchen.held(leader) != held:
+            raise InputError(
+                f"the {follower} hand cannot follow the {leader} one: they do not hold one "
+                f"object ({follower}: {held or 'nothing'}, "
+                f"{leader}: {self.kitchen.held(leader) or 'nothing'})"
+            )
+        lead, own = self.kitchen.grip(leader), self.kitchen.grip(follower)
+        rotation = lead.rotation() @ own.rotation().T
+        self.controller.couple(
+            follower, leader, lead.position_m - rotation @ own.position_m, rotation
+        )
+
+    def coupling_error(self, follower: str) -> tuple[float, float]:
+        coupling = self.controller.coupling(follower)
+        if coupling is None:
+            return 0.0, 0.0
+        leader_m, leader_rotation = self.measured_hand_pose(coupling.leader)
+        wanted = coupling.follower_pose(leader_m, leader_rotation)
+        hand_m, rotation = self.measured_hand_pose(follower)
+        assert wanted.rotation is not None
+        cosine = (float(np.trace(rotation.T @ wanted.rotation)) - 1.0) / 2.0
+        return (
+            float(np.linalg.norm(hand_m - wanted.position_m)),
+            float(np.arccos(np.clip(cosine, -1.0, 1.0))),
+        )
 
     def set_gripper(self, arm: str, closed: bool) -> str | None:
         before = {
