@@ -164,12 +164,14 @@ class Schema:
 
 
 class PrimitiveKind(enum.Enum):
-    """Kinds of learned segments (paper Sec. III-B): far-object, near-object, hand commands."""
+    """Kinds of learned segments (paper Sec. III-B): far-object, near-object, hand commands, and
+    the paired motion of a two-arm leaf (:mod:`sas.primitives.paired`, arm ``both(L,F)``)."""
 
     FOA = "foa"
     NOA = "noa"
     GRASP = "grasp"
     RELEASE = "release"
+    PAIR = "pair"
 
 
 @dataclass(frozen=True)

@@ -53,10 +53,12 @@ from sas.language.errors import SchemaSyntaxError
 from sas.language.source import end_position, read_source, source_line, through_final_dot
 from sas.resources import grammar_text
 
-#: Words of the language that cannot be used as names (constants or functors).
+#: Words of the language that cannot be used as names (constants or functors). The kind
+#: ``pair`` (a learned two-arm leaf) came later and stays a name elsewhere, so files that name a
+#: task ``pair(...)`` keep working: only a primitive's kind can be a kind.
 KEYWORDS: frozenset[str] = frozenset(
     {"schema", "include", "arms", "objects", "primitive", "true", "done", "uses"}
-    | {kind.value for kind in PrimitiveKind}
+    | {kind.value for kind in PrimitiveKind if kind is not PrimitiveKind.PAIR}
 )
 
 #: Deepest nesting of parentheses and negations accepted in one statement.
@@ -68,7 +70,7 @@ _TERMINAL_WORDS = {
     "VAR": "a Variable",
     "INT": "a number",
     "STRING": 'a "string"',
-    "KIND": "a primitive kind (foa, noa, grasp, release)",
+    "KIND": "a primitive kind (foa, noa, grasp, release, pair)",
     "$END": "end of file",
 }
 

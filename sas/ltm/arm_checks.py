@@ -4,6 +4,8 @@
   different arms: ``both(A,A)`` or ``both(left,left)`` is an error at the task, and so is a
   ``both(...)`` whose constants are not declared arms. The working memory never allocates an
   instance with one arm twice.
+* A learned two-arm leaf's ``pair`` primitive names its two arms as ``both(L,F)``, two different
+  ones; no other kind of primitive names two (:func:`primitive_arms`).
 * A run with fewer arms than its task needs (a two-arm leaf in ``sas run --arms left``) is
   impossible: :func:`arm_shortage` gives the error at the use of the two-arm task, before the
   run starts.
@@ -13,9 +15,9 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from sas.language.ast import Const, Term, Var
+from sas.language.ast import Const, Primitive, PrimitiveKind, Term, Var
 from sas.language.printer import term_str
-from sas.ltm.arms import impossible_item
+from sas.ltm.arms import both_arms, impossible_item
 from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines
 from sas.ltm.index import task_key
 from sas.ltm.repository import LTM
@@ -43,6 +45,33 @@ def same_arm_errors(ltm: LTM, lines: SourceLines) -> Iterator[Diagnostic]:
                     Severity.ERROR,
                     f"'{term.name}' in {term_str(task)} is no arm (arms: {', '.join(ltm.arms)})",
                 )
+
+
+def primitive_arms(primitive: Primitive) -> tuple[tuple[Term, ...], list[tuple[Term, str]]]:
+    """The arm terms of ``primitive`` (both of a ``pair``, else its one arm) and what is wrong
+    with them, each at its term."""
+    pair = both_arms(primitive.arm)
+    if primitive.kind is PrimitiveKind.PAIR:
+        if pair is None:
+            message = (
+                "a pair primitive runs on two arms: its arm must be both(Leader,Follower), "
+                f"not {term_str(primitive.arm)}"
+            )
+            return (primitive.arm,), [(primitive.arm, message)]
+        if _same(*pair):
+            message = (
+                "the two arms of a pair primitive must be different arms, not "
+                f"{term_str(pair[0])} twice"
+            )
+            return pair, [(primitive.arm, message)]
+        return pair, []
+    if pair is not None:
+        message = (
+            f"a {primitive.kind.value} primitive runs on one arm; only a pair primitive "
+            "names both(Leader,Follower)"
+        )
+        return pair, [(primitive.arm, message)]
+    return (primitive.arm,), []
 
 
 def _same(first: Term, second: Term) -> bool:

@@ -34,8 +34,17 @@ def arm_pair(task: Term) -> tuple[Term, Term] | None:
     if not isinstance(task, Compound):
         return None
     for arg in task.args:
-        if isinstance(arg, Compound) and arg.functor == PAIR_FUNCTOR and len(arg.args) == 2:
-            return arg.args[0], arg.args[1]
+        pair = both_arms(arg)
+        if pair is not None:
+            return pair
+    return None
+
+
+def both_arms(term: Term) -> tuple[Term, Term] | None:
+    """(leader, follower) if ``term`` is ``both(L,F)`` itself (a pair primitive's arm), else
+    None."""
+    if isinstance(term, Compound) and term.functor == PAIR_FUNCTOR and len(term.args) == 2:
+        return term.args[0], term.args[1]
     return None
 
 

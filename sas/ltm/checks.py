@@ -50,7 +50,7 @@ from sas.language.ast import (
     Term,
 )
 from sas.language.printer import condition_str, term_str
-from sas.ltm.arm_checks import same_arm_errors
+from sas.ltm.arm_checks import primitive_arms, same_arm_errors
 from sas.ltm.diagnostics import Diagnostic, Severity, SourceLines
 from sas.ltm.index import task_key
 from sas.ltm.loader import LoadedFiles
@@ -242,8 +242,11 @@ class _Checker:
     def _check_primitive(self, primitive: Primitive) -> None:
         names = set(variable_names(primitive.task))
         task_text = term_str(primitive.task)
+        arms, problems = primitive_arms(primitive)
+        for node, message in problems:
+            self.error(node, f"{message} (primitive {task_text})")
         for term, what, declared in (
-            (primitive.arm, "arm", self.ltm.arms),
+            *((arm, "arm", self.ltm.arms) for arm in arms),
             (primitive.target, "object", self.ltm.objects),
         ):
             self._check_bound(term, names, f"by the primitive's task {task_text}")

@@ -2,8 +2,11 @@
 
 A learned LTM (composed by :mod:`sas.teaching.learned_ltm`) binds each learned leaf to
 parameters ``<ref>.position`` and ``<ref>.orientation`` in ``<name>.primitives.npz`` next to
-the schema file (the versioned format of :mod:`sas.primitives.storage`). Both files are read and
-written here, and the sidecar is checked against the schema here, so no reader (the MuJoCo
+the schema file (the versioned format of :mod:`sas.primitives.storage`), and each learned two-arm
+leaf (a ``pair`` primitive, arm ``both(L,F)``) to the :class:`~sas.primitives.paired.
+PairedPrimitive` ``<ref>`` of that sidecar (:func:`learned_pairs`: a world running a behaviour
+whose spec has kind ``pair`` finds its phases under the spec's ``params_ref``). Both files are
+read and written here, and the sidecar is checked against the schema here, so no reader (the MuJoCo
 world, teaching on top of a learned LTM, experiments) needs the teaching package.
 """
 
@@ -19,7 +22,8 @@ from sas.language.printer import statement_str, term_str
 from sas.ltm.checked import load_ltm, ltm_from_text
 from sas.ltm.repository import LTM
 from sas.primitives.base import Primitive as MotionPrimitive
-from sas.primitives.storage import load_many, to_bytes
+from sas.primitives.paired import PairedPrimitive
+from sas.primitives.storage import load_sidecar, to_bytes
 
 SIDECAR_SUFFIX = ".primitives.npz"
 
@@ -30,10 +34,21 @@ def sidecar_path(schema_path: str | Path) -> Path:
     return path.with_name(path.stem + SIDECAR_SUFFIX)
 
 
-def check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where: str) -> None:
+def check_parameters(
+    ltm: LTM,
+    parameters: Mapping[str, MotionPrimitive],
+    where: str,
+    pairs: Mapping[str, PairedPrimitive] | None = None,
+) -> None:
     """:class:`InputError` unless every FOA/NOA of ``ltm`` has its position and orientation
-    parameters in ``parameters`` (a sidecar that does not match its ``.schema`` file)."""
+    parameters in ``parameters`` and every ``pair`` its paired primitive in ``pairs`` (a
+    sidecar that does not match its ``.schema`` file)."""
     for primitive in ltm.primitives:
+        if primitive.kind is PrimitiveKind.PAIR and primitive.ref not in (pairs or {}):
+            raise InputError(
+                f"{where}: pair primitive {term_str(primitive.task)} has no paired primitive "
+                f"'{primitive.ref}' in its sidecar"
+            )
         if primitive.kind in (PrimitiveKind.FOA, PrimitiveKind.NOA):
             for part in ("position", "orientation"):
                 if f"{primitive.ref}.{part}" not in parameters:
@@ -44,17 +59,23 @@ def check_parameters(ltm: LTM, parameters: Mapping[str, MotionPrimitive], where:
 
 
 def load_learned_ltm(path: str | Path) -> tuple[LTM, dict[str, MotionPrimitive]]:
-    """Load a learned ``.schema`` and its sidecar; every FOA/NOA must have its parameters."""
+    """Load a learned ``.schema`` and its sidecar; every FOA/NOA must have its parameters and
+    every pair its paired primitive (:func:`learned_pairs` gives those)."""
     ltm = load_ltm(path)
     sidecar = sidecar_path(path)
-    parameters = load_many(sidecar) if ltm.primitives else {}
-    check_parameters(ltm, parameters, str(path))
+    parameters, pairs = load_sidecar(sidecar) if ltm.primitives else ({}, {})
+    check_parameters(ltm, parameters, str(path), pairs)
     return ltm, parameters
 
 
-def save_learned_ltm(path: str | Path, text: str, parameters: Mapping[str, MotionPrimitive]) -> LTM:
-    """Write a learned LTM's ``.schema`` ``text`` and its sidecar of ``parameters``
-    atomically; returns the checked LTM.
+def save_learned_ltm(
+    path: str | Path,
+    text: str,
+    parameters: Mapping[str, MotionPrimitive],
+    pairs: Mapping[str, PairedPrimitive] | None = None,
+) -> LTM:
+    """Write a learned LTM's ``.schema`` ``text`` and its sidecar of ``parameters`` and
+    paired primitives ``pairs`` (by ref) atomically; returns the checked LTM.
 
     The text is parsed and checked against the parameters before anything is written: on an
     error nothing is written. The sidecar is written first, so a schema file never names
@@ -62,8 +83,8 @@ def save_learned_ltm(path: str | Path, text: str, parameters: Mapping[str, Motio
     """
     target = Path(path)
     ltm = ltm_from_text(text, str(target))
-    check_parameters(ltm, parameters, str(target))
-    write_atomic(sidecar_path(target), to_bytes(parameters))
+    check_parameters(ltm, parameters, str(target), pairs)
+    write_atomic(sidecar_path(target), to_bytes(parameters, pairs))
     write_atomic(target, text)
     return ltm
 
@@ -91,32 +112,47 @@ def abstract_view(ltm: LTM) -> LTM:
 
 def learned_parameters(ltm: LTM) -> dict[str, MotionPrimitive]:
     """The primitive parameters of every learned file of ``ltm`` (their sidecars), merged."""
+    return _learned(ltm)[0]
+
+
+def learned_pairs(ltm: LTM) -> dict[str, PairedPrimitive]:
+    """The paired primitives of every learned file of ``ltm`` (their sidecars) by ref, merged:
+    what a world needs to run the learned two-arm leaves (``pair`` primitives)."""
+    return _learned(ltm)[1]
+
+
+def _learned(ltm: LTM) -> tuple[dict[str, MotionPrimitive], dict[str, PairedPrimitive]]:
     files = sorted({p.span.file for p in ltm.primitives if p.span is not None})
     parameters: dict[str, MotionPrimitive] = {}
+    pairs: dict[str, PairedPrimitive] = {}
     for file in files:
         sidecar = sidecar_path(file)
         if not Path(sidecar).exists():
             raise InputError(f"{file} names learned primitives but {sidecar} is missing")
-        parameters.update(_sidecar(Path(sidecar)))
-    check_parameters(ltm, parameters, ", ".join(files))
-    return parameters
+        found, paired = _sidecar(Path(sidecar))
+        parameters.update(found)
+        pairs.update(paired)
+    check_parameters(ltm, parameters, ", ".join(files), pairs)
+    return parameters, pairs
 
 
 #: Sidecars read in this process: (path, inode, mtime, size) -> primitives. An experiment's
 #: worker builds a world per trial from the same sidecar, and reading its thousand arrays cost
 #: more than building the kitchen; primitives are immutable, so the worlds can share them.
-_SIDECARS: dict[tuple[str, int, int, int], dict[str, MotionPrimitive]] = {}
+_SIDECARS: dict[
+    tuple[str, int, int, int], tuple[dict[str, MotionPrimitive], dict[str, PairedPrimitive]]
+] = {}
 
 
-def _sidecar(path: Path) -> dict[str, MotionPrimitive]:
-    """:func:`load_many` of ``path``, read again only when the file changed (a new inode,
+def _sidecar(path: Path) -> tuple[dict[str, MotionPrimitive], dict[str, PairedPrimitive]]:
+    """:func:`load_sidecar` of ``path``, read again only when the file changed (a new inode,
     modification time or size: teaching rewrites it atomically, so a new inode)."""
     status = path.stat()
     key = (str(path.resolve()), status.st_ino, status.st_mtime_ns, status.st_size)
     found = _SIDECARS.get(key)
     if found is None:
-        found = load_many(path)
+        found = load_sidecar(path)
         if len(_SIDECARS) >= 8:
             _SIDECARS.clear()
         _SIDECARS[key] = found
-    return dict(found)
+    return dict(found[0]), dict(found[1])

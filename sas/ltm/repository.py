@@ -34,12 +34,13 @@ from sas.language.ast import (
     Const,
     ObjectsDecl,
     Primitive,
+    PrimitiveKind,
     Schema,
     SchemaFile,
     Term,
     Var,
 )
-from sas.ltm.arms import Key, arm_pair, arms_needed
+from sas.ltm.arms import Key, arm_pair, arms_needed, both_arms
 from sas.ltm.diagnostics import Diagnostic
 from sas.ltm.index import HeadIndex, task_key
 from sas.ltm.unify import substitute, unify, variable_names
@@ -270,6 +271,9 @@ class LTM:
         if written so, which :func:`sas.ltm.checks.check` reports), else ``(arm_of(task),)``;
         () if it names none (or a ``both(...)`` that is not two declared arms)."""
         pair = self.arm_pair(task)
+        primitive = self.primitive(task) if pair is None else None
+        if primitive is not None and primitive.kind is PrimitiveKind.PAIR:
+            pair = both_arms(primitive.arm)
         if pair is not None:
             names = tuple(t.name for t in pair if isinstance(t, Const) and t.name in self._arm_set)
             return names if len(names) == 2 else ()

@@ -30,7 +30,9 @@ follower, its adds before its removes: a handover's receiver holds the object be
 lets go (the transfer rule), so the object is never on the table in between. An object held by
 two hands is carried midway between them. A two-arm behaviour is refused when either arm is
 disabled or does not reach its target (or a handover's meeting point), or when a handover's
-giver does not hold its subject.
+giver does not hold its subject. A *learned* two-arm leaf (a ``pair`` primitive) runs its
+paired primitive's phases instead (:mod:`sas.world.phased`): the hands go through the learned
+end points, and its grasps and releases, not the verb's effects, change who holds what.
 
 ``advance(None)`` jumps to the next completion; ``advance(dt_s)`` moves time by ``dt_s`` (hands
 in between are interpolated), so the same world also runs under a fixed executive rate.
@@ -53,10 +55,14 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from sas.errors import InputError
+from sas.language.ast import PrimitiveKind
+from sas.ltm.learned import learned_pairs
 from sas.predicates.binding import HandFacts
+from sas.primitives.paired import PairedPrimitive
 from sas.scene import ActionEffect, MoveTarget, Scene, draw_positions
 from sas.scene.placement import all_in_area
 from sas.world.paired import PairedAction, grip_goals
+from sas.world.phased import PhasedPairAction, phase_commands, phase_goals, roles_of
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 from sas.world.resting import RestingFacts
 from sas.world.timed import TravelThenDwell
@@ -105,7 +111,8 @@ class TimedAction(TravelThenDwell):
 
 
 class SymbolicWorld:
-    """The :class:`~sas.world.protocol.World` of a scene with object positions from a seed."""
+    """The :class:`~sas.world.protocol.World` of a scene with object positions from a seed;
+    ``pairs`` are the paired primitives of a learned LTM's two-arm leaves, by ref."""
 
     #: It executes two-arm behaviours (the executive refuses them on a world without this).
     runs_two_arm_behaviours = True
@@ -116,6 +123,7 @@ class SymbolicWorld:
         seed: int,
         arms: tuple[str, ...] | None = None,
         areas_of: Mapping[str, str] | None = None,
+        pairs: Mapping[str, PairedPrimitive] | None = None,
     ) -> None:
         chosen = tuple(scene.arms) if arms is None else arms
         unknown = [a for a in chosen if a not in scene.arms]
@@ -125,6 +133,7 @@ class SymbolicWorld:
             )
         self.scene = scene
         self.seed = seed
+        self.pairs = dict(pairs or {})
         self._arms = chosen
         self._time_s = 0.0
         self._origins_m = draw_positions(scene, seed, areas_of)
@@ -136,7 +145,7 @@ class SymbolicWorld:
         self._facts: set[str] = {
             fact.replace("{A}", arm) for arm in chosen for fact in scene.arms[arm].facts
         }
-        self._actions: dict[str, TimedAction | PairedAction] = {}
+        self._actions: dict[str, TimedAction | PairedAction | PhasedPairAction] = {}
         self._disabled: dict[str, str] = {}
         self._workable: frozenset[str] = frozenset()
         self._added: set[str] = set(self._facts)
@@ -186,6 +195,9 @@ class SymbolicWorld:
             current = self._actions.get(self._arm(each))
             if current is not None and current.status is BehaviourStatus.RUNNING:
                 raise RuntimeError(f"arm {each} is busy with {current.spec.task}")
+        if behaviour.kind is PrimitiveKind.PAIR:
+            self._start_phased(behaviour)
+            return
         if behaviour.followers:
             self._start_paired(behaviour)
             return
@@ -227,6 +239,28 @@ class SymbolicWorld:
                 self._move_hand(arm, position)
             self._apply(behaviour)
 
+    def _start_phased(self, behaviour: BehaviourSpec) -> None:
+        pair = self.pairs.get(behaviour.params_ref or "")
+        grasp = self.scene.actions.get("grasp")
+        action = PhasedPairAction(
+            behaviour,
+            pair.phases if pair is not None else (),
+            lambda: self._positions_m,
+            lambda k: self._phase_goals(behaviour, k),
+            lambda k: self._phase_finish(behaviour, k),
+            self.scene.speed_m_s,
+            grasp.duration_s if grasp is not None else 0.0,
+        )
+        for arm in behaviour.arms:
+            self._actions[arm] = action
+        reason = self._phased_refusal(behaviour)
+        if reason:
+            action.fail(reason)
+        else:
+            action.tick(self._time_s)
+            for arm, position in action.hands_at(self._time_s).items():
+                self._move_hand(arm, position)
+
     def stop(self, arm: str) -> None:
         action = self._actions.pop(self._arm(arm), None)
         if action is not None:
@@ -261,7 +295,11 @@ class SymbolicWorld:
                 continue  # also the follower of a two-arm action ticked with its leader
             for each, position in action.hands_at(self._time_s).items():
                 self._move_hand(each, position)
-            if action.tick(self._time_s) is BehaviourStatus.SUCCESS:
+            if isinstance(action, PhasedPairAction):  # its phases changed the holdings
+                action.tick(self._time_s)
+                for each, position in action.hands_at(self._time_s).items():
+                    self._move_hand(each, position)
+            elif action.tick(self._time_s) is BehaviourStatus.SUCCESS:
                 self._apply(action.spec)
 
     def next_event_s(self) -> float | None:
@@ -276,6 +314,8 @@ class SymbolicWorld:
         action = self._actions.get(self._arm(arm))
         if action is None or action.status is not BehaviourStatus.RUNNING:
             return
+        if isinstance(action, PhasedPairAction):
+            return  # its end points are taken at each phase's start
         if isinstance(action, PairedAction):
             action.reaim(self._time_s, self._positions_m, self._pair_goals(action.spec))
         else:
@@ -379,6 +419,84 @@ class SymbolicWorld:
             area = self._area_out_of_reach(arm, target)
             if area is not None:
                 return f"{arm} cannot reach {target} in the {area} area"
+        return ""
+
+    def _phased_refusal(self, spec: BehaviourSpec) -> str:
+        """Why a learned two-arm leaf cannot start: a disabled arm, no paired primitive, or an
+        object in a third hand; "" if it can."""
+        for arm in spec.arms:
+            if arm in self._disabled:
+                return self._disabled[arm]
+        if spec.params_ref not in self.pairs:
+            return f"no learned paired primitive {spec.params_ref!r} for {spec.task}"
+        for name in spec.objects:
+            holder = self._holder(name)
+            if holder is not None and holder not in spec.arms:
+                return f"{name} is in the {holder} hand"
+        return ""
+
+    def _phase_goals(self, spec: BehaviourSpec, phase: int) -> dict[str, np.ndarray] | str:
+        """The end points of ``phase`` of a learned two-arm leaf (:func:`phase_goals`), or why
+        an arm cannot go there."""
+        pair = self.pairs[spec.params_ref or ""]
+        goals = phase_goals(
+            pair.phases[phase],
+            roles_of(spec),
+            self._positions_m,
+            self._frame_position,
+            self._holder,
+        )
+        if isinstance(goals, str):
+            return goals
+        for arm, goal in goals.items():
+            area = self.scene.area_of(goal)
+            if area is not None and area not in self.scene.arms[arm].reaches:
+                return f"{arm} cannot reach the end of phase {phase + 1} in the {area} area"
+        return goals
+
+    def _frame_position(self, arm: str, name: str) -> np.ndarray | None:
+        """Where object ``name`` is, as the origin of a learned step of ``arm``: the place it
+        was taken from if ``arm`` holds it (as one-arm segments, sas.execution.frames)."""
+        if name not in self._origins_m:
+            return None
+        if self._holder(name) == arm:
+            return self._origins_m[name].copy()
+        return self._positions_m[name].copy()
+
+    def _phase_finish(self, spec: BehaviourSpec, phase: int) -> str:
+        """Apply the grasps and releases of ``phase`` of a learned two-arm leaf; why one failed
+        ("" if none did). A grasp closes on the leaf's subject if the hand is near it."""
+        pair = self.pairs[spec.params_ref or ""]
+        facts = self.scene.hand_facts
+        for arm, command in phase_commands(pair.phases[phase], roles_of(spec)):
+            held = self._held_by(arm)
+            if command == "grasp":
+                subject = spec.subject
+                if subject is None:
+                    return f"the {arm} hand has nothing to grasp in {spec.task}"
+                if held is not None:
+                    return f"the {arm} hand already holds {held}"
+                shape = self.scene.objects.get(subject)
+                near_m = self.scene.at_m + self.scene.hover_m
+                near_m += shape.footprint_radius_m if shape is not None else 0.0
+                distance_m = float(
+                    np.linalg.norm(self._positions_m[subject] - self._positions_m[arm])
+                )
+                if distance_m > near_m + 1e-9:
+                    return (
+                        f"the {arm} hand closed on nothing: it is {distance_m * 100:.1f} cm "
+                        f"from {subject}"
+                    )
+                changes = ((facts.holding_fact(arm, subject), True), (facts.free_fact(arm), False))
+            else:
+                if held is None:
+                    return f"the {arm} hand holds nothing to release"
+                changes = ((facts.free_fact(arm), True), (facts.holding_fact(arm, held), False))
+            for fact, holds in changes:
+                if fact is not None:
+                    self.set_fact(fact, holds)
+        self._update_workable()
+        self._update_resting()
         return ""
 
     def _refusal(self, spec: BehaviourSpec) -> str:
@@ -599,7 +717,8 @@ def _short_of(start_m: np.ndarray, goal_m: np.ndarray, margin_m: float) -> np.nd
 
 
 def from_request(request: WorldRequest) -> SymbolicWorld:
-    """The symbolic world of a request, after checking that the scene fits the LTM."""
+    """The symbolic world of a request, after checking that the scene fits the LTM; a learned
+    LTM's two-arm leaves bring their paired primitives (its sidecar, read only then)."""
     missing = [name for name in request.ltm.objects if name not in request.scene.objects]
     if missing:
         raise InputError(
@@ -607,4 +726,6 @@ def from_request(request: WorldRequest) -> SymbolicWorld:
         )
     arms = tuple(arm for arm in request.ltm.arms if arm in request.scene.arms)
     areas_of = all_in_area(request.scene, request.bottle_area)
-    return SymbolicWorld(request.scene, request.seed, arms, areas_of)
+    paired = any(p.kind is PrimitiveKind.PAIR for p in request.ltm.primitives)
+    pairs = learned_pairs(request.ltm) if paired else {}
+    return SymbolicWorld(request.scene, request.seed, arms, areas_of, pairs)

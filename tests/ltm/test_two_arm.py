@@ -99,3 +99,27 @@ def test_a_one_arm_run_of_a_two_arm_task_is_impossible_at_its_two_arm_task() -> 
     )
     direct = arm_shortage(ltm, parse_task("subtask(both(left,right),handover,cup)"), ("right",))
     assert direct is not None and "needs 2 arms; this run has 1 (right)" in direct.message
+
+
+SEGMENT = "segment(subtask(both(left,right),handover,cup),1)"
+
+
+def test_a_pair_primitive_runs_on_both_arms_of_its_both_arm() -> None:
+    ltm = ltm_from_text(
+        HEADER + LEAVES + f'primitive({SEGMENT}, pair, both(left,right), cup, "h.1").\n'
+    )
+    segment = parse_task(SEGMENT)
+    assert ltm.arms_of(segment) == ("left", "right")
+    assert ltm.objects_of(segment) == ("cup",)
+    assert ltm.is_concrete(segment)
+
+
+def test_a_pair_primitive_needs_two_different_arms_and_only_a_pair_names_two() -> None:
+    def errors(arm: str, kind: str = "pair") -> list[str]:
+        return [d.message for d in findings(f'primitive({SEGMENT}, {kind}, {arm}, cup, "h.1").\n')]
+
+    assert errors("both(left,right)") == []
+    assert any("its arm must be both(Leader,Follower), not left" in m for m in errors("left"))
+    assert any("must be different arms, not left twice" in m for m in errors("both(left,left)"))
+    assert any("unknown arm 'hand'" in m for m in errors("both(left,hand)"))
+    assert any("only a pair primitive" in m for m in errors("both(left,right)", "noa"))

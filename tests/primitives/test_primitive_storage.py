@@ -15,7 +15,7 @@ from primitive_demos import curved_demo
 from sas.errors import InputError
 from sas.primitives import DMP, EulerDMP, LinearDS, QuaternionDMP, load, load_many, save, save_many
 from sas.primitives.rotations import matrix_from_rotation_vector, quaternion_from_matrix
-from sas.primitives.storage import FORMAT_VERSION, META_KEY, to_bytes
+from sas.primitives.storage import FORMAT_VERSION, META_KEY, PLAIN_VERSION, to_bytes
 
 
 def _all_kinds() -> dict[str, LinearDS | DMP | EulerDMP | QuaternionDMP]:
@@ -59,7 +59,7 @@ def test_the_file_is_plain_arrays_and_json_without_pickles(tmp_path: Path) -> No
     save(path, _all_kinds()["reach"])
     with np.load(path, allow_pickle=False) as archive:
         meta = json.loads(str(archive[META_KEY]))
-        assert meta["version"] == FORMAT_VERSION
+        assert meta["version"] == PLAIN_VERSION  # one-arm files stay version 1
         assert meta["primitives"]["primitive"]["class"] == "LinearDS"
         assert all(archive[key].dtype == np.float64 for key in archive.files if key != META_KEY)
 
@@ -84,7 +84,7 @@ def test_bad_files_are_reported_with_file_and_key(tmp_path: Path) -> None:
     path = tmp_path / "approach.npz"
     save(path, _all_kinds()["approach"])
     _rewrite(path, {META_KEY: _meta_with(path, version=FORMAT_VERSION + 1)})
-    with pytest.raises(InputError, match=rf"approach\.npz.*'{META_KEY}'.*version 2"):
+    with pytest.raises(InputError, match=rf"approach\.npz.*'{META_KEY}'.*version 3"):
         load(path)
     save(path, _all_kinds()["approach"])
     _rewrite(path, {}, drop="primitive/weights")
@@ -176,3 +176,29 @@ def test_wrong_json_types_in_the_metadata_are_input_errors(
     np.savez(path, __meta__=np.array(text))
     with pytest.raises(InputError, match=message):
         load_many(path)
+
+
+def test_paired_primitives_are_version_2_and_bad_ones_are_reported(tmp_path: Path) -> None:
+    from sas.primitives.storage import load_sidecar
+    from tests.world.learned_pairs import pairs
+
+    path = tmp_path / "pairs.npz"
+    path.write_bytes(to_bytes({}, pairs()))
+    primitives, paired = load_sidecar(path)
+    assert sorted(paired) == ["carry.tray.1", "handover.cup.1", "lift.tray.1"]
+    assert "handover.cup.1.phase1.follower.position" in primitives
+    with np.load(path, allow_pickle=False) as archive:
+        assert json.loads(str(archive[META_KEY]))["version"] == FORMAT_VERSION == 2
+    _rewrite(path, {}, drop="carry.tray.1.phase1.follower.grip/quat")
+    with pytest.raises(
+        InputError, match=r"missing key 'carry\.tray\.1\.phase1\.follower\.grip/quat'"
+    ):
+        load_sidecar(path)
+    path.write_bytes(to_bytes({}, pairs()))
+    meta = json.loads(str(np.load(path, allow_pickle=False)[META_KEY]))
+    meta["paired"]["lift.tray.1"][1]["leader"]["action"] = "wave"
+    _rewrite(path, {META_KEY: np.array(json.dumps(meta))})
+    with pytest.raises(
+        InputError, match=r"'lift\.tray\.1', phase 2, leader: arm step action 'wave'"
+    ):
+        load_sidecar(path)
