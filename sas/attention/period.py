@@ -15,7 +15,7 @@ from sas.attention.config import AttentionConfig
 
 def period_s(stimulus: np.ndarray, running: np.ndarray, config: AttentionConfig) -> np.ndarray:
     """λ = g(σ, ε) in seconds for stimuli σ (shape (n,)) and running flags ε (shape (n,), bool)."""
-    span = config.period_max_s - config.period_min_s
-    base = config.period_min_s + span * (1.0 - np.asarray(stimulus, dtype=float))
-    result: np.ndarray = np.where(running, base * config.running_factor, base)
-    return result
+    base: np.ndarray = np.subtract(1.0, stimulus, out=np.empty(np.shape(stimulus)))
+    base *= config.period_max_s - config.period_min_s
+    base += config.period_min_s
+    return np.multiply(base, config.running_factor, out=base, where=running)

@@ -12,13 +12,21 @@ import numpy as np
 
 
 def distances_m(hands_m: np.ndarray, targets_m: np.ndarray) -> np.ndarray:
-    """Euclidean distances, metres, shape (n,), between rows of two (n, 3) arrays."""
-    difference = hands_m - targets_m
-    result: np.ndarray = np.sqrt(np.einsum("ij,ij->i", difference, difference))
-    return result
+    """Euclidean distances, metres, shape (n,), between rows of two (n, 3) arrays.
+
+    The squares are summed in a fixed order, x + z, then + y (the order ``np.einsum`` took on
+    the machine the shipped traces were recorded on), so that a distance is the same float on
+    every machine and a recorded trace replays exactly.
+    """
+    squares = np.subtract(hands_m, targets_m, dtype=float)
+    squares *= squares
+    result: np.ndarray = squares[:, 0] + squares[:, 2]
+    result += squares[:, 1]
+    return np.sqrt(result, out=result)
 
 
 def stimulus(distance_m: np.ndarray, distance_scale_m: float) -> np.ndarray:
     """σ = exp(-d / d0) for distances d (metres, any shape); values in (0, 1]."""
-    result: np.ndarray = np.exp(-np.asarray(distance_m, dtype=float) / distance_scale_m)
-    return result
+    result = np.divide(distance_m, -distance_scale_m, out=np.empty(np.shape(distance_m)))
+    # d / (-d0) is exactly -(d / d0): the sign of a quotient is set apart from its rounding
+    return np.exp(result, out=result)

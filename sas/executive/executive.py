@@ -89,6 +89,9 @@ class Executive:
         self._object_index = {name: i for i, name in enumerate(self.objects)}
         self._hands_m = np.zeros((max(len(self.arms), 1), 3))
         self._objects_m = np.full((max(len(self.objects), 1), 3), np.nan)
+        #: The names of the last positions read, and their rows (see :func:`_position_rows`).
+        self._moved_names: tuple[str, ...] = ()
+        self._moved_rows = _position_rows((), {}, {})
         #: Per behaviour slot, its target's position (NaN: no target or not seen yet), and the
         #: (table layout, object moves) it was worked out for.
         self._targets_m = np.zeros((0, 3))
@@ -261,22 +264,20 @@ class Executive:
         world hands over fresh arrays, shape (3,), that it does not change afterwards)."""
         if not moved:
             return {}
-        arm_order, object_index = self._arm_order, self._object_index
-        hand_rows, hands, object_rows, objects = [], [], [], []
-        for name, position in moved.items():
-            row = arm_order.get(name)
-            if row is not None:
-                hand_rows.append(row)
-                hands.append(position)
-            else:
-                row = object_index.get(name)
-                if row is not None:
-                    object_rows.append(row)
-                    objects.append(position)
-        if hands:
-            self._hands_m[hand_rows] = np.asarray(hands, dtype=float)
-        if objects:
-            self._objects_m[object_rows] = np.asarray(objects, dtype=float)
+        names = tuple(moved)
+        if names != self._moved_names:  # a world moves the same names cycle after cycle
+            self._moved_names = names
+            self._moved_rows = _position_rows(names, self._arm_order, self._object_index)
+        hand_rows, hand_picks, object_rows, object_picks = self._moved_rows
+        positions = list(moved.values())
+        if hand_picks:
+            hands = positions if len(hand_picks) == len(positions) else _pick(positions, hand_picks)
+            self._hands_m[hand_rows] = np.concatenate(hands).reshape(-1, 3)
+        if object_picks:
+            objects = (
+                positions if len(object_picks) == len(positions) else _pick(positions, object_picks)
+            )
+            self._objects_m[object_rows] = np.concatenate(objects).reshape(-1, 3)
             self._object_moves += 1
         return dict(moved)
 
@@ -328,16 +329,14 @@ class Executive:
 
     def _contend(self) -> tuple[list[Decision], list[BehaviourSpec], list[Ended]]:
         table = self.wm.table
-        table.blocker[~table.candidate] = NONE
-        slots = np.flatnonzero(table.candidate)
-        if slots.size == 0:
+        # Per slot, the behaviour running on its arm if it is a candidate, else NONE
+        blocker = np.where(table.candidate, self._busy.take(table.arm), NONE)
+        decisions = self._arm_waits(blocker)
+        free = np.flatnonzero(table.candidate & (blocker == NONE))
+        if free.size == 0 and not table.candidate.any():
             self._last_wait.clear()
             return [], [], []
-        blocker = self._busy[table.arm[slots]]
-        arm_blocked = blocker != NONE
-        decisions = self._arm_waits(slots[arm_blocked], blocker[arm_blocked])
-        table.blocker[slots[~arm_blocked]] = NONE
-        free = slots[~arm_blocked]
+        competing = table.candidate.copy() if self.config.preemption else None
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
         self._look_ahead(candidates)
         outcome = contend(candidates, self._held()) if candidates else []
@@ -354,9 +353,9 @@ class Executive:
                 decisions.append(decision)
         self._last_wait = waiting
         stopped: list[Ended] = []
-        if self.config.preemption:
+        if competing is not None:
             granted = {r for spec in started for r in self.wm[spec.node_id].resources}
-            waiting_slots = [int(s) for s in slots if table.candidate[s]]
+            waiting_slots = np.flatnonzero(competing & table.candidate).tolist()
             for preemption in preemptions(
                 [self._candidate(int(table.node[s]), s) for s in waiting_slots],
                 self._held(),
@@ -425,15 +424,16 @@ class Executive:
         )
         return decision, ended
 
-    def _arm_waits(self, slots: np.ndarray, blockers: np.ndarray) -> list[Decision]:
-        """Waiting decisions of behaviours whose arm is busy, recorded when the blocker changes."""
+    def _arm_waits(self, blocker: np.ndarray) -> list[Decision]:
+        """Waiting decisions of behaviours whose arm is busy, recorded when the blocker changes;
+        ``blocker`` (per slot, the running behaviour that keeps it waiting, or NONE) is kept."""
         table = self.wm.table
-        changed = table.blocker[slots] != blockers
-        table.blocker[slots] = blockers
+        changed = np.flatnonzero((blocker != table.blocker) & (blocker != NONE))
+        table.blocker = blocker
         decisions = []
-        for slot, blocker in zip(slots[changed], blockers[changed], strict=True):
+        for slot, holder_id in zip(changed.tolist(), blocker[changed].tolist(), strict=True):
             node = self.wm[int(table.node[slot])]
-            holder = self.wm[int(blocker)]
+            holder = self.wm[holder_id]
             arm = node.arm or ""
             decisions.append(
                 Decision(
@@ -499,6 +499,37 @@ class Executive:
         for resource, holder in list(self._held_running.items()):
             if holder.node_id == node_id:
                 del self._held_running[resource]
+
+
+#: Rows in the hand and object arrays of a run of moved names, and which of the names they are:
+#: (hand rows, hand picks, object rows, object picks); names of neither are left out.
+PositionRows = tuple[np.ndarray, tuple[int, ...], np.ndarray, tuple[int, ...]]
+
+
+def _position_rows(
+    names: tuple[str, ...], arm_order: Mapping[str, int], object_index: Mapping[str, int]
+) -> PositionRows:
+    hand_rows, hand_picks, object_rows, object_picks = [], [], [], []
+    for i, name in enumerate(names):
+        row = arm_order.get(name)
+        if row is not None:
+            hand_rows.append(row)
+            hand_picks.append(i)
+        else:
+            row = object_index.get(name)
+            if row is not None:
+                object_rows.append(row)
+                object_picks.append(i)
+    return (
+        np.array(hand_rows, dtype=np.int64),
+        tuple(hand_picks),
+        np.array(object_rows, dtype=np.int64),
+        tuple(object_picks),
+    )
+
+
+def _pick(positions: list[np.ndarray], picks: tuple[int, ...]) -> list[np.ndarray]:
+    return [positions[i] for i in picks]
 
 
 def _arms_label(arms: tuple[str, ...], arm: str) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 
 import numpy as np
@@ -95,6 +96,39 @@ def test_distances_of_rows() -> None:
     a = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
     b = np.array([[3.0, 4.0, 0.0], [1.0, 1.0, 1.0]])
     assert distances_m(a, b).tolist() == [5.0, 0.0]
+
+
+coordinate = st.floats(-3.0, 3.0, allow_nan=False)
+point = st.tuples(coordinate, coordinate, coordinate)
+
+
+@given(st.lists(st.tuples(point, point, st.booleans(), positive), min_size=1, max_size=20))
+def test_the_array_terms_are_the_plain_formulas_float_for_float(
+    rows: list[tuple[tuple[float, float, float], tuple[float, float, float], bool, float]],
+) -> None:
+    """σ, λ and e over arrays equal the formulas of the paper worked out one float at a time
+    (the squares summed x, z, y), to the last bit: a cycle replays exactly on any machine."""
+    hands = np.array([hand for hand, _, _, _ in rows])
+    targets = np.array([target for _, target, _, _ in rows])
+    running = np.array([flag for _, _, flag, _ in rows])
+    magnitudes = np.array([mu for _, _, _, mu in rows])
+    d = distances_m(hands, targets)
+    sigma = stimulus(d, CONFIG.distance_scale_m)
+    lam = period_s(sigma, running, CONFIG)
+    e = emphasis(magnitudes, lam)
+    span = CONFIG.period_max_s - CONFIG.period_min_s
+    for i, (hand, target, flag, mu) in enumerate(rows):
+        dx, dy, dz = (h - t for h, t in zip(hand, target, strict=True))
+        plain_d = math.sqrt((dx * dx + dz * dz) + dy * dy)
+        plain_sigma = math.exp(-plain_d / CONFIG.distance_scale_m)
+        assert d[i] == plain_d
+        assert sigma[i] == np.exp(-np.float64(plain_d) / CONFIG.distance_scale_m)
+        assert math.isclose(sigma[i], plain_sigma, rel_tol=1e-15)
+        plain_lam = CONFIG.period_min_s + span * (1.0 - sigma[i])
+        if flag:
+            plain_lam *= CONFIG.running_factor
+        assert lam[i] == plain_lam
+        assert e[i] == mu / plain_lam
 
 
 def test_weights_by_task_then_functor() -> None:
