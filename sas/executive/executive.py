@@ -333,9 +333,9 @@ class Executive:
         blocker = np.where(table.candidate, self._busy.take(table.arm), NONE)
         decisions = self._arm_waits(blocker)
         free = np.flatnonzero(table.candidate & (blocker == NONE))
-        if free.size == 0 and not table.candidate.any():
-            self._last_wait.clear()
-            return [], [], []
+        if free.size == 0 and (not self.config.preemption or not table.candidate.any()):
+            self._last_wait.clear()  # no free candidate: none wins, none waits for an object
+            return decisions, [], []
         competing = table.candidate.copy() if self.config.preemption else None
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
         self._look_ahead(candidates)

@@ -93,6 +93,9 @@ class ConditionIndex:
         #: Input -> slot -> its bit in that slot's mask.
         self._watchers: dict[Input, dict[int, int]] = {}
         self._arrays: dict[Input, tuple[np.ndarray, np.ndarray]] = {}
+        #: An input read by many conditions: its bit per slot over the whole table (0 where
+        #: it is not read), so that its change is one pass over the masks, not a gather.
+        self._dense: dict[Input, np.ndarray] = {}
         #: Truth of each ``done(...)`` input now.
         self._done: dict[Done, bool] = {}
 
@@ -161,13 +164,14 @@ class ConditionIndex:
             self.value[slot] = self._truth[slot] = bool(table >> mask & 1)
         for i, key in enumerate(inputs):
             self._watchers.setdefault(key, {})[slot] = 1 << i
-            self._arrays.pop(key, None)
+            self._forget_arrays(key)
         return slot
 
     def _new_slot(self) -> int:
         slot = len(self.value)
         if slot == self._table.shape[0]:
             size = max(2 * slot, 64)
+            self._dense.clear()
             self._table = np.concatenate([self._table, np.zeros(size - slot, np.uint64)])
             self._mask = np.concatenate([self._mask, np.zeros(size - slot, np.uint64)])
             self._truth = np.concatenate([self._truth, np.zeros(size - slot, bool)])
@@ -186,7 +190,7 @@ class ConditionIndex:
         for key in self._inputs[slot]:
             watchers = self._watchers[key]
             del watchers[slot]
-            self._arrays.pop(key, None)
+            self._forget_arrays(key)
             if not watchers:
                 del self._watchers[key]
                 if isinstance(key, Done):
@@ -198,6 +202,22 @@ class ConditionIndex:
         if isinstance(key, str):
             return key in self._facts
         return self._done[key]
+
+    def _forget_arrays(self, key: Input) -> None:
+        self._arrays.pop(key, None)
+        self._dense.pop(key, None)
+
+    def _dense_bits(self, key: Input) -> np.ndarray | None:
+        """The bits of ``key`` over the whole table if a quarter of the slots or more read it."""
+        bits = self._dense.get(key)
+        if bits is None:
+            watchers = self._watchers[key]
+            if 4 * len(watchers) < len(self.value):
+                return None
+            slots, slot_bits = self._watch_arrays(key)
+            bits = self._dense[key] = np.zeros_like(self._mask)
+            bits[slots] = slot_bits
+        return bits
 
     def _watch_arrays(self, key: Input) -> tuple[np.ndarray, np.ndarray]:
         arrays = self._arrays.get(key)
@@ -212,22 +232,35 @@ class ConditionIndex:
         if not changed:
             return set()
         touched: list[np.ndarray] = []
+        whole = False  # a dense input changed: look the truth up over the whole table
         wide: set[int] = set()
         mask, predicates = self._mask, self._predicates
         for key, now in changed.items():
             if isinstance(key, Done):
                 self._done[key] = now
-            slots, bits = self._watch_arrays(key)
-            if now:
-                mask[slots] |= bits
+            dense = self._dense_bits(key)
+            if dense is not None:
+                if now:
+                    mask |= dense
+                else:
+                    mask &= ~dense
+                whole = True
             else:
-                mask[slots] &= ~bits
-            touched.append(slots)
+                slots, bits = self._watch_arrays(key)
+                if now:
+                    mask[slots] |= bits
+                else:
+                    mask[slots] &= ~bits
+                touched.append(slots)
             if predicates:
                 wide.update(s for s in self._watchers[key] if s in predicates)
-        slots = np.unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
-        truth = ((self._table[slots] >> mask[slots]) & np.uint64(1)).astype(bool)
-        flipped = slots[truth != self._truth[slots]]
+        if whole:
+            truth = ((self._table >> mask) & np.uint64(1)).astype(bool)
+            flipped = np.flatnonzero(truth != self._truth)
+        else:
+            slots = np.unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
+            truth = ((self._table[slots] >> mask[slots]) & np.uint64(1)).astype(bool)
+            flipped = slots[truth != self._truth[slots]]
         self._truth[flipped] = ~self._truth[flipped]
         value, readers = self.value, self._readers
         nodes: set[int] = set()

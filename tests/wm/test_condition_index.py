@@ -81,17 +81,19 @@ changes = st.lists(
             lambda facts: tuple(Flip(f) for f in facts)
         ),
         st.sampled_from(TASKS).map(lambda t: (Retire(t),)),
-        st.integers(0, 11).map(lambda r: (Drop(r),)),
+        st.integers(0, 39).map(lambda r: (Drop(r),)),
     ),
     max_size=25,
 )
 
 
 @settings(max_examples=300)
-@given(st.lists(conditions, min_size=1, max_size=12), changes, st.sets(st.sampled_from(FACTS)))
+@given(st.lists(conditions, min_size=1, max_size=40), changes, st.sets(st.sampled_from(FACTS)))
 def test_truth_is_that_of_holds_and_only_changed_readers_are_handed_back(
     readers: list[Condition], steps: list[tuple[Flip | Retire | Drop, ...]], start: set[str]
 ) -> None:
+    """Up to 40 readers, so that a fact is often read by a quarter of the slots or more (the
+    whole-table update) while others are read by a few (the gathered one)."""
     facts: set[str] = set(start)
     retired: dict[str, Term] = {}
     index = ConditionIndex(facts, retired)
