@@ -26,6 +26,7 @@ variables says which fact means "arm A holds object O", and the one whose predic
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -117,8 +118,10 @@ class FactBindings:
         """The fact shapes the bindings can make true (for the checker)."""
         return tuple(b.template.shape for b in self.bindings)
 
-    @property
+    @functools.cached_property
     def hand_facts(self) -> HandFacts:
+        """The holding and free-hand facts of these bindings (worked out once: the executive
+        and the worlds ask for them every cycle)."""
         holding: tuple[FactTemplate, str, str] | None = None
         free: tuple[FactTemplate, str] | None = None
         for binding in self.bindings:

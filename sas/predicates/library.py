@@ -34,6 +34,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sas.arrays import length
 from sas.predicates.state import PhysicalState, ShapeKind
 
 #: The parameters' values by name; ``None`` where a default is taken from the geometry.
@@ -243,10 +244,10 @@ def poured_onto(state: PhysicalState, of: Mapping[str, str], params: Params) -> 
     if over_m is None:
         over = state.geometry(target).covers(state.rotation(target).T @ (spout - base))
     else:
-        over = bool(np.linalg.norm(spout[:2] - base[:2]) <= over_m)
+        over = length(spout[:2] - base[:2]) <= over_m
     if not (over and spout[2] > base[2]):
         return False
-    tilt = float(np.arccos(np.clip(rotation[2, 2], -1.0, 1.0)))
+    tilt = float(np.arccos(min(max(float(rotation[2, 2]), -1.0), 1.0)))
     return bool(tilt >= np.deg2rad(_number(params, "tilt_deg")))
 
 

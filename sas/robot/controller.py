@@ -26,6 +26,8 @@ The caller then steps the physics by :attr:`WholeBodyController.substeps`.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -37,7 +39,7 @@ from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
-from sas.robot.ik_report import IKReport
+from sas.robot.ik_report import ArmError, IKReport
 from sas.robot.model import JointMap, RobotModel, norm
 
 _IDENTITY = np.eye(3)
@@ -135,7 +137,7 @@ class WholeBodyController:
         """Make ``arm`` go to ``position_m`` (3,) m with hand ``rotation`` (3, 3) or any."""
         self.sim.robot.arm(arm)
         position = np.asarray(position_m, dtype=np.float64)
-        if position.shape != (3,) or not np.all(np.isfinite(position)):
+        if position.shape != (3,) or not all(map(math.isfinite, position.tolist())):
             raise InputError(
                 f"target position of {arm} must be 3 finite numbers, not {position_m!r}"
             )
@@ -184,12 +186,21 @@ class WholeBodyController:
         return dict(self._goals)
 
     def update(self) -> IKReport:
-        """One control step: ramp, IK, actuator targets; the report is against the goals.
+        """One control step (:meth:`step`) and its report against the goals."""
+        self.step()
+        moving = self._goals or self._couplings
+        iterations = self.settings.iterations_per_update if moving else 0
+        return self.ik.report(self.q_command, self._goals, iterations)
+
+    def step(self) -> None:
+        """One control step: ramp, IK, actuator targets, the watch for a stall. A simulation
+        loop calls this rather than :meth:`update`: it does not read a report, and the
+        secondary tasks' violations in one cost a tenth of the control step.
 
         Without any goal nothing moves and the IK is skipped.
         """
         if not self._goals and not self._couplings:
-            return self.ik.report(self.q_command, self._goals, 0)
+            return
         if self._plan is not None:
             self._follow_plan()
         else:
@@ -197,10 +208,8 @@ class WholeBodyController:
             for _ in range(self.settings.iterations_per_update):
                 self.q_command = self.ik.step(self.q_command, self._tasks())
         self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
-        report = self.ik.report(self.q_command, self._goals, self.settings.iterations_per_update)
         if self._plan is None and not self._couplings:
-            self._watch_for_stall(report)
-        return report
+            self._watch_for_stall(self.ik.errors(self.q_command, self._goals))
 
     def _tasks(self) -> dict[str, HandTarget]:
         """Every arm's task: its ramped goal if it has one, else its hold pose; a coupled
@@ -226,18 +235,18 @@ class WholeBodyController:
             values.append(float(len(arm)))
         return tuple(values)
 
-    def _watch_for_stall(self, report: IKReport) -> None:
+    def _watch_for_stall(self, errors: Mapping[str, ArmError]) -> None:
         """Count updates without progress once the ramps are done; re-plan when stuck."""
         ramps_done = all(
-            bool((self._commanded[arm].position_m == goal.position_m).all())
+            self._commanded[arm].position_m.tolist() == goal.position_m.tolist()
             for arm, goal in self._goals.items()
         )
-        error = sum(e.position_m + 0.1 * e.orientation_rad for e in report.errors.values())
+        error = sum(e.position_m + 0.1 * e.orientation_rad for e in errors.values())
         progressing = error < self._last_error - 1e-5
         self._last_error = error
         goal = self._goal_key()
         moved, self._watched = goal != self._watched, goal
-        if report.converged or not ramps_done or progressing or moved:
+        if self.ik.converged(errors) or not ramps_done or progressing or moved:
             self._stalled = 0
             return
         self._stalled += 1

@@ -12,6 +12,7 @@ the model from each hand body up to the torso body, so only frame names are give
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -86,9 +87,9 @@ class RobotDescription:
     elbow_sphere: ElbowSphere
     head_camera: str
 
-    @property
+    @functools.cached_property
     def arm_names(self) -> tuple[str, ...]:
-        """Names of the arms, e.g. ``("left", "right")``."""
+        """Names of the arms, e.g. ``("left", "right")`` (asked every control period)."""
         return tuple(arm.name for arm in self.arms)
 
     def arm(self, name: str) -> ArmDescription:

@@ -140,6 +140,7 @@ class WholeBodyIK:
         self._preferred = tuple(any(task is p for p in self.preferences) for task in self.tasks)
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
         self._damping_cache: dict[int, FloatArray] = {}
+        self._limits_cache: dict[tuple[str, ...], tuple[FloatArray, FloatArray]] = {}
         self._arms_of: dict[tuple[str, ...], tuple[str, ...]] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
@@ -158,6 +159,15 @@ class WholeBodyIK:
             columns = {int(index): column for column, index in enumerate(active)}
             self._active_cache[arms] = (active, columns)
         return self._active_cache[arms]
+
+    def _limits(self, arms: tuple[str, ...]) -> tuple[FloatArray, FloatArray]:
+        """Lower and upper limits of ``arms``' active coordinates, taken once per arm set."""
+        found = self._limits_cache.get(arms)
+        if found is None:
+            active = self._active(arms)[0]
+            found = (self.robot.lower_rad[active], self.robot.upper_rad[active])
+            self._limits_cache[arms] = found
+        return found
 
     def step(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> FloatArray:
         """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched).
@@ -185,12 +195,13 @@ class WholeBodyIK:
                 locked = velocity.nonzero()[0]
         constraints = everything - preferences
         q_active = q[active]
-        low, high = self.robot.lower_rad[active], self.robot.upper_rad[active]
+        low, high = self._limits(arms)
         locked_rows = _identity(len(active))[locked]
         # the first pass, with no joint saturated, needs no masks
         step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
-        reached = np.clip(q_active + step, low, high)
-        beyond = reached != q_active + step
+        unclipped = q_active + step
+        reached = _clip(unclipped, low, high)
+        beyond = reached != unclipped
         saturated = beyond
         while beyond.any():
             saturated_step = np.where(saturated, reached - q_active, 0.0)
@@ -203,8 +214,9 @@ class WholeBodyIK:
                 locked_rows * free,
             )
             step = np.where(saturated, saturated_step, step)
-            reached = np.clip(q_active + step, low, high)
-            beyond = free & (reached != q_active + step)
+            unclipped = q_active + step
+            reached = _clip(unclipped, low, high)
+            beyond = free & (reached != unclipped)
             saturated = saturated | beyond
         q_next = q.copy()
         q_next[active] = reached
@@ -257,19 +269,37 @@ class WholeBodyIK:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""
         arms = self._known_arms(targets)
         state = KinematicState(self.robot, q, *self._active(arms))
-        errors = {}
-        for arm in arms:
-            linear, angular = self._hand_error(state, arm, targets[arm])
-            errors[arm] = ArmError(norm(linear), norm(angular))
+        errors = self._errors(state, targets, arms)
         violations = tuple(v for task in self.tasks for v in task.violations(state, arms))
-        converged = all(
+        return IKReport(
+            errors=errors,
+            violations=violations,
+            converged=self.converged(errors),
+            iterations=iterations,
+        )
+
+    def errors(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> dict[str, ArmError]:
+        """Each target hand's error at configuration ``q``: :meth:`report` without the
+        secondary tasks, for a caller that only watches the hands (a control step)."""
+        arms = self._known_arms(targets)
+        return self._errors(KinematicState(self.robot, q, *self._active(arms)), targets, arms)
+
+    def converged(self, errors: Mapping[str, ArmError]) -> bool:
+        """Whether every hand of ``errors`` is within the tolerances."""
+        return all(
             e.position_m <= self.settings.position_tolerance_m
             and e.orientation_rad <= self.settings.orientation_tolerance_rad
             for e in errors.values()
         )
-        return IKReport(
-            errors=errors, violations=violations, converged=converged, iterations=iterations
-        )
+
+    def _errors(
+        self, state: KinematicState, targets: Mapping[str, HandTarget], arms: tuple[str, ...]
+    ) -> dict[str, ArmError]:
+        errors = {}
+        for arm in arms:
+            linear, angular = self._hand_error(state, arm, targets[arm])
+            errors[arm] = ArmError(norm(linear), norm(angular))
+        return errors
 
     def solve(
         self, q0: FloatArray, targets: Mapping[str, HandTarget], max_iterations: int | None = None
@@ -370,6 +400,13 @@ class WholeBodyIK:
                 rows.append(jacobian[3:])
                 errors.append(angular)
         return np.concatenate(rows), np.concatenate(errors)
+
+
+def _clip(values: FloatArray, low: FloatArray, high: FloatArray) -> FloatArray:
+    """``np.clip(values, low, high)`` (the same numbers: a maximum, then a minimum) without
+    the wrapper's checks, which cost a few microseconds every control step."""
+    clipped: FloatArray = np.minimum(np.maximum(values, low), high)
+    return clipped
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:

@@ -24,7 +24,7 @@ from sas.robot.description import RobotDescription
 
 def norm(vector: FloatArray) -> float:
     """Euclidean norm of a small vector (cheaper than ``np.linalg.norm`` in the IK loop)."""
-    return math.sqrt(float(vector @ vector))
+    return math.sqrt(float(vector.dot(vector)))  # the same BLAS dot as ``@``, called for less
 
 
 class RobotModel:

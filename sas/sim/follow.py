@@ -75,7 +75,7 @@ def follow_in_mujoco(
         writer = stack.enter_context(VideoWriter(video, fps)) if video is not None else None
         for k in range(len(times_s)):
             controller.set_target(arm, positions_m[k], rotations[k])
-            controller.update()
+            controller.step()
             sim.step(controller.substeps)
             for closed in grips.get(k, ()):
                 if closed:

@@ -79,6 +79,8 @@ class MujocoWorld(KitchenPlant):
                 f"the robot has no arm {', '.join(unknown)} (arms: {', '.join(robot_arms)})"
             )
         self._arms = tuple(chosen)
+        #: The prefixes of the facts of the robot's other arms, which this world leaves out.
+        self._others = tuple(f"{arm}." for arm in robot_arms if arm not in self._arms)
         self.work_areas = work_areas
         self.controller = WholeBodyController(kitchen, self.settings.controller)
         self.contacts = ArmContactMonitor(
@@ -96,6 +98,7 @@ class MujocoWorld(KitchenPlant):
         model = kitchen.model
         self._hand_body = {arm.name: model.body(arm.hand_body).id for arm in kitchen.robot.arms}
         self._object_body = {name: model.body(name).id for name in kitchen.objects}
+        self._object_rows = np.array(list(self._object_body.values()), dtype=np.int64)
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in kitchen.graspable}
         self._behaviours: dict[str, Behaviour] = {}
@@ -115,6 +118,8 @@ class MujocoWorld(KitchenPlant):
         self._reported_facts: frozenset[str] = frozenset()
         #: The held objects, their places (n, 3) and the workable facts last worked out.
         self._workable_known: tuple[set[str], FloatArray, frozenset[str]] | None = None
+        #: The physical facts last asked and the objects they say are held.
+        self._held_known: tuple[frozenset[str], set[str]] | None = None
         self._reported_names = (*self._arms, *self._object_body)
         self._reported_bodies = np.array(
             [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
@@ -135,10 +140,9 @@ class MujocoWorld(KitchenPlant):
         return self.kitchen.time_s
 
     def facts(self) -> frozenset[str]:
-        others = [arm for arm in self.kitchen.robot.arm_names if arm not in self._arms]
-        physical = frozenset(
-            f for f in self.kitchen.facts() if not any(f.startswith(f"{a}.") for a in others)
-        )
+        physical = self.kitchen.facts()
+        if self._others:
+            physical = frozenset(f for f in physical if not f.startswith(self._others))
         return physical | self._workable(physical)
 
     def _workable(self, physical: frozenset[str]) -> frozenset[str]:
@@ -149,9 +153,12 @@ class MujocoWorld(KitchenPlant):
         was taken or let go, or moved beyond ``position_tolerance_m``."""
         if self.work_areas is None:
             return frozenset()
-        held_in = self.hand_facts.held_in
-        held = {found[1] for fact in physical if (found := held_in(fact)) is not None}
-        places = self.kitchen.data.xpos[list(self._object_body.values())]
+        if self._held_known is None or self._held_known[0] != physical:
+            held_in = self.hand_facts.held_in
+            found = {match[1] for fact in physical if (match := held_in(fact)) is not None}
+            self._held_known = (physical, found)
+        held = self._held_known[1]
+        places = self.kitchen.data.xpos[self._object_rows]
         for k, name in enumerate(self._object_body):
             if name in held:
                 places[k] = self._taken_from[name]
@@ -177,8 +184,10 @@ class MujocoWorld(KitchenPlant):
         added, removed = facts - self._reported_facts, self._reported_facts - facts
         self._reported_facts = facts
         now = self.kitchen.data.xpos[self._reported_bodies]
+        offsets = now - self._reported_m
+        # each row's length as np.linalg.norm(axis=1) works it out, without its checks
         moved_rows = np.flatnonzero(
-            np.linalg.norm(now - self._reported_m, axis=1) > self.settings.position_tolerance_m
+            np.sqrt(np.add.reduce(offsets * offsets, axis=1)) > self.settings.position_tolerance_m
         )
         self._reported_m[moved_rows] = now[moved_rows]
         moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
@@ -284,7 +293,7 @@ class MujocoWorld(KitchenPlant):
     def _control_step(self) -> None:
         for arm in self._arms:
             self.withdrawals.step(arm, self.running_task(arm) is None)
-        self.controller.update()
+        self.controller.step()
         self.kitchen.step(self.controller.substeps)
         self.contacts.update(self.kitchen.data)
         now = self.time_s()
