@@ -160,15 +160,6 @@ class WholeBodyIK:
             self._active_cache[arms] = (active, columns)
         return self._active_cache[arms]
 
-    def _limits(self, arms: tuple[str, ...]) -> tuple[FloatArray, FloatArray]:
-        """Lower and upper limits of ``arms``' active coordinates, taken once per arm set."""
-        found = self._limits_cache.get(arms)
-        if found is None:
-            active = self._active(arms)[0]
-            found = (self.robot.lower_rad[active], self.robot.upper_rad[active])
-            self._limits_cache[arms] = found
-        return found
-
     def step(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> FloatArray:
         """One DLS iteration from ``q`` toward ``targets`` (a new array; ``q`` is untouched).
 
@@ -195,12 +186,18 @@ class WholeBodyIK:
                 locked = velocity.nonzero()[0]
         constraints = everything - preferences
         q_active = q[active]
-        low, high = self._limits(arms)
+        limits = self._limits_cache.get(arms)
+        if limits is None:  # taken once per arm set
+            limits = self._limits_cache[arms] = (
+                self.robot.lower_rad[active],
+                self.robot.upper_rad[active],
+            )
+        low, high = limits
         locked_rows = _identity(len(active))[locked]
         # the first pass, with no joint saturated, needs no masks
         step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
         unclipped = q_active + step
-        reached = _clip(unclipped, low, high)
+        reached = np.minimum(np.maximum(unclipped, low), high)  # np.clip without its wrapper
         beyond = reached != unclipped
         saturated = beyond
         while beyond.any():
@@ -215,7 +212,7 @@ class WholeBodyIK:
             )
             step = np.where(saturated, saturated_step, step)
             unclipped = q_active + step
-            reached = _clip(unclipped, low, high)
+            reached = np.minimum(np.maximum(unclipped, low), high)
             beyond = free & (reached != unclipped)
             saturated = saturated | beyond
         q_next = q.copy()
@@ -267,22 +264,17 @@ class WholeBodyIK:
 
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""
+        errors = self.errors(q, targets)
         arms = self._known_arms(targets)
         state = KinematicState(self.robot, q, *self._active(arms))
-        errors = self._errors(state, targets, arms)
         violations = tuple(v for task in self.tasks for v in task.violations(state, arms))
-        return IKReport(
-            errors=errors,
-            violations=violations,
-            converged=self.converged(errors),
-            iterations=iterations,
-        )
+        return IKReport(errors, violations, self.converged(errors), iterations)
 
     def errors(self, q: FloatArray, targets: Mapping[str, HandTarget]) -> dict[str, ArmError]:
-        """Each target hand's error at configuration ``q``: :meth:`report` without the
-        secondary tasks, for a caller that only watches the hands (a control step)."""
+        """Each target hand's error at ``q``: :meth:`report` without the secondary tasks."""
         arms = self._known_arms(targets)
-        return self._errors(KinematicState(self.robot, q, *self._active(arms)), targets, arms)
+        state = KinematicState(self.robot, q, *self._active(arms))
+        return {a: ArmError(*map(norm, self._hand_error(state, a, targets[a]))) for a in arms}
 
     def converged(self, errors: Mapping[str, ArmError]) -> bool:
         """Whether every hand of ``errors`` is within the tolerances."""
@@ -291,15 +283,6 @@ class WholeBodyIK:
             and e.orientation_rad <= self.settings.orientation_tolerance_rad
             for e in errors.values()
         )
-
-    def _errors(
-        self, state: KinematicState, targets: Mapping[str, HandTarget], arms: tuple[str, ...]
-    ) -> dict[str, ArmError]:
-        errors = {}
-        for arm in arms:
-            linear, angular = self._hand_error(state, arm, targets[arm])
-            errors[arm] = ArmError(norm(linear), norm(angular))
-        return errors
 
     def solve(
         self, q0: FloatArray, targets: Mapping[str, HandTarget], max_iterations: int | None = None
@@ -400,13 +383,6 @@ class WholeBodyIK:
                 rows.append(jacobian[3:])
                 errors.append(angular)
         return np.concatenate(rows), np.concatenate(errors)
-
-
-def _clip(values: FloatArray, low: FloatArray, high: FloatArray) -> FloatArray:
-    """``np.clip(values, low, high)`` (the same numbers: a maximum, then a minimum) without
-    the wrapper's checks, which cost a few microseconds every control step."""
-    clipped: FloatArray = np.minimum(np.maximum(values, low), high)
-    return clipped
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
