@@ -14,7 +14,9 @@ retreat and carries), travels at that height to above its home (the scene's ``ho
 every demonstration starts and ends, beside the table) and comes down to it, each leg a
 minimum-jerk move at ``speed_m_s``, the hand's rotation kept. A behaviour started on the arm
 takes over from wherever the hand is (a segment starts from the hand's pose, and a FOA's
-duration does not depend on its start).
+duration does not depend on its start). An idle hand within ``clearance_m`` of another arm's
+hand waits there until that hand has moved off: a handover's giver, let go under the receiver's
+hand, rose into it (the two-arm leaf retires at the release, before its taught retreat).
 """
 
 from __future__ import annotations
@@ -33,12 +35,14 @@ class WithdrawalSettings:
     """When and how an idle arm withdraws: after ``idle_s`` (s) without a behaviour, up by
     ``lift_m`` (m) and at least to ``travel_height_m`` (m, the hand frame in the robot base
     frame: the kitchen's bottle tops stand at 0.93 m, the fingers reach 10 cm below the
-    frame), over to above home and down, at ``speed_m_s`` (m/s) on each leg."""
+    frame), over to above home and down, at ``speed_m_s`` (m/s) on each leg; not while
+    another arm's hand is within ``clearance_m`` (m) of it."""
 
     idle_s: float = 0.1
     lift_m: float = 0.15
     travel_height_m: float = 1.08
     speed_m_s: float = 0.4
+    clearance_m: float = 0.10
 
 
 def minimum_jerk(progress: FloatArray) -> FloatArray:
@@ -112,7 +116,7 @@ class Withdrawals:
         period = self.plant.control_period_s
         self._idle_s[arm] = self._idle_s.get(arm, 0.0) + period
         if arm not in self._paths and arm not in self._steps:
-            if self._idle_s[arm] < self.settings.idle_s - 1e-9:
+            if self._idle_s[arm] < self.settings.idle_s - 1e-9 or self._crowded(arm):
                 return
             start_m, rotation = self.plant.commanded_hand_pose(arm)
             home = np.array(self.homes[arm], dtype=np.float64)
@@ -128,3 +132,15 @@ class Withdrawals:
             return
         self.plant.set_hand_target(arm, path[index], rotation)
         self._steps[arm] = index + 1
+
+    def _crowded(self, arm: str) -> bool:
+        """Whether another arm's hand is within ``clearance_m`` of ``arm``'s now."""
+        others = [other for other in self.homes if other != arm]
+        if not others:
+            return False
+        hand = self.plant.measured_hand_position(arm)
+        return any(
+            float(np.linalg.norm(self.plant.measured_hand_position(other) - hand))
+            < self.settings.clearance_m
+            for other in others
+        )

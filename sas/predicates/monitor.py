@@ -125,6 +125,12 @@ class FactMonitor:
                     self._latched.add(fact)
         return became
 
+    def resample(self) -> None:
+        """Test the sampled bindings again when next asked: what a hand holds changed, and a
+        relation read before it (``cup.on.mat`` false while the hand held the cup) would
+        contradict the hand facts, read every time, for up to a sample period."""
+        self._sampled_true = None
+
     def facts(self, state: PhysicalState) -> frozenset[str]:
         """The facts that hold now: the untimed ones tested on ``state``, the sampled and the
         timed ones as the last :meth:`update` left them."""

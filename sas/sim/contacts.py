@@ -7,6 +7,10 @@ own collision detection reports arm-against-arm contacts (and the arms push each
 bodies would) while every other pair behaves as before. Each control step it counts the contacts
 between the two arms; a *contact episode* is a run of consecutive steps with at least one.
 The contention over the shared central area is what must keep the episodes at zero.
+Given the objects' bodies, it also counts the steps and episodes of contacts between an arm and
+an object no hand holds (a held object does not collide with the robot): a finger brushing a
+cup it closes on counts, as does a forearm knocking over a neighbour, so these are a figure to
+report, not a failure.
 """
 
 from __future__ import annotations
@@ -37,7 +41,12 @@ class ArmContactMonitor:
     fingers included, belongs to the arm).
     """
 
-    def __init__(self, model: mujoco.MjModel, arm_roots: Mapping[str, int]) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        arm_roots: Mapping[str, int],
+        object_bodies: tuple[int, ...] = (),
+    ) -> None:
         if len(arm_roots) != 2:
             raise ValueError(f"contacts are counted between two arms, not {len(arm_roots)}")
         first, second = (subtree_bodies(model, root) for root in arm_roots.values())
@@ -53,14 +62,19 @@ class ArmContactMonitor:
         self._side = np.zeros(model.ngeom, dtype=np.int8)
         self._side[self._geoms_a] = 1
         self._side[self._geoms_b] = 2
+        self._side[np.isin(model.geom_bodyid, object_bodies)] = 3
         self.contact_steps = 0
         self.episodes = 0
         self.max_penetration_m = 0.0
         self._touching = False
+        self.object_contact_steps = 0
+        self.object_episodes = 0
+        self._touching_object = False
 
     def update(self, data: mujoco.MjData) -> int:
         """Count the arm-against-arm contacts now; returns how many there are."""
         count = 0
+        objects = False
         if data.ncon:
             sides = self._side[data.contact.geom1] * self._side[data.contact.geom2]
             between = sides == 2
@@ -68,6 +82,12 @@ class ArmContactMonitor:
             if count:
                 depth = float(-np.min(data.contact.dist[between]))
                 self.max_penetration_m = max(self.max_penetration_m, depth)
+            objects = bool(np.any((sides == 3) | (sides == 6)))
+        if objects:
+            self.object_contact_steps += 1
+            if not self._touching_object:
+                self.object_episodes += 1
+        self._touching_object = objects
         if count:
             self.contact_steps += 1
             if not self._touching:

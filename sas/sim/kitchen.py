@@ -205,17 +205,24 @@ class KitchenSim:
         """Close or open ``arm``'s gripper; returns the object it now holds (``None`` if empty).
 
         Closing within the grasp tolerance of a graspable object grasps the nearest one;
-        opening releases what the hand holds.
+        opening releases what the hand holds. When that changes, the relations between objects
+        (``on``, sampled at ``relation_period_s``) are tested again when the facts are next
+        read, so they never contradict the hand facts: a cup let go on the mat is on it at
+        once, not up to a sample period later (meanwhile its arm's hand was free and the cup
+        nowhere, which started a take again).
         """
         description = self.robot.arm(arm)
         value = description.gripper_closed if closed else description.gripper_open
         self.data.ctrl[self._gripper_actuators[arm]] = value
+        before = self._held.get(arm)
         if not closed:
             self._release(arm)
         elif arm not in self._held:
             name = self._graspable(arm)
             if name is not None:
                 self._grasp(arm, name)
+        if self._held.get(arm) != before:
+            self.monitor.resample()
         return self._held.get(arm)
 
     def held(self, arm: str) -> str | None:

@@ -70,8 +70,13 @@ class KitchenPlant:
         """From the arm's shoulder to the target; for a graspable object, the approach whose
         corridor is clearest of the other standing objects (:func:`sas.sim.grasping.
         clear_approach`, turned by at most 60 degrees), so the palm does not come down on a
-        neighbour taught farther away than it stands now."""
+        neighbour taught farther away than it stands now. None for a part of a two-arm
+        behaviour: its frames do not turn, since each hand's own heading would put the two
+        grips where the demonstration did not (a tray held off its ends)."""
         shoulder = self._shoulders[arm]
+        running = self._behaviours.get(arm)
+        if running is not None and running.spec.followers:
+            return None
         if target not in self.kitchen.graspable:
             return heading_rad(np.asarray(origin_m) - shoulder)
         others = [self.object_position(o.name) for o in self._standing() if o.name != target]

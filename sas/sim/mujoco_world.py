@@ -23,6 +23,13 @@ either arm). While both arms work, each side area is its own arm's and the centr
 shared, as in the paper (:mod:`sas.sim.work_areas`); a lone arm works everywhere. The world
 reports which arm may work at which object as facts (``right.cheese.workable``). Contacts
 between the two arms are counted every control step (:mod:`sas.sim.contacts`).
+
+A two-arm behaviour (a learned ``pair`` leaf: a handover, a two-handed lift or carry) runs on
+both its arms as one :class:`~sas.execution.paired.PairedMotion` of its paired primitive
+(``pairs``, by the spec's ``params_ref``): both arms report its status, stopping either stops
+it, and it is ticked once per control step. Two hands may hold one object (two welds,
+:mod:`sas.sim.kitchen`); while one follows the other, the whole-body IK keeps their relative
+pose (:meth:`~sas.robot.controller.WholeBodyController.couple`).
 """
 
 from __future__ import annotations
@@ -35,12 +42,14 @@ import numpy as np
 from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.execution.behaviours import HandCommand, PrimitiveMotion, Refusal
+from sas.execution.paired import PairedMotion, unplayable
 from sas.execution.shared_area import SharedArea, Spot
 from sas.execution.withdrawal import Withdrawals
 from sas.language.ast import PrimitiveKind
 from sas.predicates.binding import HandFacts
 from sas.primitives import DMP, EulerDMP, LinearDS
 from sas.primitives.base import Primitive as MotionPrimitive
+from sas.primitives.paired import PairedPrimitive
 from sas.robot.controller import WholeBodyController
 from sas.sim.contacts import ArmContactMonitor, link_points
 from sas.sim.kitchen import KitchenSim
@@ -58,6 +67,9 @@ Observer = Callable[["MujocoWorld"], None]
 class MujocoWorld(KitchenPlant):
     """The kitchen with the robot executing learned primitives (see the module docstring)."""
 
+    #: Two-arm behaviours run here (the executive refuses two-arm tasks on a world without).
+    runs_two_arm_behaviours = True
+
     def __init__(
         self,
         kitchen: KitchenSim,
@@ -65,8 +77,12 @@ class MujocoWorld(KitchenPlant):
         arms: tuple[str, ...] | None = None,
         settings: MujocoWorldSettings | None = None,
         work_areas: WorkAreas | None = None,
+        pairs: Mapping[str, PairedPrimitive] | None = None,
     ) -> None:
         self.settings = settings or MujocoWorldSettings()
+        self.pairs = dict(pairs or {})
+        #: Every two-arm behaviour played so far, in start order (their times and coupling).
+        self.two_arm_motions: list[PairedMotion] = []
         if abs(self.settings.controller.control_period_s - self.settings.control_period_s) > 1e-12:
             raise InputError("the controller's period must be the world's control period")
         self.kitchen = kitchen
@@ -89,6 +105,7 @@ class MujocoWorld(KitchenPlant):
                 arm.name: int(kitchen.model.joint(arm.joints[0]).bodyid[0])
                 for arm in kitchen.robot.arms
             },
+            tuple(kitchen.model.body(name).id for name in kitchen.objects),
         )
         home = self.controller.robot.home_q()
         self._shoulders = {
@@ -194,17 +211,21 @@ class MujocoWorld(KitchenPlant):
         return WorldChanges(added, removed, moved)
 
     def start(self, behaviour: BehaviourSpec) -> None:
-        arm = self._arm(behaviour.arm)
-        current = self._behaviours.get(arm)
-        if current is not None and current.status is BehaviourStatus.RUNNING:
-            raise RuntimeError(f"arm {arm} is busy with {current.spec.task}")
+        for arm in behaviour.arms:
+            current = self._behaviours.get(self._arm(arm))
+            if current is not None and current.status is BehaviourStatus.RUNNING:
+                raise RuntimeError(f"arm {arm} is busy with {current.spec.task}")
         running = self._behaviour_for(behaviour)
-        self._behaviours[arm] = running
+        for arm in behaviour.arms:
+            self._behaviours[arm] = running
         running.tick(self.time_s())
 
     def stop(self, arm: str) -> None:
         behaviour = self._behaviours.pop(self._arm(arm), None)
         if behaviour is not None:
+            for other in behaviour.spec.arms:
+                if self._behaviours.get(other) is behaviour:
+                    del self._behaviours[other]
             behaviour.stop()
 
     def status(self, arm: str) -> BehaviourStatus:
@@ -297,7 +318,7 @@ class MujocoWorld(KitchenPlant):
         self.kitchen.step(self.controller.substeps)
         self.contacts.update(self.kitchen.data)
         now = self.time_s()
-        for behaviour in self._behaviours.values():
+        for behaviour in {id(b): b for b in self._behaviours.values()}.values():
             if behaviour.status is BehaviourStatus.RUNNING:
                 behaviour.tick(now)
         for observer in self._observers:
@@ -305,6 +326,8 @@ class MujocoWorld(KitchenPlant):
 
     def _behaviour_for(self, spec: BehaviourSpec) -> Behaviour:
         motion = self.settings.motion
+        if spec.followers:
+            return self._paired_behaviour(spec)
         if self.work_areas is not None and spec.target in self._object_body:
             target = spec.target
             where = (
@@ -330,3 +353,21 @@ class MujocoWorld(KitchenPlant):
                 spec, f"no learned parameters {spec.params_ref!r} (position and orientation)"
             )
         return PrimitiveMotion(spec, self, position, orientation, motion)
+
+    def _paired_behaviour(self, spec: BehaviourSpec) -> Behaviour:
+        """The two-arm behaviour of ``spec``: its learned paired primitive, played."""
+        if spec.kind is not PrimitiveKind.PAIR or spec.params_ref is None:
+            return Refusal(
+                spec,
+                f"{spec.task} is not learned: the MuJoCo world executes a two-arm leaf as a "
+                f"learned pair primitive (teach the task first, e.g. with sas teach)",
+            )
+        primitive = self.pairs.get(spec.params_ref)
+        if primitive is None:
+            return Refusal(spec, f"no learned paired primitive {spec.params_ref!r}")
+        reason = unplayable(primitive, spec.arms)
+        if reason:
+            return Refusal(spec, f"{spec.task}: {reason}")
+        motion = PairedMotion(spec, self, primitive, self.settings.motion)
+        self.two_arm_motions.append(motion)
+        return motion

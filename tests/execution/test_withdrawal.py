@@ -85,3 +85,27 @@ def test_an_idle_arm_waits_a_moment_then_goes_home_once_and_a_behaviour_takes_ov
     withdrawals.step("left", idle=False)  # a behaviour runs: it drives the arm
     withdrawals.step("left", idle=True)
     assert len(plant.targets) == sent
+
+
+class _TwoHands(_Plant):
+    """Two hands: the right one ``gap_m`` above the left one's place."""
+
+    def __init__(self, gap_m: float) -> None:
+        super().__init__()
+        self.gap_m = gap_m
+
+    def measured_hand_position(self, arm: str) -> np.ndarray:
+        left, _ = self.commanded_hand_pose(arm)
+        return left + np.array([0.0, 0.0, self.gap_m if arm == "right" else 0.0])
+
+
+def test_an_idle_hand_beside_the_other_hand_waits_until_it_has_moved_off() -> None:
+    plant = _TwoHands(0.05)  # a handover's giver, let go under the receiver's hand
+    homes = {"left": (0.25, 0.30, 0.95), "right": (0.25, -0.30, 0.95)}
+    withdrawals = Withdrawals(plant, homes)  # type: ignore[arg-type]
+    for _ in range(50):
+        withdrawals.step("left", idle=True)
+    assert plant.targets == [] and not withdrawals.withdrawing("left")
+    plant.gap_m = withdrawals.settings.clearance_m + 0.01
+    withdrawals.step("left", idle=True)
+    assert withdrawals.withdrawing("left") and len(plant.targets) == 1

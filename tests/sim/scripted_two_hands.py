@@ -1,5 +1,5 @@
 """The shipped handover task's two-arm parts done by a script in MuJoCo, for the tests: a
-handover of the cup over the central area (the receiver closes 4 cm below the giver's grip,
+handover of the cup over the central area (the receiver closes 5 cm above the giver's grip,
 from the other side, then the giver opens) and a two-handed carry of the tray onto the stand
 (both hands at its short ends, the right one coupled to the left), through the whole-body
 controller and the kitchen's welds only (no learned primitives)."""
@@ -13,10 +13,10 @@ from sas.sim.grasping import approach_from, side_grasp_rotation
 from sas.sim.mujoco_world import MujocoWorld
 from tests.sim.scripted_pour import hold
 
-#: Where the two hands meet for a handover (the scene's meet_m), and how far below the giver's
+#: Where the two hands meet for a handover (the scene's meet_m), and how far above the giver's
 #: grip the receiver closes on the cup's axis (m).
 MEET_M = np.array([0.45, 0.0, 1.0])
-RECEIVER_BELOW_M = 0.04
+RECEIVER_ABOVE_M = 0.05
 LIFT_M = np.array([0.0, 0.0, 0.12])
 
 
@@ -46,7 +46,7 @@ def hand_over_cup(world: MujocoWorld) -> list[tuple[str, ...]]:
     hold(kitchen, world.controller, 0.3)
     go(world, "left", cup + LIFT_M, taking)
     go(world, "left", MEET_M, giving)
-    grip = kitchen.positions()["cup"] - np.array([0.0, 0.0, RECEIVER_BELOW_M])
+    grip = kitchen.positions()["cup"] + np.array([0.0, 0.0, RECEIVER_ABOVE_M])
     go(world, "right", grip + np.array([0.0, -0.12, 0.0]), receiving)
     go(world, "right", grip, receiving)
     kitchen.set_gripper("right", closed=True)
@@ -60,13 +60,13 @@ def hand_over_cup(world: MujocoWorld) -> list[tuple[str, ...]]:
 
 
 def put_cup_on_mat(world: MujocoWorld) -> None:
-    """The right hand, holding the cup 4 cm below its centre, sets it on the mat and lets go."""
+    """The right hand, holding the cup 5 cm above its centre, sets it on the mat and lets go."""
     kitchen = world.kitchen
     mat = kitchen.positions()["mat"]
     rotation = kitchen.hand_pose("right").rotation()
     resting = kitchen.scene.resting_height_m("cup") - mat[2] + 0.005
     go(world, "right", mat + np.array([0.0, 0.0, 0.2]), rotation)
-    go(world, "right", mat + np.array([0.0, 0.0, resting - RECEIVER_BELOW_M]), rotation)
+    go(world, "right", mat + np.array([0.0, 0.0, resting + RECEIVER_ABOVE_M]), rotation)
     kitchen.set_gripper("right", closed=False)
     hold(kitchen, world.controller, 1.0)
     go(world, "right", mat + np.array([0.0, 0.0, 0.2]), rotation)
