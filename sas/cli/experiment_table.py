@@ -165,9 +165,19 @@ def _run_with_progress(
 def _report(results: list[Any], store: Any, out: Path, console: Any, paper: bool) -> None:
     from sas.experiment.table import render_lines
     from sas.experiment.task_table import write_report
+    from sas.experiment.two_arm import two_arm_lines
 
     table, written = write_report(results, store, out)
     console.print()
     for line in render_lines(table, paper):
+        console.print(line, markup=False, soft_wrap=True)
+    two_arm = two_arm_lines(r.two_arm for r in results)
+    if two_arm:
+        episodes = [r.object_contact_episodes for r in results]
+        two_arm.append(
+            f"arm-object contact episodes per trial: mean {sum(episodes) / len(episodes):.1f} "
+            f"({min(episodes)}-{max(episodes)})"
+        )
+    for line in two_arm:
         console.print(line, markup=False, soft_wrap=True)
     console.print(f"wrote {', '.join(written)} in {out}/")

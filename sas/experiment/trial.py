@@ -10,7 +10,9 @@ time is kept out of the comparison.
 
 The result holds what Table I and the figure need: success, the simulated execution time (the
 world time at which the root task retired), the arm-against-arm contact count (MuJoCo), each
-behaviour as it ran, and the run's lower bound (:mod:`sas.experiment.lower_bound`).
+behaviour as it ran, and the run's lower bound (:mod:`sas.experiment.lower_bound`); and, for a
+task with two-arm leaves, each two-arm behaviour's times and coupling errors
+(:mod:`sas.experiment.two_arm`) and the episodes of arm-object contact (MuJoCo).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from typing import Any
 from sas.executive.report import CycleReport
 from sas.experiment.lower_bound import LowerBound, lower_bound
 from sas.experiment.recording import Interval, Recorder, WaitInterval
+from sas.experiment.two_arm import TwoArmRecord, records_of
 
 
 class Condition(enum.Enum):
@@ -104,6 +107,8 @@ class TrialResult:
     failures: tuple[str, ...] = ()
     waits: tuple[WaitInterval, ...] = ()
     wall_s: float = field(default=0.0, compare=False)
+    two_arm: tuple[TwoArmRecord, ...] = ()
+    object_contact_episodes: int = 0
 
     @property
     def success(self) -> bool:
@@ -141,6 +146,8 @@ class TrialResult:
             "failures": list(self.failures),
             "waits": [vars(w) for w in self.waits],
             "wall_s": self.wall_s,
+            "two_arm": [r.to_data() for r in self.two_arm],
+            "object_contact_episodes": self.object_contact_episodes,
         }
 
     @classmethod
@@ -187,6 +194,8 @@ class TrialResult:
                 for w in data.get("waits", ())
             ),
             float(data.get("wall_s", 0.0)),
+            tuple(TwoArmRecord.from_data(r) for r in data.get("two_arm", ())),
+            int(data.get("object_contact_episodes", 0)),
         )
 
 
@@ -265,4 +274,6 @@ def run_trial(
         failures,
         waits,
         time.perf_counter() - started,
+        records_of(world),
+        int(getattr(contacts, "object_episodes", 0)),
     )
