@@ -31,25 +31,8 @@ def surface_under_m(
     one of ``others`` (name -> position (3,), rotation (3, 3), geometry), not above it. Within
     an open container's walls it is the container's floor: what already lies in a bin does not
     hold up what falls in after it (it rolls off into the bin)."""
-    best = table_height_m
-    floors: list[float] = []
-    for position, rotation, geometry in others.values():
-        local = rotation.T @ (bottom_m - position)
-        if not geometry.covers(local[:2]):
-            continue
-        hx, hy, hz = geometry.half_m
-        if geometry.kind is ShapeKind.CONTAINER:
-            wall = geometry.wall_m
-            within = abs(float(local[0])) <= hx - wall and abs(float(local[1])) <= hy - wall
-            height = float(position[2]) + (-hz + wall if within else hz)
-            if within and height <= float(bottom_m[2]) + SINK_TOLERANCE_M:
-                floors.append(height)
-                continue
-        else:
-            height = float(position[2]) + geometry.vertical_half_m(rotation)
-        if height <= float(bottom_m[2]) + SINK_TOLERANCE_M:
-            best = max(best, height)
-    return max(floors) if floors else best
+    ceiling = float(bottom_m[2]) + SINK_TOLERANCE_M
+    return _highest_surface_m(bottom_m, others, table_height_m, ceiling)
 
 
 def rest_position_m(
@@ -81,17 +64,33 @@ def column_top_m(
     """The height (m) an object let go above ``point_m`` (3,) comes down to when it falls from
     above everything there: the floor of an open container whose walls it is within (what is
     already inside does not hold it up), else the highest top under it, else the table."""
+    return _highest_surface_m(point_m, others, table_height_m, float("inf"))
+
+
+def _highest_surface_m(
+    point_m: FloatArray,
+    others: Mapping[str, tuple[FloatArray, FloatArray, Geometry]],
+    table_height_m: float,
+    ceiling_m: float,
+) -> float:
+    """The highest surface at most ``ceiling_m`` high under ``point_m``: a container's floor
+    if the point is within its walls (floors win over tops), else the highest top, else the
+    table. Both public queries are this one with a different ceiling."""
     best = table_height_m
     floors: list[float] = []
     for position, rotation, geometry in others.values():
         local = rotation.T @ (point_m - position)
         if not geometry.covers(local[:2]):
             continue
-        hx, hy, hz = geometry.half_m
         if geometry.kind is ShapeKind.CONTAINER:
+            hx, hy, hz = geometry.half_m
             wall = geometry.wall_m
             if abs(float(local[0])) <= hx - wall and abs(float(local[1])) <= hy - wall:
-                floors.append(float(position[2]) - hz + wall)
+                floor = float(position[2]) - hz + wall
+                if floor <= ceiling_m:
+                    floors.append(floor)
                 continue
-        best = max(best, float(position[2]) + geometry.vertical_half_m(rotation))
+        top = float(position[2]) + geometry.vertical_half_m(rotation)
+        if top <= ceiling_m:
+            best = max(best, top)
     return max(floors) if floors else best
