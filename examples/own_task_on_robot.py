@@ -114,23 +114,6 @@ removes = ["{A}.{O}.taken"]
 template = "place_into"
 adds = ["{O}.in.{T}", "{A}.hand.free"]
 removes = ["{A}.{O}.taken"]
-# What the learned primitives do in the symbolic world (sas run of the learned LTM).
-[actions.foa]
-duration_s = 0.0
-moves_to = "approach"
-[actions.noa]
-moves_to = "target"
-[actions.grasp]
-duration_s = 0.5
-moves_to = "hand"
-closes = true
-adds = ["{A}.{G}.taken"]
-removes = ["{A}.hand.free"]
-[actions.release]
-duration_s = 0.5
-moves_to = "hand"
-adds = ["{A}.hand.free"]
-removes = ["{A}.{H}.taken"]
 
 # Which predicate makes each fact true on the physics and in the teaching world.
 [facts."{A}.hand.free"]

@@ -143,7 +143,14 @@ def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
     areas = {name: _area(name, spec) for name, spec in top.tables("areas").items()}
     arms = {name: _arm(name, spec, areas) for name, spec in top.tables("arms").items()}
     objects = {name: read_object(name, spec) for name, spec in top.tables("objects").items()}
-    actions = {verb: _action(verb, spec) for verb, spec in top.tables("actions").items()}
+    facts = read_bindings(top.table("facts")) if top.has("facts") else default_bindings()
+    declared = top.tables("actions")
+    defaults = primitive_actions(facts)
+    # The verbs in the file's order, then the four kinds (as the shipped scenes write them).
+    actions = {verb: _action(verb, spec) for verb, spec in declared.items() if verb not in defaults}
+    for kind, default in defaults.items():
+        spec = declared.get(kind) or Fields(default, "sas's default primitive actions", kind)
+        actions[kind] = _action(kind, spec)
     teaching = {arm: _teaching(arm, spec) for arm, spec in top.tables("teaching").items()}
     scene = Scene(
         areas,
@@ -158,7 +165,7 @@ def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
         top.number("at_m", 0.02, 0.0, MAX_DISTANCE_M),
         source,
         teaching,
-        read_bindings(top.table("facts")) if top.has("facts") else default_bindings(),
+        facts,
         read_bindings(top.table("outcome")) if top.has("outcome") else FactBindings(),
     )
     top.done()
@@ -167,6 +174,35 @@ def scene_from_data(data: Mapping[str, Any], source: str = "<scene>") -> Scene:
     except ValueError as error:
         raise InputError(f"{source}: malformed scene: {error}") from error
     return scene
+
+
+def primitive_actions(facts: FactBindings) -> dict[str, dict[str, Any]]:
+    """What each kind of learned primitive (paper Sec. III-B) does in the symbolic world when a
+    scene does not declare it: a FOA ends at the approach point, a NOA at the work point (1 s),
+    a grasp closes on what the hand is at and a release opens (0.5 s each), adding and removing
+    the facts the scene binds to ``held`` and ``hand_free``. A scene's own ``[actions.KIND]``
+    replaces the kind's entry whole (the pizza's NOA pours)."""
+    hands = facts.hand_facts
+    held_by_grasp = hands.holding_fact("{A}", "{G}")
+    held_at_release = hands.holding_fact("{A}", "{H}")
+    free = hands.free_fact("{A}")
+    return {
+        "foa": {"duration_s": 0.0, "moves_to": MoveTarget.APPROACH.value},
+        "noa": {"duration_s": 1.0, "moves_to": MoveTarget.TARGET.value},
+        "grasp": {
+            "duration_s": 0.5,
+            "moves_to": MoveTarget.HAND.value,
+            "closes": True,
+            "adds": [held_by_grasp] if held_by_grasp else [],
+            "removes": [free] if free else [],
+        },
+        "release": {
+            "duration_s": 0.5,
+            "moves_to": MoveTarget.HAND.value,
+            "adds": [free] if free else [],
+            "removes": [held_at_release] if held_at_release else [],
+        },
+    }
 
 
 def _area(name: str, spec: Fields) -> Area:

@@ -239,3 +239,23 @@ def test_a_fact_binding_naming_no_object_of_the_scene_is_an_error() -> None:
     scene = scene_from_text(text, "p.scene.toml")
     assert scene.hand_facts.holding_fact("left", "oil") == "left.oil.taken"
     assert scene_from_data(scene_to_data(scene)) == scene
+
+
+def test_undeclared_primitive_kinds_take_defaults_made_of_the_scenes_hand_facts() -> None:
+    """A scene that declares no [actions.foa/noa/grasp/release] gets sas's: the grasp adds the
+    scene's own held fact (whatever it is named) and a declared kind replaces the default whole."""
+    text = (
+        "[arms.left]\nhome_m=[0.2,0.3,0.9]\nreaches=[]\n"
+        '[facts."{A}.hand.empty"]\npredicate = "hand_free"\n'
+        '[facts."{A}.grips.{O}"]\npredicate = "held"\n'
+        '[actions.noa]\nduration_s = 0.25\nmoves_to = "hand"\n'
+    )
+    scene = scene_from_text(text)
+    grasp, release = scene.actions["grasp"], scene.actions["release"]
+    assert grasp.closes and grasp.adds == ("{A}.grips.{G}",)
+    assert grasp.removes == ("{A}.hand.empty",)
+    assert release.adds == ("{A}.hand.empty",) and release.removes == ("{A}.grips.{H}",)
+    assert scene.actions["foa"].moves_to is MoveTarget.APPROACH
+    noa = scene.actions["noa"]
+    assert (noa.duration_s, noa.moves_to) == (0.25, MoveTarget.HAND)
+    assert scene_from_data(scene_to_data(scene)).actions == scene.actions

@@ -91,22 +91,6 @@ adds = ["{O}.near.{T}"]
 template = "place_into"
 adds = ["{O}.in.{T}", "{A}.hand.free"]
 removes = ["{A}.{O}.taken"]
-[actions.foa]
-duration_s = 0.0
-moves_to = "approach"
-[actions.noa]
-moves_to = "target"
-[actions.grasp]
-duration_s = 0.5
-moves_to = "hand"
-closes = true
-adds = ["{A}.{G}.taken"]
-removes = ["{A}.hand.free"]
-[actions.release]
-duration_s = 0.5
-moves_to = "hand"
-adds = ["{A}.hand.free"]
-removes = ["{A}.{H}.taken"]
 
 [facts."{A}.hand.free"]
 predicate = "hand_free"
