@@ -24,6 +24,16 @@ support's top, or on a container's floor.
 * ``slide``: reach ``O``, close on it, slide it along the table without lifting it until its
   side is ``gap_m`` from ``T``'s, open, withdraw, go home (not a pick and place: the object
   never leaves the table).
+
+Two-arm templates, for two-arm leaves (``subtask(both(A,B),VERB,O,...)``: ``A`` the leader, ``B``
+the follower), performed with both hands in one demonstration (:mod:`sas.teaching.pair_motions`):
+
+* ``handover``: the giver ``A``, holding ``O``, brings it to the action's meeting point
+  (``meet_m``) while the receiver ``B`` comes to meet it; ``B`` closes on ``O`` while ``A`` holds
+  it, then ``A`` opens and withdraws;
+* ``lift``: both hands reach ``O``, one at each side, and close on it;
+* ``carry``: the leader carries the object both hold onto ``T`` (``gap_m`` above its top), the
+  follower keeping its grip; both open, withdraw and go home.
 """
 
 from __future__ import annotations
@@ -46,6 +56,14 @@ class TemplateKind(enum.Enum):
     PUT_BACK = "put_back"
     RELEASE = "release"
     SLIDE = "slide"
+    HANDOVER = "handover"
+    LIFT = "lift"
+    CARRY = "carry"
+
+    @property
+    def two_arm(self) -> bool:
+        """Whether both hands perform it (a two-arm leaf's template)."""
+        return self in (TemplateKind.HANDOVER, TemplateKind.LIFT, TemplateKind.CARRY)
 
     @property
     def needs_target(self) -> bool:
@@ -55,6 +73,7 @@ class TemplateKind(enum.Enum):
             TemplateKind.PLACE_INTO,
             TemplateKind.POUR_OVER,
             TemplateKind.SLIDE,
+            TemplateKind.CARRY,
         )
 
     @property
@@ -66,12 +85,14 @@ class TemplateKind(enum.Enum):
             TemplateKind.POUR_OVER,
             TemplateKind.PUT_BACK,
             TemplateKind.RELEASE,
+            TemplateKind.HANDOVER,
+            TemplateKind.CARRY,
         )
 
     @property
     def grasps(self) -> bool:
         """Whether the motion closes the hand on its subject ``O``."""
-        return self in (TemplateKind.GRASP, TemplateKind.SLIDE)
+        return self in (TemplateKind.GRASP, TemplateKind.SLIDE, TemplateKind.LIFT)
 
 
 @dataclass(frozen=True)
@@ -104,6 +125,11 @@ PARAMETERS: dict[TemplateKind, dict[str, Parameter]] = {
     TemplateKind.RELEASE: {},
     TemplateKind.SLIDE: {
         "gap_m": Parameter(0.02, 0.0, 0.5, "between the two footprints when it stops")
+    },
+    TemplateKind.HANDOVER: {},
+    TemplateKind.LIFT: {},
+    TemplateKind.CARRY: {
+        "gap_m": Parameter(0.005, 0.0, 0.1, "the object's bottom above the target's top")
     },
 }
 

@@ -129,7 +129,17 @@ def _mentions(term: Term, name: str) -> bool:
 class Binder:
     """Binds one arm's segments and hand actions to the subtasks of an abstract task."""
 
-    def __init__(self, ltm: LTM, task: Term, arm: str, config: BindingConfig | None = None) -> None:
+    def __init__(
+        self,
+        ltm: LTM,
+        task: Term,
+        arm: str,
+        config: BindingConfig | None = None,
+        wm_arms: tuple[str, ...] | None = None,
+    ) -> None:
+        """``wm_arms``: the arms the WM allocates the task for (default: ``arm`` alone; a
+        two-hand session allocates it for both, so that a task needing two arms unfolds);
+        only ``arm``'s one-arm subtasks compete."""
         if arm not in ltm.arms:
             raise InputError(f"the task's LTM has no arm {arm!r} (arms: {', '.join(ltm.arms)})")
         self.ltm = ltm
@@ -137,7 +147,7 @@ class Binder:
         self.arm = arm
         self.config = config or BindingConfig()
         self.wm = WorkingMemory()
-        self.alive = Alive(self.wm, ltm, (arm,), self.config.attention)
+        self.alive = Alive(self.wm, ltm, wm_arms or (arm,), self.config.attention)
         self.alive.allocate_root(task)
         self.decisions: list[BindingDecision] = []
         #: Items per subtask (task text), in demonstration order; and the subtasks' terms.
@@ -191,7 +201,7 @@ class Binder:
         self.alive.take_events()
         self.alive.refresh_magnitudes()
         for record in self.wm.records():
-            if record.kind is NodeKind.BEHAVIOUR and record.arm == self.arm:
+            if record.kind is NodeKind.BEHAVIOUR and record.arms == (self.arm,):
                 self.terms.setdefault(record.task, record.term)
                 if record.parent is not None:
                     self.parents.setdefault(record.task, self.wm[record.parent].task)
@@ -211,7 +221,7 @@ class Binder:
         live = {
             record.task: record
             for record in self.wm.records()
-            if record.kind is NodeKind.BEHAVIOUR and record.arm == self.arm
+            if record.kind is NodeKind.BEHAVIOUR and record.arms == (self.arm,)
         }
         found: list[tuple[str, Term, str, float, int | None]] = []
         for task, known in self._known.items():

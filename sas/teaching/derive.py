@@ -6,6 +6,10 @@ become the script, each leaf ``subtask(A,VERB,O,T,...)`` one step: its verb's mo
 (the scene's ``[actions.VERB]`` ``template``) on its subject ``O`` and its target (the
 template's own ``target``, else ``T``, else the first object the leaf ``uses``). So any task
 whose verbs have templates can be demonstrated, in an order its releasers allow.
+
+A task with two-arm leaves is run with both arms (:func:`derive_two_hand_script`): each leaf
+keeps the arms it ran on, so the two-hand teacher (:mod:`sas.teaching.pair_plan`) performs a
+one-arm leaf with its arm and a two-arm leaf (a handover, a lift, a carry) with both.
 """
 
 from __future__ import annotations
@@ -36,20 +40,22 @@ class DemonstratedLeaf:
 
 
 def executed_leaves(
-    ltm: LTM, task: Term, scene: Scene, arm: str, seed: int
+    ltm: LTM, task: Term, scene: Scene, arm: str | tuple[str, ...], seed: int
 ) -> tuple[tuple[Term, BehaviourSpec], ...]:
     """The leaves (ground terms and their behaviours) that a symbolic run of ``task`` with
-    ``arm`` alone finished successfully, in the order they started; :class:`InputError` if the
-    run does not reach DONE."""
-    if arm not in scene.arms:
-        raise InputError(f"the scene has no arm {arm!r} (arms: {', '.join(scene.arms)})")
+    ``arm`` alone (or the arms of a tuple) finished successfully, in the order they started;
+    :class:`InputError` if the run does not reach DONE."""
+    arms = (arm,) if isinstance(arm, str) else arm
+    for each in arms:
+        if each not in scene.arms:
+            raise InputError(f"the scene has no arm {each!r} (arms: {', '.join(scene.arms)})")
     missing = [name for name in ltm.objects if name not in scene.objects]
     if missing:
         raise InputError(
             f"scene {scene.source} has no object {', '.join(missing)} that the task uses"
         )
-    world = SymbolicWorld(scene, seed, (arm,))
-    executive = Executive(ltm, world, ExecutiveConfig(arms=(arm,)), task)
+    world = SymbolicWorld(scene, seed, arms)
+    executive = Executive(ltm, world, ExecutiveConfig(arms=arms), task)
     started: dict[int, tuple[int, Term, BehaviourSpec]] = {}
     finished: list[tuple[int, Term, BehaviourSpec]] = []
 
@@ -63,7 +69,7 @@ def executed_leaves(
     result = run_until_done(executive, on_report=on_report)
     if result.status is not RunStatus.DONE:
         raise InputError(
-            f"cannot derive a script: {term_str(task)} with the {arm} arm alone does not finish "
+            f"cannot derive a script: {term_str(task)} with {' and '.join(arms)} does not finish "
             f"in the symbolic world (seed {seed}: {result.status.value}, {result.reason}); "
             f"give --script"
         )
@@ -101,6 +107,34 @@ def derive_script(
         DemonstratedLeaf(term, leaf_step(term, spec, scene))
         for term, spec in executed_leaves(ltm, task, scene, arm, seed)
     )
+
+
+@dataclass(frozen=True)
+class HandStep:
+    """One step of a two-hand demonstration: the arms that perform it (the leader first), the
+    step, and the meeting point of a handover (m, robot base frame)."""
+
+    arms: tuple[str, ...]
+    step: ScriptStep
+    meet_m: tuple[float, float, float] | None = None
+
+
+def derive_two_hand_script(
+    ltm: LTM, task: Term, scene: Scene, seed: int
+) -> tuple[tuple[Term, HandStep], ...]:
+    """The two-hand script of ``task``: its leaves as a symbolic run with every arm of the
+    scene that the LTM declares finished them, each with its arms (module docstring)."""
+    arms = tuple(arm for arm in ltm.arms if arm in scene.arms)
+    found = []
+    for term, spec in executed_leaves(ltm, task, scene, arms, seed):
+        step = leaf_step(term, spec, scene)
+        effect = (
+            scene.actions.get(term.args[1].name)
+            if isinstance(term, Compound) and isinstance(term.args[1], Const)
+            else None
+        )
+        found.append((term, HandStep(spec.arms, step, effect.meet_m if effect else None)))
+    return tuple(found)
 
 
 def script_text(steps: Sequence[ScriptStep]) -> str:

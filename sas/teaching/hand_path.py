@@ -57,6 +57,8 @@ class HandPath:
     held_offset: FloatArray = field(default_factory=lambda: np.zeros(3))
     object_tracks: dict[str, list[FloatArray]] = field(default_factory=dict)
     placed: dict[str, FloatArray] = field(default_factory=dict)
+    #: What the hand held at each sample (the two-hand teacher merges the object tracks by it).
+    held_log: list[str | None] = field(default_factory=list)
 
     @property
     def sign(self) -> float:
@@ -86,6 +88,7 @@ class HandPath:
         for position, rotation in zip(positions, rotations, strict=True):
             self.positions.append(position)
             self.rotations.append(rotation)
+            self.held_log.append(self.held)
             for name in self.scene.objects:
                 track = self.object_tracks.setdefault(name, [])
                 if name == self.held:
@@ -93,6 +96,11 @@ class HandPath:
                 else:
                     track.append(self.where(name))
         self.pose = Pose(positions[-1].copy(), rotations[-1].copy())
+
+    def trace(self, positions: FloatArray, rotations: FloatArray) -> None:
+        """Follow ``positions`` (n, 3) and ``rotations`` (n, 3, 3) sample by sample (a hand
+        that keeps its grip on an object the other hand moves)."""
+        self._append(positions, rotations)
 
     def hold(self, duration_s: float, drift_m: float = 0.002) -> None:
         """Stay, drifting slowly by up to ``drift_m`` (a still hand is never quite still)."""

@@ -15,7 +15,11 @@ The ``.schema`` file holds:
 * one ``primitive(segment(Subtask,N), Kind, Arm, Target, "ref")`` per item, binding the leaf to
   its learned parameters: ``<ref>.position`` (LinearDS or DMP, positions relative to the target
   object's position) and ``<ref>.orientation`` (EulerDMP, robot base frame) in the sidecar; a
-  grasp or release has no parameters.
+  grasp or release has no parameters;
+* for a two-arm leaf learned from a two-hand demonstration (:mod:`sas.teaching.pairing`), one
+  item bound to ``primitive(segment(Leaf,1), pair, both(L,F), O, "ref")`` whose paired primitive
+  is the sidecar's ``<ref>`` (:mod:`sas.primitives.paired`); its releaser is ``true``, as a
+  FOA's (the leaf's own releaser, in its parent's body, gates it).
 
 Leaf schemata of the abstract task that a learned subtask instantiates are left out (else they
 would compete with it as alternative methods); untaught ones stay. Teaching again on top of a
@@ -49,13 +53,16 @@ from sas.language.ast import (
 )
 from sas.language.printer import statement_str, term_str
 from sas.ltm import LTM
+from sas.ltm.arms import arm_pair
 from sas.ltm.learned import abstract_view, is_learned, save_learned_ltm, sidecar_path
 from sas.ltm.unify import substitute, unify, variable_names
 from sas.primitives.base import Primitive as MotionPrimitive
+from sas.primitives.paired import PairedPrimitive
 from sas.teaching.arm_manager import HandAction, Segment
 from sas.teaching.learning import LearnedMotion
+from sas.teaching.pairing import PairEpisode
 
-Item = Segment | HandAction
+Item = Segment | HandAction | PairEpisode
 
 
 @dataclass(frozen=True, eq=False)
@@ -73,7 +80,9 @@ class Teaching:
     learned motions.
 
     ``motions`` maps a segment's index (per arm) to its primitives; ``source`` names the
-    demonstration for the file's header.
+    demonstration for the file's header. A teaching of two-arm episodes (its items are
+    :class:`~sas.teaching.pairing.PairEpisode` s, its ``arm`` the first leader) has no motions:
+    each episode carries its paired primitive.
     """
 
     arm: str
@@ -96,6 +105,13 @@ def _target(item: Item) -> str | None:
     return item.target if isinstance(item, Segment) else item.object
 
 
+def _arm_term(item: Item, arm: str) -> Term:
+    """The primitive's arm: ``both(L,F)`` for a two-arm episode, else the teaching's arm."""
+    if isinstance(item, PairEpisode):
+        return Compound("both", tuple(Const(a) for a in item.arms))
+    return Const(arm)
+
+
 @dataclass(frozen=True)
 class _Learned:
     statements: tuple[Statement, ...]
@@ -105,10 +121,11 @@ class _Learned:
 
 def _subtask_statements(
     ltm: LTM, teaching: Teaching
-) -> tuple[list[Statement], dict[int, str], dict[str, MotionPrimitive]]:
+) -> tuple[list[Statement], dict[int, str], dict[str, MotionPrimitive], dict[str, PairedPrimitive]]:
     statements: list[Statement] = []
     comments: dict[int, str] = {}
     parameters: dict[str, MotionPrimitive] = {}
+    pairs: dict[str, PairedPrimitive] = {}
     leaf_of: dict[tuple[str, int], Term] = {}
     order = sorted(
         (
@@ -136,7 +153,10 @@ def _subtask_statements(
             releaser: Condition
             if k > 0:
                 releaser = Done(leaf_of[(term_str(subtask.term), k - 1)])
-            elif item.kind is PrimitiveKind.FOA or previous_leaf[item.index] is None:
+            elif (
+                item.kind in (PrimitiveKind.FOA, PrimitiveKind.PAIR)
+                or previous_leaf[item.index] is None
+            ):
                 releaser = TrueCond()
             else:
                 releaser = Done(previous_leaf[item.index])  # type: ignore[arg-type]
@@ -160,20 +180,27 @@ def _subtask_statements(
             ref = _ref(subtask.term, k + 1)
             statements.append(
                 Primitive(
-                    _leaf(subtask.term, k + 1), item.kind, Const(teaching.arm), Const(target), ref
+                    _leaf(subtask.term, k + 1),
+                    item.kind,
+                    _arm_term(item, teaching.arm),
+                    Const(target),
+                    ref,
                 )
             )
-            if isinstance(item, Segment):
+            if isinstance(item, PairEpisode):
+                pairs[ref] = item.motion
+            elif isinstance(item, Segment):
                 motion = teaching.motions[item.index]
                 parameters[f"{ref}.position"] = motion.position
                 parameters[f"{ref}.orientation"] = motion.orientation
-    return statements, comments, parameters
+    return statements, comments, parameters, pairs
 
 
 def learned_text(
     base: LTM, teachings: Sequence[Teaching], sidecar_name: str
-) -> tuple[str, dict[str, MotionPrimitive]]:
-    """The ``.schema`` text and the sidecar's primitives of ``teachings`` on top of ``base``.
+) -> tuple[str, dict[str, MotionPrimitive], dict[str, PairedPrimitive]]:
+    """The ``.schema`` text, the sidecar's primitives and its paired primitives (by ref) of
+    ``teachings`` on top of ``base``.
 
     ``base`` is the task's LTM: an abstract one, or a learned one being extended (its learned
     subtasks are kept unless retaught).
@@ -182,13 +209,15 @@ def learned_text(
     new_statements: list[Statement] = []
     new_comments: dict[int, str] = {}
     parameters: dict[str, MotionPrimitive] = {}
+    pairs: dict[str, PairedPrimitive] = {}
     taught: list[Term] = []
     for teaching in teachings:
-        statements, comments, learned = _subtask_statements(abstract, teaching)
+        statements, comments, learned, paired = _subtask_statements(abstract, teaching)
         offset = len(new_statements)
         new_statements += statements
         new_comments.update({offset + k: text for k, text in comments.items()})
         parameters.update(learned)
+        pairs.update(paired)
         taught += [subtask.term for subtask in teaching.subtasks]
     taught_text = {term_str(term) for term in taught}
     kept: list[Statement] = []
@@ -238,7 +267,7 @@ def learned_text(
                 lines.append("")
             lines.append("%" + new_comments[k])
         lines.append(statement_str(statement))
-    return "\n".join(lines).rstrip("\n") + "\n", parameters
+    return "\n".join(lines).rstrip("\n") + "\n", parameters, pairs
 
 
 def reachable_leaves(ltm: LTM, task: Term) -> list[Term]:
@@ -265,13 +294,18 @@ def reachable_leaves(ltm: LTM, task: Term) -> list[Term]:
 
 
 def _instances(term: Term, arms: Sequence[str]) -> list[Term]:
+    """``term`` for every way of binding its variables to arms, but never one arm twice in a
+    ``both(L,F)`` (the WM makes no such instance)."""
     names = variable_names(term)
     if not names:
         return [term]
-    return [
-        substitute(term, {name: Const(arm) for name, arm in zip(names, combo, strict=True)})
-        for combo in itertools.product(arms, repeat=len(names))
-    ]
+    found = []
+    for combo in itertools.product(arms, repeat=len(names)):
+        ground = substitute(term, {name: Const(a) for name, a in zip(names, combo, strict=True)})
+        pair = arm_pair(ground)
+        if pair is None or pair[0] != pair[1]:
+            found.append(ground)
+    return found
 
 
 def _heads(statements: Sequence[Statement]) -> list[Term]:
@@ -292,13 +326,13 @@ def write_learned_ltm(
     """
     target = Path(path)
     sidecar = sidecar_path(target)
-    text, learned = learned_text(base, teachings, sidecar.name)
+    text, learned, pairs = learned_text(base, teachings, sidecar.name)
     retaught = {_ref_prefix(name) for name in learned}
     parameters = {
         k: v for k, v in (base_parameters or {}).items() if _ref_prefix(k) not in retaught
     }
     parameters.update(learned)
-    return save_learned_ltm(target, text, parameters)
+    return save_learned_ltm(target, text, parameters, pairs)
 
 
 def _ref_prefix(name: str) -> str:

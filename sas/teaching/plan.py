@@ -24,7 +24,15 @@ from sas.teaching.motions import PRE_GRASP_HEIGHT_M
 from sas.teaching.scene import TeachingScene
 from sas.teaching.script import ScriptStep, Verb, parse_script
 
-__all__ = ["FRAME_RATE_HZ", "PRE_GRASP_HEIGHT_M", "PlannedMotion", "plan_session", "templates_of"]
+__all__ = [
+    "FRAME_RATE_HZ",
+    "PRE_GRASP_HEIGHT_M",
+    "PlannedMotion",
+    "perform",
+    "plan_session",
+    "template_of",
+    "templates_of",
+]
 
 _KIND_OF = {
     Verb.TAKE: TemplateKind.GRASP,
@@ -93,7 +101,7 @@ def plan_session(
         table_height_m=model.table_height_m,
     )
     for step in steps:
-        _perform(path, step, _template(step, verbs))
+        perform(path, step, template_of(step, verbs))
     path.hold(0.5)
     count = len(path.positions)
     hand = {arm: np.array(path.positions)}
@@ -111,7 +119,7 @@ def plan_session(
     )
 
 
-def _template(step: ScriptStep, verbs: Mapping[str, MotionTemplate]) -> MotionTemplate | None:
+def template_of(step: ScriptStep, verbs: Mapping[str, MotionTemplate]) -> MotionTemplate | None:
     """The template a step performs: its own, else the scene's first of its kind, else the
     kind's defaults (None for pointing)."""
     if step.template is not None:
@@ -122,7 +130,7 @@ def _template(step: ScriptStep, verbs: Mapping[str, MotionTemplate]) -> MotionTe
     return next((t for t in verbs.values() if t.kind is kind), MotionTemplate(kind))
 
 
-def _perform(path: HandPath, step: ScriptStep, template: MotionTemplate | None) -> None:
+def perform(path: HandPath, step: ScriptStep, template: MotionTemplate | None) -> None:
     verb = step.verb
     if verb is Verb.POINT:
         assert step.object is not None
@@ -130,6 +138,11 @@ def _perform(path: HandPath, step: ScriptStep, template: MotionTemplate | None) 
         return
     assert template is not None
     kind = template.kind
+    if kind.two_arm:
+        raise InputError(
+            f"script: '{step.text()}' needs both hands: the two-hand teacher demonstrates it "
+            f"(sas.teaching.pair_plan)"
+        )
     if kind.grasps:
         assert step.object is not None
         if path.held is not None:

@@ -41,6 +41,9 @@ class Verb(enum.Enum):
     PLACE_INTO = "place into"
     RELEASE = "release"
     SLIDE = "slide"
+    HANDOVER = "hand over"
+    LIFT = "lift"
+    CARRY = "carry"
     POINT = "point"
 
     @classmethod
@@ -57,6 +60,9 @@ _OF_KIND = {
     TemplateKind.PLACE_INTO: Verb.PLACE_INTO,
     TemplateKind.RELEASE: Verb.RELEASE,
     TemplateKind.SLIDE: Verb.SLIDE,
+    TemplateKind.HANDOVER: Verb.HANDOVER,
+    TemplateKind.LIFT: Verb.LIFT,
+    TemplateKind.CARRY: Verb.CARRY,
 }
 
 
@@ -93,6 +99,12 @@ class ScriptStep:
             return "release"
         if self.verb is Verb.SLIDE:
             return f"slide {self.object} to {self.target}"
+        if self.verb is Verb.HANDOVER:
+            return f"hand {self.object} over"
+        if self.verb is Verb.LIFT:
+            return f"lift {self.object}"
+        if self.verb is Verb.CARRY:
+            return f"carry {self.object or 'it'} onto {self.target}"
         return f"point at {self.object}"
 
 

@@ -1,4 +1,4 @@
-"""One teaching session: a one-arm demonstration streamed sample by sample through its arm manager.
+"""One teaching session: a demonstration streamed sample by sample through its arm managers.
 
 The suit's frames are retargeted (Eq. (1)), then fed in time order, as they would arrive live,
 together with the teacher's commands (each at the sample nearest its time stamp) to the arm's
@@ -7,6 +7,11 @@ moves carried objects with the hand and keeps the facts; an optional :class:`Ses
 (the attentional binding) hears every segment, hand action and cue the moment it happens, with
 the world as it is at that moment: a segment before the hand action that ends it, and both
 before the facts that action changes.
+
+A demonstration with both hands (:func:`run_two_hand_session`) streams one recording through
+both arms' managers at once: at every sample both hands move, then each manager (in the order
+of the arms) steps and what it closed is dispatched, so the teaching world holds what both hands
+do (an object one hand hands to the other moves with whichever holds it).
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ from typing import Protocol
 
 import numpy as np
 
+from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.language.ast import PrimitiveKind
 from sas.scene import Scene
@@ -93,6 +99,85 @@ def grip_samples(by_sample: Mapping[int, Sequence[Command]]) -> dict[int, list[b
             if command.kind in (CommandKind.CLOSE, CommandKind.OPEN):
                 grips.setdefault(sample, []).append(command.kind is CommandKind.CLOSE)
     return grips
+
+
+@dataclass(frozen=True, eq=False)
+class TwoHandResult:
+    """A two-hand session: each arm's :class:`SessionResult`, and every object's position at
+    every sample (``objects_m[name]`` (n, 3), robot base frame)."""
+
+    results: Mapping[str, SessionResult]
+    objects_m: Mapping[str, FloatArray]
+
+
+def run_two_hand_session(
+    arms: Sequence[str],
+    capture: MotionCapture,
+    commands: Sequence[Command],
+    objects_m: Mapping[str, Sequence[float]],
+    geometry: RobotGeometry | None = None,
+    config: SegmentationConfig | None = None,
+    listener: SessionListener | None = None,
+    task_scene: Scene | None = None,
+) -> TwoHandResult:
+    """Stream one recording through the arm managers of all ``arms`` at once (module
+    docstring); the arguments are :func:`run_session`'s."""
+    robot = geometry or RobotGeometry.paper_rodyman()
+    hands = {arm: retarget_arm(capture, robot, arm) for arm in arms}
+    if task_scene is None:
+        world = TeachingWorld(objects_m, arms=tuple(arms))
+    else:
+        world = TeachingWorld.of_scene(task_scene, objects_m, tuple(arms))
+    managers = {arm: ArmManager(arm, world.objects, config) for arm in arms}
+    times = hands[arms[0]].times_s.tolist()
+    by_sample = {
+        arm: command_samples(
+            [c for c in commands if c.arm == arm], hands[arm].times_s, arm, capture.frame_rate_hz
+        )
+        for arm in arms
+    }
+    cues = command_samples(
+        [c for c in commands if c.arm is None],
+        hands[arms[0]].times_s,
+        arms[0],
+        capture.frame_rate_hz,
+    )
+    positions = {arm: hands[arm].positions_m.tolist() for arm in arms}
+    emitted: dict[str, list[Emitted]] = {arm: [] for arm in arms}
+    tracks = np.zeros((len(times), len(world.objects), 3))
+    for sample in range(len(times)):
+        for arm in arms:
+            world.move_hand(
+                arm, times[sample], positions[arm][sample], hands[arm].rotations[sample]
+            )
+        tracks[sample] = world.object_rows()
+        if listener is not None:
+            listener.on_sample(sample, world)
+        these_cues = cues.get(sample, [])
+        for arm in arms:
+            these = [*by_sample[arm].get(sample, ()), *these_cues]
+            for item in managers[arm].step(
+                times[sample],
+                positions[arm][sample],
+                hands[arm].rotations[sample],
+                world.object_rows(),
+                these,
+            ):
+                emitted[arm].append(item)
+                _dispatch(item, world, listener)
+        if listener is not None:
+            for command in these_cues:
+                listener.on_cue(command, world)
+    for arm in arms:
+        for item in managers[arm].finish():
+            emitted[arm].append(item)
+            _dispatch(item, world, listener)
+    results = {
+        arm: SessionResult(arm, hands[arm], tuple(emitted[arm]), world.facts()) for arm in arms
+    }
+    return TwoHandResult(
+        results, {name: tracks[:, k].copy() for k, name in enumerate(world.objects)}
+    )
 
 
 def run_session(

@@ -6,6 +6,10 @@ sessions are merged into one learned LTM on top of the task's LTM (abstract, or 
 it is extended and keeps what was not retaught), written atomically with its sidecar, and the
 task's scene file is copied beside it so that ``sas run`` finds it. Nothing here prints: the
 caller shows progress through ``progress`` and reports the returned outcomes.
+
+A task with two-arm leaves (``LTM.has_two_arm_tasks``) is demonstrated with both hands in ONE
+recording (:func:`synthetic_two_hand_demonstration`, or a recorded one with both hands) and taught
+by :func:`teach_two_hand_demonstration` (:mod:`sas.teaching.two_hands`).
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from sas.resources import shipped_ltm
 from sas.scene import Scene, pizza_scene, scene_sibling, task_scene_of
 from sas.teaching import TEACH_SEED
 from sas.teaching.arm_manager import SegmentationConfig
-from sas.teaching.derive import derive_script
+from sas.teaching.derive import derive_script, derive_two_hand_script
 from sas.teaching.events import check_cue_names, read_events
 from sas.teaching.learned_ltm import write_learned_ltm
 from sas.teaching.mvnx import read_mvnx
@@ -35,7 +39,8 @@ from sas.teaching.pipeline import SessionOutcome, teach_arm
 from sas.teaching.plan import templates_of
 from sas.teaching.scene import TeachingScene, teaching_scene
 from sas.teaching.script import ScriptStep, parse_script
-from sas.teaching.synthetic import teach_synthetic
+from sas.teaching.synthetic import teach_synthetic, teach_synthetic_two_hands
+from sas.teaching.two_hands import TwoHandOutcome, teach_two_hands
 
 #: Reports a session's progress: (samples done, samples in all).
 Progress = Callable[[int, int], None]
@@ -198,16 +203,69 @@ def task_names(ltm: LTM) -> set[str]:
     return names
 
 
+def synthetic_two_hand_demonstration(
+    base: LTM,
+    task: Term,
+    folder: str | Path,
+    seed: int,
+    task_scene: Scene,
+    scene: TeachingScene | None = None,
+) -> Demonstration:
+    """The synthetic teacher demonstrates ``task`` with both hands in one session (its script
+    derived from a symbolic run with both arms, :func:`derive_two_hand_script`)."""
+    steps = derive_two_hand_script(abstract_view(base), task, task_scene, seed)
+    session = teach_synthetic_two_hands(
+        folder, [step for _, step in steps], task_scene, seed, scene
+    )
+    return Demonstration(
+        "both",
+        session.mvnx_path,
+        session.events_path,
+        session.scene,
+        f"both hands (synthetic teacher, seed {seed})",
+    )
+
+
+def teach_two_hand_demonstration(
+    base: LTM,
+    task: Term,
+    demonstration: Demonstration,
+    task_scene: Scene,
+    segmentation: SegmentationConfig | None = None,
+) -> TwoHandOutcome:
+    """Both arms taught from one demonstration with both hands (:func:`teach_two_hands`)."""
+    capture = read_mvnx(demonstration.mvnx_path)
+    commands = read_events(demonstration.events_path, base.arms)
+    check_cue_names(commands, base.objects, task_names(base), str(demonstration.events_path))
+    return teach_two_hands(
+        base,
+        task,
+        capture,
+        commands,
+        demonstration.scene,
+        task_scene,
+        segmentation=segmentation,
+        source=demonstration.source,
+    )
+
+
 def write_taught(
     out: str | Path,
     base_path: str | Path,
     base: LTM,
-    outcomes: Sequence[SessionOutcome],
+    outcomes: Sequence[SessionOutcome | TwoHandOutcome],
     parameters: Mapping[str, MotionPrimitive] | None = None,
 ) -> LTM:
     """Merge the sessions into the learned LTM ``out`` on top of ``base`` (read from
     ``base_path``, with its learned ``parameters``), and copy the task's scene beside it."""
-    ltm = write_learned_ltm(out, base, [outcome.teaching for outcome in outcomes], parameters)
+    teachings = [
+        teaching
+        for outcome in outcomes
+        for teaching in (
+            outcome.teachings if isinstance(outcome, TwoHandOutcome) else (outcome.teaching,)
+        )
+    ]
+    ltm = write_learned_ltm(out, base, teachings, parameters)
     scene = scene_sibling(base_path)
     if scene.is_file():
         target = scene_sibling(out)
@@ -243,7 +301,12 @@ def teach_task(
     prepare_output(schema)
     task_scene = task_scene_of(ltm_path)
     with tempfile.TemporaryDirectory() as scratch:
-        outcomes = []
+        if abstract_view(base).has_two_arm_tasks and task_scene is not None:
+            demo = synthetic_two_hand_demonstration(base, task, scratch, teach_seed, task_scene)
+            both = teach_two_hand_demonstration(base, task, demo, task_scene)
+            write_taught(schema, ltm_path, base, [both], parameters)
+            return schema
+        outcomes: list[SessionOutcome | TwoHandOutcome] = []
         for k, arm in enumerate(base.arms):
             seed = teach_seed + k
             script = demonstration_script(base, task, arm, seed, task_scene=task_scene)

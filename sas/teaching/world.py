@@ -174,6 +174,9 @@ class TeachingWorld:
         held = self._held.pop(arm, None)
         self._holding.pop(arm, None)
         self._grasp_rotation.pop(arm, None)
+        if held is not None and held[0] in self._holding.values():
+            self.observe()  # the other hand still holds it (a handover's giver let go)
+            return
         if held is not None:
             self._velocities.pop(held[0], None)
             self._settle(held[0])

@@ -1,0 +1,150 @@
+"""The two-arm motion templates as the synthetic teacher performs them with both hands.
+
+Each function draws one two-arm template (:mod:`sas.scene.templates`: ``handover``, ``lift``,
+``carry``) on the two hands' :class:`~sas.teaching.hand_path.HandPath` s, which share where the
+objects stand (one ``placed`` table), as a person would do it: the two hands move at the same
+time, and :func:`sync` lets the one that finished first wait (holding still, drifting) for the
+other, so both paths stay on one clock. While both hands hold one object the follower's hand
+moves by exactly the leader's displacement, so the two keep their relative pose (the object does
+not tear). Durations, via points and grips vary per seed, as in :mod:`sas.teaching.motions`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sas.arrays import FloatArray
+from sas.errors import InputError
+from sas.scene.templates import MotionTemplate
+from sas.teaching.events import CommandKind
+from sas.teaching.hand_path import HandPath
+from sas.teaching.motions import LIFT_M
+
+#: How far beside the object's centre the receiver's hand closes on it (m, on its own side).
+RECEIVER_GRIP_M = 0.045
+#: Where a receiver waits before it closes in: this far further out to its side and higher (m).
+RECEIVER_WAIT_M = np.array([0.0, 0.07, 0.05])
+#: How far in from its ends (along y) each hand grips an object lifted with two hands (m).
+END_GRIP_IN_M = 0.02
+
+
+def sync(*paths: HandPath) -> None:
+    """Let every path that is behind wait (hold) until all have the same length."""
+    longest = max(len(path.positions) for path in paths)
+    for path in paths:
+        missing = longest - len(path.positions)
+        if missing > 0:
+            path.hold(missing / 100.0)
+        while len(path.positions) < longest:  # rounding
+            path.hold(0.01)
+
+
+def handover(giver: HandPath, receiver: HandPath, obj: str, meet_m: FloatArray) -> None:
+    """``handover``: the giver brings the held ``obj`` to ``meet_m`` while the receiver comes
+    beside it; the receiver closes on it while the giver holds it; then the giver opens and
+    withdraws home."""
+    if giver.held != obj:
+        raise InputError(f"script: hand {obj} over while the {giver.arm} hand holds {giver.held}")
+    if receiver.held is not None:
+        raise InputError(
+            f"script: take {obj} over while the {receiver.arm} hand holds {receiver.held}"
+        )
+    at = np.asarray(meet_m, dtype=float) + giver.jitter(0.01)
+    keep_out = {obj}
+    giver.move(at - giver.held_offset, giver.pose.rotation, giver.duration(1.3), keep_out)
+    side = np.array([1.0, receiver.sign, 1.0])
+    grip = at + np.array([0.0, receiver.sign * RECEIVER_GRIP_M, 0.0])
+    turned = receiver.heading(at)
+    receiver.move(grip + RECEIVER_WAIT_M * side, turned, receiver.duration(1.2), keep_out)
+    sync(giver, receiver)
+    receiver.placed[obj] = giver.pose.position + giver.held_offset
+    receiver.move(grip + receiver.jitter(0.003), turned, receiver.duration(0.6), keep_out)
+    receiver.hold(receiver.duration(0.3))
+    receiver.close_on(obj)
+    receiver.hold(receiver.duration(0.3))
+    sync(giver, receiver)
+    giver.hold(giver.duration(0.2))
+    giver.command(CommandKind.OPEN)
+    giver.held = None
+    giver.hold(giver.duration(0.3))
+    away = giver.pose.position + np.array([-0.04, giver.sign * 0.06, 0.08])
+    giver.move(away, giver.pose.rotation, giver.duration(0.6), keep_out)
+    _home(giver, keep_out)
+    sync(giver, receiver)
+
+
+def lift(leader: HandPath, follower: HandPath, obj: str) -> None:
+    """``lift``: both hands reach ``obj`` at its two ends (along y), line up above them,
+    descend and close on it, the leader first by a moment."""
+    if leader.held is not None or follower.held is not None:
+        raise InputError(f"script: lift {obj} with both hands while one holds something")
+    centre = leader.where(obj)
+    half = leader.geometry(obj).half_m
+    reach_y = max(float(half[1]) - END_GRIP_IN_M, 0.0)
+    leader.command(CommandKind.CUE, obj)
+    for path in (leader, follower):
+        path.hold(path.duration(0.4))
+    grips = {}
+    for path in (leader, follower):
+        grip = centre + np.array([0.0, path.sign * reach_y, 0.0]) + path.jitter(0.004)
+        rotation = path.heading(grip)
+        grips[path.arm] = (grip, rotation)
+        keep_out = path.beneath(obj)
+        above = grip + np.array([-0.02, 0.0, 0.15])
+        path.move(above, rotation, path.duration(1.2), keep_out=keep_out)
+    sync(leader, follower)
+    for path in (leader, follower):
+        grip, rotation = grips[path.arm]
+        path.move(grip, rotation, path.duration(0.7), keep_out=path.beneath(obj))
+        path.hold(path.duration(0.3))
+    sync(leader, follower)
+    leader.close_on(obj)
+    leader.hold(0.15)
+    follower.hold(0.15)
+    follower.close_on(obj)
+    for path in (leader, follower):
+        path.hold(path.duration(0.3))
+    sync(leader, follower)
+
+
+def carry(leader: HandPath, follower: HandPath, target: str, template: MotionTemplate) -> None:
+    """``carry``: lift the object both hold, carry it onto ``target`` (``gap_m`` above its
+    top) with the follower keeping its grip, both open, withdraw and go home."""
+    obj = leader.held
+    if obj is None or follower.held != obj:
+        raise InputError(f"script: carry onto {target} without both hands holding one object")
+    keep_out = {obj, *leader.beneath(obj), *leader.beneath(target)}
+    _together(leader, follower, leader.pose.position + np.array([0.0, 0.0, LIFT_M]), keep_out)
+    place = leader.where(target) + leader.jitter(0.005) * np.array([1.0, 1.0, 0.0])
+    place[2] = leader.top_m(target) + template.value("gap_m") + leader.half_height_m(obj)
+    over = place + np.array([0.0, 0.0, 0.12])
+    _together(leader, follower, over - leader.held_offset, keep_out)
+    _together(leader, follower, place - leader.held_offset, keep_out)
+    for path in (leader, follower):
+        path.hold(path.duration(0.3))
+    sync(leader, follower)
+    follower.command(CommandKind.OPEN)
+    follower.held = None
+    leader.open_hand()
+    for path in (leader, follower):
+        path.hold(path.duration(0.3))
+        up = path.pose.position + np.array([-0.03, path.sign * 0.03, 0.12])
+        path.move(up, path.pose.rotation, path.duration(0.7), keep_out={obj, target})
+        _home(path, {obj, target})
+    sync(leader, follower)
+
+
+def _together(leader: HandPath, follower: HandPath, goal: FloatArray, keep_out: set[str]) -> None:
+    """The leader's hand to ``goal``; the follower's by the same displacement, sample by sample."""
+    before = len(leader.positions)
+    offset = follower.pose.position - leader.pose.position
+    leader.move(goal, leader.pose.rotation, leader.duration(1.0), keep_out=keep_out)
+    moved = np.array(leader.positions[before:])
+    rotation = np.repeat(follower.pose.rotation[None], len(moved), 0)
+    follower.trace(moved + offset, rotation)
+
+
+def _home(path: HandPath, keep_out: set[str]) -> None:
+    home = np.array(path.scene.home_m[path.arm])
+    path.move(home + path.jitter(0.01), np.eye(3), path.duration(1.0), keep_out=keep_out)
+    path.hold(path.duration(0.5))
