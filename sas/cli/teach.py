@@ -34,13 +34,17 @@ def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
         "teach",
         help="learn a task from a demonstration (MVNX + events) or the synthetic teacher",
-        description="Segment, learn and bind a one-arm demonstration to a task's subtasks and "
-        "write the learned LTM.",
+        description="Segment, learn and bind a demonstration (one arm's, or both hands' for a "
+        "task with two-arm leaves) to a task's subtasks and write the learned LTM.",
     )
     parser.add_argument(
         "--task", help="task to teach (default: the LTM's top-level task, e.g. pizza)"
     )
-    parser.add_argument("--arm", help="the arm the demonstration teaches (with --demo)")
+    parser.add_argument(
+        "--arm",
+        help="the arm the demonstration teaches (with --demo); both: one recording with both "
+        "hands, for a task with two-arm leaves (a handover, a two-handed carry)",
+    )
     parser.add_argument("--demo", metavar="FILE.mvnx", help="Xsens MVNX recording")
     parser.add_argument("--events", metavar="FILE", help="the teacher's commands (JSON Lines)")
     parser.add_argument(
@@ -65,7 +69,10 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("--seed", type=SEED, default=0, help="seed of the synthetic teacher")
     parser.add_argument(
-        "--arms", default="both", help="arms the synthetic teacher demonstrates: both, left, right"
+        "--arms",
+        default="both",
+        help="arms the synthetic teacher demonstrates: both, left, right (a task with two-arm "
+        "leaves: both, in one session with both hands)",
     )
     parser.add_argument(
         "--script",

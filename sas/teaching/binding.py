@@ -158,6 +158,9 @@ class Binder:
         self.unbound: list[Item] = []
         self._facts: frozenset[str] = frozenset()
         self._known: dict[str, _Known] = {}
+        #: Subtasks whose postcondition has held while known (the demonstration achieved them,
+        #: maybe by another route: a handover gives the receiver the object its take would).
+        self._achieved: set[str] = set()
         self._running: str | None = None
 
     # --------------------------------------------------------------- SessionListener
@@ -208,15 +211,22 @@ class Binder:
                 self._known[record.task] = _Known(
                     record.term, record.releaser, record.postcondition, record.magnitude
                 )
+        for task, known in self._known.items():
+            if known.postcondition is not None and holds(
+                known.postcondition, self._facts, self.alive.retired
+            ):
+                self._achieved.add(task)
 
     def _candidates(self) -> list[tuple[str, Term, str, float, int | None]]:
         """(task, term, state, μ with its state factor, WM node or None) of every competitor.
 
         Live WM nodes compete in their WM state. A subtask the WM has deallocated competes as
         *lingering* while its postcondition holds (until another subtask wins an item), and,
-        when an ancestor's retirement cut it off before its postcondition held, by its own
+        when an ancestor's retirement cut it off before its postcondition ever held, by its own
         releaser: the teacher may still demonstrate it (putting the last bottle back after the
-        pizza is complete).
+        pizza is complete). One whose postcondition held once and no longer does competes no
+        more: it was done (the receiver's take, done by the handover, is not what its hand does
+        after putting the cup down).
         """
         live = {
             record.task: record
@@ -233,6 +243,8 @@ class Binder:
                 known.postcondition, self._facts, self.alive.retired
             ):
                 state, node_id = "lingering", None
+            elif task in self._achieved:
+                continue
             else:
                 enabled = holds(known.releaser, self._facts, self.alive.retired)
                 state, node_id = ("enabled" if enabled else "waiting"), None

@@ -8,7 +8,8 @@ what they emit is read here for the moments when the hands work on one object to
   leader) to the receiver;
 * a **two-handed grasp**: both hands close on one object and keep it together until both open
   (within :data:`HOLD_ALONE_S` of each other): a *lift* (the two closing on it; the leader is the
-  hand that closed first), then a *carry* (from the moment both hold it to the moment they open).
+  hand that closed first), then a *carry* (from the moment both hold it to the moment they open)
+  onto the object right under it when they open.
 
 Each episode becomes one :class:`~sas.primitives.paired.PairedPrimitive` (:func:`learn_pair`)
 with the phases of the contract (docs/teaching.md, *Two-arm leaves*); a ``move`` step is learned
@@ -39,6 +40,11 @@ from sas.teaching.session import TwoHandResult
 #: How long (s) one hand must keep an object alone after the other opened for the passage to
 #: be a handover (shorter: both let go together, the end of a two-handed carry).
 HOLD_ALONE_S = 0.5
+
+
+#: How far (m, horizontally) from a carried object's centre the object it is let down onto may
+#: be (the carry's target).
+UNDER_M = 0.05
 
 
 class EpisodeKind(enum.Enum):
@@ -264,7 +270,9 @@ def _lift_and_carry(
     together = follower.grasp.sample
     let_go = max(leader.release.sample, follower.release.sample)
     carried = _between(result, leader.arm, together, leader.release.sample)
-    target = next((s.target for s in reversed(carried) if s.target not in (None, obj)), None)
+    target = _resting_on(result, obj, leader.release.sample) or next(
+        (s.target for s in reversed(carried) if s.target not in (None, obj)), None
+    )
     withdrawals = {
         hold.arm: _run_after(result, hold.arm, obj, let_go) for hold in (leader, follower)
     }
@@ -302,6 +310,19 @@ def _lift_and_carry(
     }
     carry = PairEpisode(index + 1, EpisodeKind.CARRY, arms, obj, target, end, motion, items)
     return [lift, carry]
+
+
+def _resting_on(result: TwoHandResult, obj: str, sample: int) -> str | None:
+    """The object right under ``obj`` at ``sample`` (where the hands let it down): the nearest
+    one below it within :data:`UNDER_M` horizontally, else None."""
+    at = result.objects_m[obj][sample]
+    below = [
+        (float(np.linalg.norm(track[sample][:2] - at[:2])), name)
+        for name, track in result.objects_m.items()
+        if name != obj and track[sample][2] < at[2]
+    ]
+    near = [(d, name) for d, name in below if d <= UNDER_M]
+    return min(near)[1] if near else None
 
 
 def _follow(result: TwoHandResult, arm: str, obj: str, sample: int) -> ArmStep:

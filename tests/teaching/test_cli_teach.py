@@ -10,6 +10,7 @@ from sas.cli.main import main
 from sas.ltm.checks import check
 from sas.ltm.learned import sidecar_path
 from sas.ltm.loader import load_files
+from sas.resources import shipped_ltm
 
 
 def test_synthetic_one_arm_then_the_other_on_top(
@@ -147,3 +148,58 @@ def test_without_task_the_ltm_s_top_level_task_is_taught(
     )  # fmt: skip
     assert status == 0, capsys.readouterr().err
     assert "primitive(segment(subtask(left,put,red,base),1)" in out.read_text(encoding="utf-8")
+
+
+def test_the_two_arm_task_is_taught_with_both_hands_and_passes_check(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    ltm = shipped_ltm("handover.schema")
+    demos, out = tmp_path / "demos", tmp_path / "learned.schema"
+    status = main(
+        ["teach", "--synthetic", "--ltm", str(ltm), "--seed", "2", "--keep-demos", str(demos),
+         "--out", str(out)]
+    )  # fmt: skip
+    assert status == 0
+    printed = capsys.readouterr().out
+    assert "both hands demonstrate in one session" in printed
+    assert "left+right: handover of cup, 4 phases" in printed
+    assert "left+right: carry of tray onto stand, 3 phases" in printed
+    assert sorted(p.name for p in demos.iterdir()) == [
+        "synthetic_both_2.events.jsonl", "synthetic_both_2.mvnx", "synthetic_both_2.scene.json"
+    ]  # fmt: skip
+    _, diagnostics = check(load_files([out]))
+    assert diagnostics == []
+    assert "pair, both(left,right), cup" in out.read_text(encoding="utf-8")
+    assert out.with_suffix(".scene.toml").is_file()  # sas run finds the divided table
+    # The kept recording taught again with --arm both gives the same learned subtasks.
+    again = tmp_path / "again.schema"
+    status = main(
+        ["teach", "--ltm", str(ltm), "--arm", "both",
+         "--demo", str(demos / "synthetic_both_2.mvnx"),
+         "--events", str(demos / "synthetic_both_2.events.jsonl"),
+         "--scene", str(demos / "synthetic_both_2.scene.json"), "--out", str(again)]
+    )  # fmt: skip
+    assert status == 0
+    strip = [line for line in again.read_text().splitlines() if not line.startswith("%")]
+    assert strip == [line for line in out.read_text().splitlines() if not line.startswith("%")]
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--synthetic", "--script", "take cup"], "demonstrated with both hands"),
+        (["--arm", "both"], "give --demo and --events with --arm both"),
+        (["--synthetic", "--arms", "left"], "needs two arms"),
+    ],
+)
+def test_bad_two_hand_teaching_exits_2_and_writes_nothing(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], extra: list[str], message: str
+) -> None:
+    out = tmp_path / "learned.schema"
+    status = main(
+        ["teach", "--ltm", str(shipped_ltm("handover.schema")), *extra, "--out", str(out)]
+    )
+    assert status == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not out.exists() and not sidecar_path(out).exists()
