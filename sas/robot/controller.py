@@ -125,7 +125,8 @@ class WholeBodyController:
         self._couplings: dict[str, Coupling] = {}
         self._plan: FloatArray | None = None
         self._stalled = 0
-        self._last_error = np.inf
+        #: The last watched update's error, or its command and goals to work it out from.
+        self._last: float | tuple[FloatArray, dict[str, HandTarget]] = math.inf
         self._unplannable: tuple[float, ...] | None = None
         self._watched: tuple[float, ...] | None = None
         timestep = float(sim.model.opt.timestep)
@@ -209,7 +210,7 @@ class WholeBodyController:
                 self.q_command = self.ik.step(self.q_command, self._tasks())
         self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
         if self._plan is None and not self._couplings:
-            self._watch_for_stall(self.ik.errors(self.q_command, self._goals))
+            self._watch_for_stall()
 
     def _tasks(self) -> dict[str, HandTarget]:
         """Every arm's task: its ramped goal if it has one, else its hold pose; a coupled
@@ -235,18 +236,29 @@ class WholeBodyController:
             values.append(float(len(arm)))
         return tuple(values)
 
-    def _watch_for_stall(self, errors: Mapping[str, ArmError]) -> None:
-        """Count updates without progress once the ramps are done; re-plan when stuck."""
+    def _watch_for_stall(self) -> None:
+        """Count updates without progress once the ramps are done; re-plan when stuck.
+
+        The hands' errors are worked out only for an update that can count: while a ramp
+        runs or the goal moves (a primitive being played) the count starts again whatever
+        they are, so the update is kept and its error worked out only if the next one
+        compares with it (the same error, later: a quarter of the control step saved)."""
         ramps_done = all(
             self._commanded[arm].position_m.tolist() == goal.position_m.tolist()
             for arm, goal in self._goals.items()
         )
-        error = sum(e.position_m + 0.1 * e.orientation_rad for e in errors.values())
-        progressing = error < self._last_error - 1e-5
-        self._last_error = error
         goal = self._goal_key()
         moved, self._watched = goal != self._watched, goal
-        if self.ik.converged(errors) or not ramps_done or progressing or moved:
+        last, self._last = self._last, (self.q_command, dict(self._goals))
+        if not ramps_done or moved:
+            self._stalled = 0
+            return
+        errors = self.ik.errors(self.q_command, self._goals)
+        error = self._error(errors)
+        self._last = error
+        last_error = last if isinstance(last, float) else self._error(self.ik.errors(*last))
+        progressing = error < last_error - 1e-5
+        if self.ik.converged(errors) or progressing:
             self._stalled = 0
             return
         self._stalled += 1
@@ -260,6 +272,11 @@ class WholeBodyController:
         else:
             self._unplannable = self._goal_key()
 
+    @staticmethod
+    def _error(errors: Mapping[str, ArmError]) -> float:
+        """The stall watch's measure of the hands' errors (m, and rad weighted 0.1)."""
+        return float(sum(e.position_m + 0.1 * e.orientation_rad for e in errors.values()))
+
     def _follow_plan(self) -> None:
         """Move the joint command toward the planned configuration at bounded joint speed."""
         assert self._plan is not None
@@ -268,7 +285,7 @@ class WholeBodyController:
         self.q_command = self.q_command + np.clip(gap, -limit, limit)
         if float(np.max(np.abs(gap))) <= limit:
             self._plan = None
-            self._last_error = np.inf
+            self._last = math.inf
             self._commanded.update({arm: self._current_pose(arm) for arm in self._goals})
 
     def _current_pose(self, arm: str) -> HandTarget:

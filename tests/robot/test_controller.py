@@ -177,3 +177,27 @@ def test_a_goal_moving_every_period_is_tracked_not_replanned() -> None:
         longest_s = max(longest_s, run * period)
     assert longest_s < 0.5, f"{longest_s:.2f} s more than 4 cm off, worst {max(errors_m):.3f} m"
     assert errors_m[-1] < 5e-3
+
+
+def test_the_stall_watch_works_out_errors_only_for_a_goal_that_holds() -> None:
+    """A goal sent anew every period cannot stall, so the watch leaves its hand errors alone;
+    once the goal holds, every update's error (and the one before it) is worked out."""
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    asked: list[int] = []
+    errors = controller.ik.errors
+    controller.ik.errors = lambda q, targets: asked.append(1) or errors(q, targets)  # type: ignore[method-assign]
+    period = controller.settings.control_period_s
+    for step in range(50):
+        controller.set_target("right", *_carry_goal(3.0 + step * period))
+        controller.step()
+        kitchen.step(controller.substeps)
+    assert asked == []
+    counts = []
+    for _ in range(300):  # the goal holds: the ramp catches up, then every update counts
+        controller.step()
+        kitchen.step(controller.substeps)
+        counts.append(len(asked))
+    added = np.diff([0, *counts]).tolist()
+    first = added.index(2)  # the first update that counts also works out the one before it
+    assert set(added[:first]) == {0} and set(added[first + 1 :]) == {1}, added
