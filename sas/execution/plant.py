@@ -45,7 +45,8 @@ class Plant(Protocol):
         ...
 
     def taken_from(self, name: str) -> FloatArray:
-        """Where ``name`` stood when it was last taken (its place at the start if never), (3,)."""
+        """Where ``name`` was when a hand last took it (also from another hand), its place at
+        the start if never, (3,)."""
         ...
 
     def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:

@@ -170,13 +170,13 @@ class KitchenPlant:
         )
 
     def set_gripper(self, arm: str, closed: bool) -> str | None:
-        before = {
-            name: self.object_position(name)
-            for name in self.kitchen.graspable
-            if self.holder(name) is None
-        }
+        """Close or open the gripper; an object this hand takes was taken from where it was
+        just before, also from another hand (a handover's receiver took the cup at the meeting
+        point, where a put-back would bring it, not where the giver had taken it)."""
+        had = self.kitchen.held(arm)
+        before = {name: self.object_position(name) for name in self.kitchen.graspable}
         held = self.kitchen.set_gripper(arm, closed)
-        if held is not None and held in before:
+        if held is not None and held != had:
             self._taken_from[held] = before[held]
         return held
 

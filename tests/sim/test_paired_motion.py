@@ -73,6 +73,8 @@ def test_the_handover_and_the_two_handed_carry_run_as_paired_motions(seed: int) 
     assert world.status("left") is BehaviourStatus.SUCCESS, world.failure_reason("left")
     assert world.status("right") is BehaviourStatus.SUCCESS
     assert world.kitchen.holders("cup") == ("right",)
+    # The receiver took the cup at the meeting point, not where the giver had taken it.
+    assert np.linalg.norm(world.taken_from("cup") - straight_pairs.MEET_M) < 0.03
     assert {"right.cup.taken", "left.hand.free"} <= world.facts()
     assert 2.0 < took_s < 8.0
     put_cup_on_mat(world)
