@@ -96,6 +96,10 @@ class ConditionIndex:
         #: An input read by many conditions: its bit per slot over the whole table (0 where
         #: it is not read), so that its change is one pass over the masks, not a gather.
         self._dense: dict[Input, np.ndarray] = {}
+        #: Per dense input, the slots whose truth a change of it alone flips (the other inputs
+        #: as they are now): kept while it is the only input to change, so that an input
+        #: flipping cycle after cycle updates the masks and nothing else.
+        self._flips: dict[Input, np.ndarray] = {}
         #: Truth of each ``done(...)`` input now.
         self._done: dict[Done, bool] = {}
 
@@ -206,6 +210,7 @@ class ConditionIndex:
     def _forget_arrays(self, key: Input) -> None:
         self._arrays.pop(key, None)
         self._dense.pop(key, None)
+        self._flips.pop(key, None)
 
     def _dense_bits(self, key: Input) -> np.ndarray | None:
         """The bits of ``key`` over the whole table if a quarter of the slots or more read it."""
@@ -231,10 +236,60 @@ class ConditionIndex:
     def _inputs_changed(self, changed: Mapping[Input, bool]) -> set[int]:
         if not changed:
             return set()
+        alone = next(iter(changed)) if len(changed) == 1 else None
+        # what a change of one input flips depends on all the others: it is kept only for the
+        # one that changes alone, again
+        self._flips = {alone: self._flips[alone]} if alone in self._flips else {}
+        flipped = None if alone is None else self._changed_alone(alone, changed[alone])
+        if flipped is None:
+            flipped = self._look_up(changed)
+        self._truth[flipped] = ~self._truth[flipped]
+        value, readers, predicates = self.value, self._readers, self._predicates
+        nodes: set[int] = set()
+        for slot in flipped.tolist():
+            value[slot] = not value[slot]
+            nodes.update(readers[slot])
+        if predicates:
+            wide = {s for key in changed for s in self._watchers[key] if s in predicates}
+            for slot in wide:
+                now = predicates[slot](self._facts, self._retired)
+                if now != value[slot]:
+                    value[slot] = now
+                    nodes.update(readers[slot])
+        return nodes
+
+    def _changed_alone(self, key: Input, now: bool) -> np.ndarray | None:
+        """The slots flipped by a change of ``key`` alone, masks updated; ``None`` unless ``key``
+        is dense. Its bit is the same in every table that reads it, so one tells whether it
+        changed at all; a slot's truth flips with it where its table differs between the masks
+        with and without the bit."""
+        dense = self._dense_bits(key)
+        wide = self._predicates
+        tabled = next((w for w in self._watchers[key].items() if w[0] not in wide), None)
+        if dense is None or tabled is None:
+            return None
+        mask = self._mask
+        slot, bit = tabled
+        if bool(int(mask[slot]) & bit) == now:
+            return np.zeros(0, dtype=np.int64)  # reported, but it was so already
+        if isinstance(key, Done):
+            self._done[key] = now
+        flips = self._flips.get(key)
+        if flips is None:
+            table, one = self._table, np.uint64(1)
+            on, off = table >> (mask | dense), table >> (mask & ~dense)
+            flips = self._flips[key] = np.flatnonzero((on ^ off) & one)
+        if now:
+            mask |= dense
+        else:
+            mask &= ~dense
+        return flips
+
+    def _look_up(self, changed: Mapping[Input, bool]) -> np.ndarray:
+        """Update the masks of the readers of ``changed``; the slots whose truth flipped."""
         touched: list[np.ndarray] = []
         whole = False  # a dense input changed: look the truth up over the whole table
-        wide: set[int] = set()
-        mask, predicates = self._mask, self._predicates
+        mask = self._mask
         for key, now in changed.items():
             if isinstance(key, Done):
                 self._done[key] = now
@@ -252,24 +307,10 @@ class ConditionIndex:
                 else:
                     mask[slots] &= ~bits
                 touched.append(slots)
-            if predicates:
-                wide.update(s for s in self._watchers[key] if s in predicates)
         if whole:
             truth = ((self._table >> mask) & np.uint64(1)).astype(bool)
-            flipped = np.flatnonzero(truth != self._truth)
-        else:
-            slots = np.unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
-            truth = ((self._table[slots] >> mask[slots]) & np.uint64(1)).astype(bool)
-            flipped = slots[truth != self._truth[slots]]
-        self._truth[flipped] = ~self._truth[flipped]
-        value, readers = self.value, self._readers
-        nodes: set[int] = set()
-        for slot in flipped.tolist():
-            value[slot] = not value[slot]
-            nodes.update(readers[slot])
-        for slot in wide:
-            now = predicates[slot](self._facts, self._retired)
-            if now != value[slot]:
-                value[slot] = now
-                nodes.update(readers[slot])
-        return nodes
+            flipped: np.ndarray = np.flatnonzero(truth != self._truth)
+            return flipped
+        slots = np.unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
+        truth = ((self._table[slots] >> mask[slots]) & np.uint64(1)).astype(bool)
+        return slots[truth != self._truth[slots]]

@@ -66,6 +66,13 @@ class Flip:
 
 
 @dataclass(frozen=True)
+class Report:
+    """A fact reported changed that did not change."""
+
+    fact: str
+
+
+@dataclass(frozen=True)
 class Retire:
     task: Term
 
@@ -75,25 +82,41 @@ class Drop:
     reader: int
 
 
-changes = st.lists(
+@dataclass(frozen=True)
+class Add:
+    """A new reader of a condition (nodes 100, 101, ...)."""
+
+    condition: Condition
+
+
+Step = tuple[Flip | Report | Retire | Drop | Add, ...]
+
+changes: st.SearchStrategy[list[Step]] = st.lists(
     st.one_of(
         st.lists(st.sampled_from(FACTS), min_size=1, max_size=3).map(
-            lambda facts: tuple(Flip(f) for f in facts)
+            lambda facts: [tuple(Flip(f) for f in facts)]
         ),
-        st.sampled_from(TASKS).map(lambda t: (Retire(t),)),
-        st.integers(0, 39).map(lambda r: (Drop(r),)),
+        # one fact flipping alone cycle after cycle (what it flips is kept apart by the index)
+        st.tuples(st.sampled_from(FACTS), st.integers(2, 5)).map(
+            lambda flicker: [(Flip(flicker[0]),)] * flicker[1]
+        ),
+        st.sampled_from(FACTS).map(lambda f: [(Report(f),)]),
+        st.sampled_from(TASKS).map(lambda t: [(Retire(t),)]),
+        st.integers(0, 39).map(lambda r: [(Drop(r),)]),
+        conditions.map(lambda c: [(Add(c),)]),
     ),
     max_size=25,
-)
+).map(lambda runs: [step for run in runs for step in run])
 
 
 @settings(max_examples=300)
 @given(st.lists(conditions, min_size=1, max_size=40), changes, st.sets(st.sampled_from(FACTS)))
 def test_truth_is_that_of_holds_and_only_changed_readers_are_handed_back(
-    readers: list[Condition], steps: list[tuple[Flip | Retire | Drop, ...]], start: set[str]
+    readers: list[Condition], steps: list[Step], start: set[str]
 ) -> None:
     """Up to 40 readers, so that a fact is often read by a quarter of the slots or more (the
-    whole-table update) while others are read by a few (the gathered one)."""
+    whole-table update, and the flips of one such fact alone known in advance) while others are
+    read by a few (the gathered one); a fact reported changed that did not hands back none."""
     facts: set[str] = set(start)
     retired: dict[str, Term] = {}
     index = ConditionIndex(facts, retired)
@@ -101,6 +124,7 @@ def test_truth_is_that_of_holds_and_only_changed_readers_are_handed_back(
     live = dict(enumerate(readers))
     for node, condition in live.items():
         assert index.value[slots[node]] == holds(condition, facts, retired)
+    fresh = 99
     for step in steps:
         before = {node: holds(c, facts, retired) for node, c in live.items()}
         if isinstance(step[0], Drop):
@@ -109,9 +133,17 @@ def test_truth_is_that_of_holds_and_only_changed_readers_are_handed_back(
                 index.remove(node, slots.pop(node))
                 del live[node]
             continue
+        if isinstance(step[0], Add):
+            node = fresh = fresh + 1
+            slots[node] = index.add(node, step[0].condition)
+            live[node] = step[0].condition
+            assert index.value[slots[node]] == holds(step[0].condition, facts, retired)
+            continue
         if isinstance(step[0], Retire):
             retired[term_str(step[0].task)] = step[0].task
             touched = index.retired_changed()
+        elif isinstance(step[0], Report):
+            touched = index.facts_changed([step[0].fact])
         else:
             flipped = [f.fact for f in step if isinstance(f, Flip)]
             for fact in dict.fromkeys(flipped):
