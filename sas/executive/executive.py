@@ -18,7 +18,8 @@
 
 A cycle is a function of the WM and what it read, so a trace of the inputs replays it exactly
 (:mod:`sas.trace`). When nothing changed, steps 3 and 4 are skipped: their result could not
-differ.
+differ. So is step 4 when it last found no free candidate and neither the candidates, the arms'
+holders nor the table's slots changed since: it would find none again and record nothing.
 
 Longer than 400 lines on purpose: the four steps of one cycle read top to bottom in the
 paper's order, and they share the executive's per-cycle state (what was read, the slots of the
@@ -88,7 +89,9 @@ class Executive:
         self._arm_order = {arm: i for i, arm in enumerate(self.arms)}
         self._object_index = {name: i for i, name in enumerate(self.objects)}
         self._hands_m = np.zeros((max(len(self.arms), 1), 3))
-        self._objects_m = np.full((max(len(self.objects), 1), 3), np.nan)
+        #: One row per object (NaN: not seen yet), and a last row that stays NaN: the row that
+        #: the index NONE (-1) of a slot without a target takes.
+        self._objects_m = np.full((len(self.objects) + 1, 3), np.nan)
         #: The names of the last positions read, and their rows (see :func:`_position_rows`).
         self._moved_names: tuple[str, ...] = ()
         self._moved_rows = _position_rows((), {}, {})
@@ -105,6 +108,10 @@ class Executive:
         self._held_running: dict[Resource, Holder] = {}
         #: Per arm (declaration order), the node id of its running behaviour or NONE.
         self._busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
+        self._holds = 0  # changes of _busy
+        #: (table layout, candidate writes, arm holds) when contention last found no free
+        #: candidate: until one of them changes it would find none again and record nothing.
+        self._none_free_for: tuple[int, int, int] | None = None
         self._last_wait: dict[int, tuple[object, ...]] = {}
         self._cues: list[tuple[int | str, float]] = []
         self._cycle = 0
@@ -272,12 +279,12 @@ class Executive:
         positions = list(moved.values())
         if hand_picks:
             hands = positions if len(hand_picks) == len(positions) else _pick(positions, hand_picks)
-            self._hands_m[hand_rows] = np.concatenate(hands).reshape(-1, 3)
+            _copy_rows(self._hands_m, hand_rows, hands)
         if object_picks:
             objects = (
                 positions if len(object_picks) == len(positions) else _pick(positions, object_picks)
             )
-            self._objects_m[object_rows] = np.concatenate(objects).reshape(-1, 3)
+            _copy_rows(self._objects_m, object_rows, objects)
             self._object_moves += 1
         return dict(moved)
 
@@ -299,19 +306,22 @@ class Executive:
     # -------------------------------------------------------------------- attention
 
     def _attend(self) -> None:
-        """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once."""
+        """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once (the slots below the
+        table's ``end``: no behaviour was ever above)."""
         table = self.wm.table
-        hands = self._hands_m.take(table.arm, axis=0)
+        end = table.end
+        hands = self._hands_m.take(table.arm[:end], axis=0)
         targets = self._target_positions()
         # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
-        distance = np.fmax(distances_m(hands, targets), 0.0)
+        distance = distances_m(hands, targets)
+        np.fmax(distance, 0.0, out=distance)
         if self._two_arm:  # a two-arm behaviour is as far as its farther hand: the smaller e
-            followers = self._hands_m.take(table.follower, axis=0)
-            distance = np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0))
+            followers = self._hands_m.take(table.follower[:end], axis=0)
+            np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0), out=distance)
         config = self.config.attention
-        table.stimulus = stimulus(distance, config.distance_scale_m)
-        table.period_s = period_s(table.stimulus, table.running, config)
-        table.emphasis = emphasis(table.magnitude, table.period_s)
+        sigma = table.stimulus[:end] = stimulus(distance, config.distance_scale_m)
+        lam = table.period_s[:end] = period_s(sigma, table.running[:end], config)
+        table.emphasis[:end] = emphasis(table.magnitude[:end], lam)
 
     def _target_positions(self) -> np.ndarray:
         """Per behaviour slot, its target's position (NaN rows: no target), kept until a slot
@@ -319,9 +329,8 @@ class Executive:
         table = self.wm.table
         key = (table.layout, self._object_moves)
         if key != self._targets_for:
-            targets = self._objects_m.take(np.maximum(table.target, 0), axis=0)
-            targets[table.target == NONE] = np.nan
-            self._targets_m = targets
+            # NONE takes the last row, which stays NaN
+            self._targets_m = self._objects_m.take(table.target[: table.end], axis=0)
             self._targets_for = key
         return self._targets_m
 
@@ -329,13 +338,18 @@ class Executive:
 
     def _contend(self) -> tuple[list[Decision], list[BehaviourSpec], list[Ended]]:
         table = self.wm.table
+        read = (table.layout, table.competing, self._holds)
+        if read == self._none_free_for:
+            return [], [], []
         # Per slot, the behaviour running on its arm if it is a candidate, else NONE
         blocker = np.where(table.candidate, self._busy.take(table.arm), NONE)
         decisions = self._arm_waits(blocker)
         free = np.flatnonzero(table.candidate & (blocker == NONE))
         if free.size == 0 and (not self.config.preemption or not table.candidate.any()):
             self._last_wait.clear()  # no free candidate: none wins, none waits for an object
+            self._none_free_for = read
             return decisions, [], []
+        self._none_free_for = None
         competing = table.candidate.copy() if self.config.preemption else None
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
         self._look_ahead(candidates)
@@ -481,6 +495,7 @@ class Executive:
         for arm in arms:
             self._running[arm] = node_id
             self._busy[self._arm_order[arm]] = node_id
+        self._holds += 1
         node = self.wm[node_id]
         holder = Holder(HoldKind.RUNNING, arms[0], node_id, node.task, followers=arms[1:])
         for resource in node.resources:
@@ -496,14 +511,17 @@ class Executive:
         for each in self._arms_of(node_id):
             del self._running[each]
             self._busy[self._arm_order[each]] = NONE
+        self._holds += 1
         for resource, holder in list(self._held_running.items()):
             if holder.node_id == node_id:
                 del self._held_running[resource]
 
 
 #: Rows in the hand and object arrays of a run of moved names, and which of the names they are:
-#: (hand rows, hand picks, object rows, object picks); names of neither are left out.
-PositionRows = tuple[np.ndarray, tuple[int, ...], np.ndarray, tuple[int, ...]]
+#: (hand rows, hand picks, object rows, object picks); names of neither are left out. Rows that
+#: follow one another in order are a slice (every arm moves, in declaration order: the usual).
+Rows = np.ndarray | slice
+PositionRows = tuple[Rows, tuple[int, ...], Rows, tuple[int, ...]]
 
 
 def _position_rows(
@@ -520,12 +538,22 @@ def _position_rows(
             if row is not None:
                 object_rows.append(row)
                 object_picks.append(i)
-    return (
-        np.array(hand_rows, dtype=np.int64),
-        tuple(hand_picks),
-        np.array(object_rows, dtype=np.int64),
-        tuple(object_picks),
-    )
+    return _rows(hand_rows), tuple(hand_picks), _rows(object_rows), tuple(object_picks)
+
+
+def _rows(rows: list[int]) -> Rows:
+    if rows and rows == list(range(rows[0], rows[0] + len(rows))):
+        return slice(rows[0], rows[0] + len(rows))
+    return np.array(rows, dtype=np.int64)
+
+
+def _copy_rows(into: np.ndarray, rows: Rows, positions: list[np.ndarray]) -> None:
+    """Copy ``positions`` (each of shape (3,)) into ``rows`` of ``into`` (shape (n, 3))."""
+    if isinstance(rows, slice):  # concatenated straight into the rows: one copy
+        flat = into.reshape(-1)  # a view: the position arrays are contiguous
+        np.concatenate(positions, out=flat[3 * rows.start : 3 * rows.stop])
+    else:
+        into[rows] = np.concatenate(positions).reshape(-1, 3)
 
 
 def _pick(positions: list[np.ndarray], picks: tuple[int, ...]) -> list[np.ndarray]:

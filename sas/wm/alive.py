@@ -86,7 +86,7 @@ class Alive(Allocation, Retirement):
         node.holding = True
         node.state = NodeState.RUNNING
         self.wm.table.running[node.slot] = True
-        self.wm.table.candidate[node.slot] = False
+        self.wm.table.set_candidate(node.slot, False)
         current: WMNode | None = node
         while current is not None and current.kind is not NodeKind.ROOT:
             if not current.engaged:
@@ -229,7 +229,7 @@ class Alive(Allocation, Retirement):
         changed = state is not node.state
         node.state = state
         if node.slot != NONE:
-            self.wm.table.candidate[node.slot] = state is NodeState.ENABLED
+            self.wm.table.set_candidate(node.slot, state is NodeState.ENABLED)
         if active and not node.expanded and node.kind in (NodeKind.TASK, NodeKind.GROUP):
             self._expand(node)
         elif changed:

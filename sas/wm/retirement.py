@@ -57,7 +57,7 @@ class Retirement(AliveState):
         self.events.failed.append((node.id, node.task, reason))
         self._release(node)
         if node.slot != NONE:
-            self.wm.table.candidate[node.slot] = False
+            self.wm.table.set_candidate(node.slot, False)
         self._deallocate(node, keep_root=True)
         if node.id == self.root_task:
             self.outcome = RunOutcome.FAILED

@@ -27,7 +27,10 @@ class BehaviourTable:
       (NONE if none), used to record a waiting decision only when its reason changes.
 
     ``layout`` counts the changes of which behaviour holds which slot (so of ``arm`` and
-    ``target``): what is derived from them may be kept until it changes.
+    ``target``), and ``competing`` the writes of ``candidate`` (:meth:`set_candidate`): what is
+    derived from them may be kept until they change. Every slot handed out so far is below
+    ``end`` (fresh slots go lowest first, freed ones are reused before them), so the per-cycle
+    arrays need only ``[:end]``.
     """
 
     def __init__(self, capacity: int = 64) -> None:
@@ -44,6 +47,8 @@ class BehaviourTable:
         self.blocker = np.full(capacity, NONE, dtype=np.int64)
         self._free: list[int] = list(range(capacity - 1, -1, -1))
         self.layout = 0
+        self.competing = 0
+        self.end = 0
 
     @property
     def capacity(self) -> int:
@@ -62,6 +67,7 @@ class BehaviourTable:
             self._grow()
         slot = self._free.pop()
         self.layout += 1
+        self.end = max(self.end, slot + 1)
         self.node[slot] = node_id
         self.arm[slot] = arm
         self.follower[slot] = arm if follower is None else follower
@@ -74,6 +80,11 @@ class BehaviourTable:
         self.candidate[slot] = False
         self.blocker[slot] = NONE
         return slot
+
+    def set_candidate(self, slot: int, competes: bool) -> None:
+        """Whether the behaviour of ``slot`` competes this cycle (enabled and not running)."""
+        self.candidate[slot] = competes
+        self.competing += 1
 
     def remove(self, slot: int) -> None:
         """Free ``slot``, the slot is reused by a later :meth:`add`."""

@@ -1,0 +1,117 @@
+"""The cycle's shortcuts change nothing: contention is skipped while nothing it reads changed
+since it last found no free candidate, and the run is the same as with contention every cycle."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sas.contention.decision import Decision
+from sas.executive import Executive, ExecutiveConfig, RunStatus, run_until_done
+from sas.executive.report import CycleReport, Ended
+from sas.ltm import load_ltm, ltm_from_text
+from sas.resources import shipped_ltm
+from sas.scene import load_scene
+from sas.testing import GeneratedTask, WorldEvent, apply_event, generated_tasks, world_events
+from sas.trace.format import cycle_line
+from sas.world.protocol import BehaviourSpec
+from sas.world.symbolic import SymbolicWorld
+
+from .scripted import ScriptedWorld
+
+#: What contention returns: decisions, behaviours started, behaviours preempted.
+Contended = tuple[list[Decision], list[BehaviourSpec], list[Ended]]
+
+
+class Counted(Executive):
+    """Counts the cycles that contend and those whose contention looked at the arms."""
+
+    contended = 0
+    looked = 0
+
+    def _contend(self) -> Contended:
+        self.contended += 1
+        return super()._contend()
+
+    def _arm_waits(self, blocker: np.ndarray) -> list[Decision]:
+        self.looked += 1
+        return super()._arm_waits(blocker)
+
+
+class EveryCycle(Executive):
+    """Contention in full every cycle: what it found last is forgotten before each."""
+
+    def _contend(self) -> Contended:
+        self._none_free_for = None
+        return super()._contend()
+
+
+def _run(
+    kind: type[Executive],
+    task: GeneratedTask,
+    seed: int,
+    events: Sequence[WorldEvent],
+    preemption: bool,
+) -> tuple[Executive, list[tuple[dict[str, object], object]]]:
+    ltm = ltm_from_text(task.ltm_text, "<generated>")
+    world = SymbolicWorld(task.scene, seed)
+    executive = kind(ltm, world, ExecutiveConfig(preemption=preemption), task.task)
+    pending = list(events)
+    seen: list[tuple[dict[str, object], object]] = []
+
+    def keep(report: CycleReport) -> None:
+        seen.append((cycle_line(report), executive.wm.snapshot()))
+        while pending and pending[0].time_s <= world.time_s():
+            apply_event(world, pending.pop(0))
+
+    # stepped, not jumping from event to event: hands move in the cycles between endings
+    run_until_done(executive, dt_s=0.25, max_cycles=1_500, on_report=keep)
+    return executive, seen
+
+
+@settings(max_examples=40)
+@given(st.data(), generated_tasks(), st.integers(0, 2**16), st.booleans())
+def test_skipped_contention_runs_as_contention_every_cycle(
+    data: st.DataObject, task: GeneratedTask, seed: int, preemption: bool
+) -> None:
+    events = data.draw(world_events(task.plan.objects))
+    _, fast = _run(Counted, task, seed, events, preemption)
+    _, full = _run(EveryCycle, task, seed, events, preemption)
+    assert len(fast) == len(full)
+    for cycle, (shortcut, reference) in enumerate(zip(fast, full, strict=True)):
+        assert shortcut == reference, f"cycle {cycle} differs"
+
+
+def test_contention_is_skipped_while_hands_move_and_nothing_else_changes() -> None:
+    world = SymbolicWorld(load_scene(shipped_ltm("pizza.scene.toml")), 0)
+    executive = Counted(load_ltm(shipped_ltm("pizza.schema")), world)
+    result = run_until_done(executive, dt_s=0.1, max_cycles=5_000)
+    assert result.status is RunStatus.DONE
+    assert executive.contended > 100  # the hands moved in most cycles
+    assert executive.looked < executive.contended / 2, (executive.looked, executive.contended)
+
+
+RELEASED_LATER = """
+arms left, right.
+objects cup, box.
+schema(job, <(work(left,cup), true), (work(right,box), box.ready)>, cup.finished & box.finished).
+schema(work(A,O), <>, O.finished).
+"""
+
+
+def test_a_behaviour_released_while_the_arms_stay_as_they_were_still_starts() -> None:
+    """Only the releaser changes: no arm is taken or freed, no slot changes hands."""
+    world = ScriptedWorld(("left", "right"))
+    executive = Counted(ltm_from_text(RELEASED_LATER, "test.schema"), world)
+    assert [s.task for s in executive.cycle().started] == ["work(left,cup)"]
+    for x in (0.1, 0.2):
+        world.move("left", (x, 0.0, 0.0))
+        assert not executive.cycle().started
+    looked = executive.looked
+    world.move("left", (0.3, 0.0, 0.0))
+    world.set(add={"box.ready"})
+    assert [s.task for s in executive.cycle().started] == ["work(right,box)"]
+    assert executive.looked == looked + 1
