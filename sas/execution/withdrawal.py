@@ -15,8 +15,10 @@ every demonstration starts and ends, beside the table) and comes down to it, eac
 minimum-jerk move at ``speed_m_s``, the hand's rotation kept. A behaviour started on the arm
 takes over from wherever the hand is (a segment starts from the hand's pose, and a FOA's
 duration does not depend on its start). An idle hand within ``clearance_m`` of another arm's
-hand waits there until that hand has moved off: a handover's giver, let go under the receiver's
-hand, rose into it (the two-arm leaf retires at the release, before its taught retreat).
+hand first backs out horizontally along its own approach axis (the hand frame's x, the way it
+came in) by ``back_out_m``: a handover's giver, let go beside the receiver's hand, has its
+fingers under the receiver's (the two-arm leaf retires at the release, before its taught
+retreat), so rising it would hit them, and the receiver's next motion comes down across them.
 """
 
 from __future__ import annotations
@@ -35,14 +37,15 @@ class WithdrawalSettings:
     """When and how an idle arm withdraws: after ``idle_s`` (s) without a behaviour, up by
     ``lift_m`` (m) and at least to ``travel_height_m`` (m, the hand frame in the robot base
     frame: the kitchen's bottle tops stand at 0.93 m, the fingers reach 10 cm below the
-    frame), over to above home and down, at ``speed_m_s`` (m/s) on each leg; not while
-    another arm's hand is within ``clearance_m`` (m) of it."""
+    frame), over to above home and down, at ``speed_m_s`` (m/s) on each leg; a hand within
+    ``clearance_m`` (m) of another arm's hand backs out by ``back_out_m`` (m) first."""
 
     idle_s: float = 0.1
     lift_m: float = 0.15
     travel_height_m: float = 1.08
     speed_m_s: float = 0.4
     clearance_m: float = 0.10
+    back_out_m: float = 0.10
 
 
 def minimum_jerk(progress: FloatArray) -> FloatArray:
@@ -57,18 +60,22 @@ def withdrawal_path(
     home_m: FloatArray,
     period_s: float,
     settings: WithdrawalSettings | None = None,
+    back_out_m: FloatArray | None = None,
 ) -> FloatArray:
     """Hand positions, shape (n, 3) m, one per control period ``period_s``: from ``start_m``
-    (3,) up to the travel height (see :class:`WithdrawalSettings`), across to above
-    ``home_m`` (3,) and down to it, where it ends exactly."""
+    (3,) by ``back_out_m`` (3,, horizontal; none: no such leg), then up to the travel height
+    (see :class:`WithdrawalSettings`), across to above ``home_m`` (3,) and down to it, where
+    it ends exactly."""
     chosen = settings or WithdrawalSettings()
     start = np.asarray(start_m, dtype=np.float64)
     home = np.asarray(home_m, dtype=np.float64)
+    backed = start if back_out_m is None else start + np.asarray(back_out_m, dtype=np.float64)
     height = max(float(start[2]) + chosen.lift_m, chosen.travel_height_m, float(home[2]))
-    lifted = np.array([start[0], start[1], height])
+    lifted = np.array([backed[0], backed[1], height])
     over_home = np.array([home[0], home[1], height])
     legs = []
-    for begin, end in ((start, lifted), (lifted, over_home), (over_home, home)):
+    ends = ((start, backed), (backed, lifted), (lifted, over_home), (over_home, home))
+    for begin, end in ends if back_out_m is not None else ends[1:]:
         steps = max(
             1, int(np.ceil(float(np.linalg.norm(end - begin)) / chosen.speed_m_s / period_s))
         )
@@ -116,11 +123,13 @@ class Withdrawals:
         period = self.plant.control_period_s
         self._idle_s[arm] = self._idle_s.get(arm, 0.0) + period
         if arm not in self._paths and arm not in self._steps:
-            if self._idle_s[arm] < self.settings.idle_s - 1e-9 or self._crowded(arm):
+            if self._idle_s[arm] < self.settings.idle_s - 1e-9:
                 return
             start_m, rotation = self.plant.commanded_hand_pose(arm)
             home = np.array(self.homes[arm], dtype=np.float64)
-            self._paths[arm] = (withdrawal_path(start_m, home, period, self.settings), rotation)
+            back = self._back_out(arm, rotation)
+            path = withdrawal_path(start_m, home, period, self.settings, back)
+            self._paths[arm] = (path, rotation)
             self._steps[arm] = 0
         if arm not in self._paths:
             return
@@ -133,14 +142,22 @@ class Withdrawals:
         self.plant.set_hand_target(arm, path[index], rotation)
         self._steps[arm] = index + 1
 
-    def _crowded(self, arm: str) -> bool:
-        """Whether another arm's hand is within ``clearance_m`` of ``arm``'s now."""
+    def _back_out(self, arm: str, rotation: FloatArray) -> FloatArray | None:
+        """``back_out_m`` against the hand's horizontal approach axis if another arm's hand is
+        within ``clearance_m`` of ``arm``'s now (None otherwise, or if the hand points down)."""
         others = [other for other in self.homes if other != arm]
         if not others:
-            return False
+            return None
         hand = self.plant.measured_hand_position(arm)
-        return any(
+        if all(
             float(np.linalg.norm(self.plant.measured_hand_position(other) - hand))
-            < self.settings.clearance_m
+            >= self.settings.clearance_m
             for other in others
-        )
+        ):
+            return None
+        approach = np.array([rotation[0, 0], rotation[1, 0], 0.0])
+        norm = float(np.linalg.norm(approach))
+        if norm < 1e-6:
+            return None
+        back: FloatArray = -approach / norm * self.settings.back_out_m
+        return back

@@ -99,13 +99,32 @@ class _TwoHands(_Plant):
         return left + np.array([0.0, 0.0, self.gap_m if arm == "right" else 0.0])
 
 
-def test_an_idle_hand_beside_the_other_hand_waits_until_it_has_moved_off() -> None:
+def test_an_idle_hand_beside_the_other_hand_backs_out_along_its_approach_first() -> None:
     plant = _TwoHands(0.05)  # a handover's giver, let go under the receiver's hand
+    approach = np.array([0.3, -1.0, 0.0]) / np.linalg.norm([0.3, -1.0, 0.0])
+    rotation = np.column_stack([approach, np.cross([0.0, 0.0, 1.0], approach), [0.0, 0.0, 1.0]])
+    plant.commanded_hand_pose = lambda arm: (np.array([0.50, 0.25, 0.84]), rotation)  # type: ignore[method-assign]
     homes = {"left": (0.25, 0.30, 0.95), "right": (0.25, -0.30, 0.95)}
     withdrawals = Withdrawals(plant, homes)  # type: ignore[arg-type]
-    for _ in range(50):
+    for _ in range(3000):
         withdrawals.step("left", idle=True)
-    assert plant.targets == [] and not withdrawals.withdrawing("left")
+    path = np.array(plant.targets)
+    start = np.array([0.50, 0.25, 0.84])
+    back = withdrawals.settings.back_out_m
+    # first only horizontally, against the approach, by back_out_m; then up; home at the end
+    level = np.abs(path[:, 2] - start[2]) < 1e-9
+    first_up = int(np.argmin(level))
+    assert first_up > 0 and np.all(level[:first_up])
+    np.testing.assert_allclose(path[first_up - 1], start - back * approach, atol=1e-9)
+    offsets = path[:first_up] - start
+    np.testing.assert_allclose(np.cross(offsets, approach)[:, 2], 0.0, atol=1e-9)
+    np.testing.assert_allclose(path[-1], HOME_M)
+    # far from the other hand there is no such leg: it rises at once
     plant.gap_m = withdrawals.settings.clearance_m + 0.01
-    withdrawals.step("left", idle=True)
-    assert withdrawals.withdrawing("left") and len(plant.targets) == 1
+    plant.targets.clear()
+    again = Withdrawals(plant, homes)  # type: ignore[arg-type]
+    for _ in range(20):
+        again.step("left", idle=True)
+    np.testing.assert_allclose(
+        np.array(plant.targets)[:, :2], np.tile(start[:2], (len(plant.targets), 1))
+    )
