@@ -236,9 +236,8 @@ class WholeBodyIK:
         # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
         # error of a millimetre or so on the hands.
         systems = gram + self._dampings(len(error))
-        pseudo_inverse, exact_inverse = (
-            m.T for m in np.linalg.solve(systems, np.broadcast_to(jacobian, (2, *jacobian.shape)))
-        )
+        solved = np.linalg.solve(systems, jacobian[np.newaxis])  # J broadcast over both
+        pseudo_inverse, exact_inverse = solved[0].T, solved[1].T
         size = len(constraints)
         first = _identity(size) - exact_inverse @ jacobian
         step = pseudo_inverse @ error + first @ (constraints + preferences)

@@ -76,11 +76,12 @@ class ArmContactMonitor:
         count = 0
         objects = False
         if data.ncon:
-            sides = self._side[data.contact.geom1] * self._side[data.contact.geom2]
+            contact = data.contact  # a view MuJoCo builds on every read
+            sides = self._side[contact.geom1] * self._side[contact.geom2]
             between = sides == 2
             count = int(np.count_nonzero(between))
             if count:
-                depth = float(-np.min(data.contact.dist[between]))
+                depth = float(-np.min(contact.dist[between]))
                 self.max_penetration_m = max(self.max_penetration_m, depth)
             objects = bool(np.any((sides == 3) | (sides == 6)))
         if objects:

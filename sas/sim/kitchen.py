@@ -92,6 +92,8 @@ class KitchenSim:
         self.data = data
         self.robot = robot
         self.settings = settings
+        # fixed once compiled; MuJoCo builds its options' wrapper anew on every read (4 us)
+        self._dt_s = float(model.opt.timestep)
         #: The scene's objects (all have a shape here) and those a hand may grasp, in order.
         self.objects = tuple(scene.objects)
         self.graspable = tuple(o.name for o in scene.objects.values() if o.graspable)
@@ -185,7 +187,7 @@ class KitchenSim:
     @property
     def dt_s(self) -> float:
         """Physics time step (s)."""
-        return float(self.model.opt.timestep)
+        return self._dt_s
 
     @property
     def time_s(self) -> float:
@@ -195,7 +197,7 @@ class KitchenSim:
     def step(self, n: int = 1) -> None:
         """Advance the physics by ``n`` steps, then the timed facts over the elapsed time."""
         mujoco.mj_step(self.model, self.data, nstep=n)
-        for became in self.monitor.update(self.state, n * self.dt_s):
+        for became in self.monitor.update(self.state, n * self._dt_s):
             if became.binding.predicate.name == "poured_onto":
                 poured = became.of["object"]
                 self._used.add(poured)

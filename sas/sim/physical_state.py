@@ -44,6 +44,9 @@ class BodyState:
         self._regions = regions
         self._objects = tuple(bodies)
         self._velocity = np.zeros(6)
+        # views of the data's arrays (they stay put): the attributes build a view on every read
+        self._xpos = data.xpos
+        self._xmat = data.xmat
 
     @property
     def arms(self) -> tuple[str, ...]:
@@ -58,10 +61,10 @@ class BodyState:
         return self._regions
 
     def position(self, name: str) -> FloatArray:
-        return self.data.xpos[self._bodies[name]]
+        return self._xpos[self._bodies[name]]
 
     def rotation(self, name: str) -> FloatArray:
-        return self.data.xmat[self._bodies[name]].reshape(3, 3)
+        return self._xmat[self._bodies[name]].reshape(3, 3)
 
     def velocity(self, name: str) -> FloatArray:
         mujoco.mj_objectVelocity(
