@@ -11,19 +11,32 @@ not tear). Durations, via points and grips vary per seed, as in :mod:`sas.teachi
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from sas.arrays import FloatArray
 from sas.errors import InputError
+from sas.primitives.rotations import rotation_about_axis
 from sas.scene.templates import MotionTemplate
 from sas.teaching.events import CommandKind
-from sas.teaching.hand_path import HandPath
+from sas.teaching.hand_path import Z_AXIS, HandPath
 from sas.teaching.motions import LIFT_M
 
-#: How far beside the object's centre the receiver's hand closes on it (m, on its own side).
-RECEIVER_GRIP_M = 0.045
-#: Where a receiver waits before it closes in: this far further out to its side and higher (m).
-RECEIVER_WAIT_M = np.array([0.0, 0.07, 0.05])
+#: How far above the giver's grip the receiver's hand closes on the object, on its axis (m):
+#: the two hands never meet on it (the contract of docs/teaching.md).
+RECEIVER_ABOVE_M = 0.04
+#: The direction both hands point in at a handover, for the right arm (x forward, y towards
+#: the other arm's side; mirrored for the left): mostly sideways, each from its own side, the
+#: two hands facing each other, so that neither's hand nor wrist comes over the other's (turned
+#: forward, the giver's wrist lies where the receiver's hand comes in: arm-arm contacts in
+#: MuJoCo).
+FACING = np.array([0.3, 1.0, 0.0]) / float(np.hypot(0.3, 1.0))
+#: Where a receiver waits before it closes in: this far back along its approach (m).
+RECEIVER_WAIT_M = 0.10
+#: How the giver's hand withdraws once it opened: back and out to its own side, level (m, for
+#: the left arm; mirrored for the right), never up into the receiver's hand above it.
+GIVER_AWAY_M = np.array([-0.05, 0.10, 0.0])
 #: How far in from its ends (along y) each hand grips an object lifted with two hands (m).
 END_GRIP_IN_M = 0.02
 
@@ -40,9 +53,11 @@ def sync(*paths: HandPath) -> None:
 
 
 def handover(giver: HandPath, receiver: HandPath, obj: str, meet_m: FloatArray) -> None:
-    """``handover``: the giver brings the held ``obj`` to ``meet_m`` while the receiver comes
-    beside it; the receiver closes on it while the giver holds it; then the giver opens and
-    withdraws home."""
+    """``handover``: the giver brings the held ``obj`` to ``meet_m``, its hand turned towards the
+    receiver (:data:`FACING`), while the receiver comes towards it from its own side; the
+    receiver closes on it :data:`RECEIVER_ABOVE_M` above the giver's grip while the giver holds
+    it; then the giver opens and withdraws, level, back and out to its own side, and goes
+    home."""
     if giver.held != obj:
         raise InputError(f"script: hand {obj} over while the {giver.arm} hand holds {giver.held}")
     if receiver.held is not None:
@@ -51,11 +66,12 @@ def handover(giver: HandPath, receiver: HandPath, obj: str, meet_m: FloatArray) 
         )
     at = np.asarray(meet_m, dtype=float) + giver.jitter(0.01)
     keep_out = {obj}
-    giver.move(at - giver.held_offset, giver.pose.rotation, giver.duration(1.3), keep_out)
-    side = np.array([1.0, receiver.sign, 1.0])
-    grip = at + np.array([0.0, receiver.sign * RECEIVER_GRIP_M, 0.0])
-    turned = receiver.heading(at)
-    receiver.move(grip + RECEIVER_WAIT_M * side, turned, receiver.duration(1.2), keep_out)
+    giving = rotation_about_axis(Z_AXIS, _facing_yaw(giver))
+    giver.move(at - giver.held_offset, giving, giver.duration(1.3), keep_out)
+    approach = FACING * np.array([1.0, -receiver.sign, 1.0])
+    turned = rotation_about_axis(Z_AXIS, _facing_yaw(receiver))
+    grip = at + np.array([0.0, 0.0, RECEIVER_ABOVE_M])
+    receiver.move(grip - RECEIVER_WAIT_M * approach, turned, receiver.duration(1.2), keep_out)
     sync(giver, receiver)
     receiver.placed[obj] = giver.pose.position + giver.held_offset
     receiver.move(grip + receiver.jitter(0.003), turned, receiver.duration(0.6), keep_out)
@@ -67,15 +83,24 @@ def handover(giver: HandPath, receiver: HandPath, obj: str, meet_m: FloatArray) 
     giver.command(CommandKind.OPEN)
     giver.held = None
     giver.hold(giver.duration(0.3))
-    away = giver.pose.position + np.array([-0.04, giver.sign * 0.06, 0.08])
+    away = giver.pose.position + GIVER_AWAY_M * np.array([1.0, giver.sign, 1.0])
     giver.move(away, giver.pose.rotation, giver.duration(0.6), keep_out)
     _home(giver, keep_out)
     sync(giver, receiver)
 
 
+def _facing_yaw(path: HandPath) -> float:
+    """The yaw (rad) of ``path``'s hand at a handover (:data:`FACING`), varied per seed."""
+    facing = FACING * np.array([1.0, -path.sign, 1.0])
+    spread = float(path.rng.uniform(-0.08, 0.08))
+    return math.atan2(float(facing[1]), float(facing[0])) + spread
+
+
 def lift(leader: HandPath, follower: HandPath, obj: str) -> None:
-    """``lift``: both hands reach ``obj`` at its two ends (along y), line up above them,
-    descend and close on it, the leader first by a moment."""
+    """``lift``: both hands reach ``obj`` at its two ends (along y), line up above them, each
+    pointing at the other (its fingers straddle the end, across the object's width: pointing
+    forward they would lie along it, through a tray's long walls, and wedge in them once let
+    go), descend and close on it, the leader first by a moment."""
     if leader.held is not None or follower.held is not None:
         raise InputError(f"script: lift {obj} with both hands while one holds something")
     centre = leader.where(obj)
@@ -87,7 +112,7 @@ def lift(leader: HandPath, follower: HandPath, obj: str) -> None:
     grips = {}
     for path in (leader, follower):
         grip = centre + np.array([0.0, path.sign * reach_y, 0.0]) + path.jitter(0.004)
-        rotation = path.heading(grip)
+        rotation = rotation_about_axis(Z_AXIS, math.atan2(-path.sign, 0.0))
         grips[path.arm] = (grip, rotation)
         keep_out = path.beneath(obj)
         above = grip + np.array([-0.02, 0.0, 0.15])

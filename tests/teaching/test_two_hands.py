@@ -161,7 +161,10 @@ def test_the_two_arm_leaves_are_bound_and_the_receivers_take_is_not(taught: Taug
     for leaf, obj in ((HANDOVER, "cup"), (LIFT, "tray"), (CARRY, "tray")):
         assert f"primitive(segment({leaf},1), pair, both(left,right), {obj}," in text
     assert "primitive(segment(subtask(left,take,cup),1)" in text
-    assert "primitive(segment(subtask(right,put,cup,mat),1)" in text
+    # Its hand 4 cm above the cup's centre, the receiver sets the cup down from inside the mat's
+    # proximity sphere: the put approaches the mat (FOA then NOA), not the cup it holds.
+    assert "primitive(segment(subtask(right,put,cup,mat),1), foa, right, mat," in text
+    assert "primitive(segment(subtask(right,put,cup,mat),2), noa, right, mat," in text
     # The right hand never took the cup itself (the handover gave it): what it did after putting
     # the cup down is its withdrawal, not a take.
     assert "primitive(segment(subtask(right,take,cup)" not in text
