@@ -166,8 +166,7 @@ def on(state: PhysicalState, of: Mapping[str, str], params: Params) -> bool:
     top = base[2] + base_shape.vertical_half_m(base_rotation)
     gap = _number(params, "gap_m")
     resting = abs(bottom - top) <= gap or (bottom >= top - gap and state.touching(name, support))
-    still = float(np.linalg.norm(state.velocity(name))) <= _number(params, "rest_m_s")
-    return bool(resting and still)
+    return bool(resting and length(state.velocity(name)) <= _number(params, "rest_m_s"))
 
 
 @register_predicate(

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, length
 from sas.errors import InputError
 from sas.primitives.rotations import rotation_about_x, rotation_about_z
 from sas.robot.ik import HandTarget, UnreachableTargetError, WholeBodyIK
@@ -81,8 +81,10 @@ def clear_approach(
 def _distance_to_segment(point_m: FloatArray, start_m: FloatArray, end_m: FloatArray) -> float:
     """Horizontal distance (m) from a point to a segment."""
     p, a, b = (np.asarray(v, dtype=np.float64)[:2] for v in (point_m, start_m, end_m))
-    along = float(np.clip((p - a) @ (b - a) / max(float((b - a) @ (b - a)), 1e-12), 0.0, 1.0))
-    return float(np.linalg.norm(p - (a + along * (b - a))))
+    # np.clip and np.linalg.norm's numbers without their wrappers: asked for every obstacle
+    # and turn at each segment's start
+    along = min(max(float((p - a) @ (b - a)) / max(float((b - a) @ (b - a)), 1e-12), 0.0), 1.0)
+    return length(p - (a + along * (b - a)))
 
 
 def pour_hand_pose(
