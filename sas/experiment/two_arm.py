@@ -5,9 +5,10 @@ Each learned two-arm leaf the MuJoCo world played (a handover, a two-handed lift
 it ran, how it ended, and how far the two hands drifted from the relative pose they were
 coupled at while one followed the other. :func:`two_arm_lines` sums them up per verb over the
 trials of an experiment (``sas experiment table`` prints them under the table): how many ran,
-succeeded, were stopped by the executive (their postcondition held before their last phase
-ended: a carry's hands withdrawing after the tray stands on the stand) or failed, the mean
-(min-max) duration of those that did not fail, and the largest and mean coupling errors.
+ran to their last phase, were stopped earlier by the executive (its subtask retires as soon as
+its postcondition holds: a handover at the giver's release, before its taught retreat; or its
+task was given up) or failed, the mean (min-max) duration of those that did not fail (start to
+end: a handover's time), and the largest and mean coupling errors.
 """
 
 from __future__ import annotations
@@ -98,12 +99,12 @@ def two_arm_lines(runs: Iterable[Sequence[TwoArmRecord]]) -> list[str]:
         done = [r for r in records if r.status != "failure"]
         stopped = sum(r.status == "idle" for r in records)
         line = (
-            f"two-arm {verb}: {len(records)} ran, {len(done) - stopped} succeeded, {stopped} "
-            f"stopped by the executive, {len(records) - len(done)} failed"
+            f"two-arm {verb}: {len(records)} ran; {len(done) - stopped} to their last phase, "
+            f"{stopped} stopped earlier by the executive, {len(records) - len(done)} failed"
         )
         if done:
             times = [r.end_s - r.start_s for r in done]
-            line += f", {sum(times) / len(times):.2f} s ({min(times):.2f}-{max(times):.2f}) each"
+            line += f"; {sum(times) / len(times):.2f} s ({min(times):.2f}-{max(times):.2f}) each"
         coupled = [r for r in records if r.coupled_samples]
         if coupled:
             samples = sum(r.coupled_samples for r in coupled)

@@ -25,11 +25,11 @@ def test_the_lines_sum_up_each_verb_over_the_trials() -> None:
     ]
     lines = two_arm_lines(runs)
     assert lines == [
-        "two-arm carry: 2 ran, 1 succeeded, 0 stopped by the executive, 1 failed, 2.50 s "
-        "(2.50-2.50) each; hands' relative-pose error while coupled: max 2.0 mm, 0.57 deg, "
-        "mean 0.20 mm",
-        "two-arm handover: 4 ran, 2 succeeded, 1 stopped by the executive, 1 failed, 4.00 s "
-        "(3.00-5.00) each",
+        "two-arm carry: 2 ran; 1 to their last phase, 0 stopped earlier by the executive, 1 "
+        "failed; 2.50 s (2.50-2.50) each; hands' relative-pose error while coupled: max 2.0 mm, "
+        "0.57 deg, mean 0.20 mm",
+        "two-arm handover: 4 ran; 2 to their last phase, 1 stopped earlier by the executive, 1 "
+        "failed; 4.00 s (3.00-5.00) each",
     ]
     assert two_arm_lines([[], []]) == []
 

@@ -1,0 +1,56 @@
+"""The shipped handover task end to end on the robot as a user runs it: taught by the synthetic
+teacher with both hands in one session (teacher seed 0), then run in MuJoCo with both arms and
+judged from the physics: the left arm takes the cup, hands it over to the right one above the
+central area, which puts it on the mat; both hands lift the tray and carry it onto the stand
+(docs/execution.md, *The handover task on the robot*)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from sas.cli.main import main
+from sas.experiment.task_table import task_config
+from sas.experiment.trial import Condition, run_trial
+from sas.resources import shipped_ltm
+
+SEED = 3  # a scene of the tuning seeds 0-10 (docs/execution.md)
+
+
+@pytest.fixture(scope="module")
+def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    schema = tmp_path_factory.mktemp("handover") / "learned.schema"
+    arguments = ["teach", "--synthetic", "--ltm", str(shipped_ltm("handover.schema"))]
+    assert main([*arguments, "--out", str(schema)]) == 0
+    return schema
+
+
+def test_the_taught_handover_task_succeeds_on_the_robot(learned: Path) -> None:
+    result = run_trial(task_config(learned, None, 60.0), Condition.DUAL, SEED)
+    assert result.success, result.failure_reason
+    assert result.contact_episodes == 0
+    assert [record.verb for record in result.two_arm] == ["handover", "lift", "carry"]
+    assert all(record.status != "failure" for record in result.two_arm)
+    handover, _, carry = result.two_arm
+    assert 1.0 < handover.end_s - handover.start_s < 15.0
+    assert carry.coupled_samples > 100 and carry.coupling_max_m < 0.002
+    done = {i.subtask for i in result.intervals if i.status != "failure"}
+    assert {"subtask(left,take,cup)", "subtask(right,put,cup,mat)"} <= done
+
+
+def test_sas_experiment_table_reports_the_two_arm_figures(
+    learned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "table"
+    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(SEED)]
+    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
+    assert main(arguments) == 0
+    printed = capsys.readouterr().out
+    for verb in ("handover", "lift", "carry"):
+        assert f"two-arm {verb}: 1 ran" in printed
+    assert "relative-pose error while coupled" in printed
+    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
+    (trial,) = results["trials"]
+    assert trial["status"] == "done" and len(trial["two_arm"]) == 3
