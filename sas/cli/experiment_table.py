@@ -109,9 +109,17 @@ def run_experiment(args: argparse.Namespace, config: Any, experiment: str) -> in
     from rich.console import Console
 
     from sas.experiment.backends import make_backend
-    from sas.experiment.task_table import CONDITIONS, open_store, wanted_jobs
+    from sas.experiment.task_table import CONDITIONS, open_store, single_arm_refusal, wanted_jobs
+    from sas.experiment.trial import Condition
 
     trials = check_counts(args)
+    if Condition.SINGLE in CONDITIONS[args.conditions]:
+        refusal = single_arm_refusal(config)
+        if refusal is not None:
+            raise InputError(
+                f"no single-arm trials of a task that needs two arms:\n{refusal}\n"
+                "run its dual-arm trials only: --conditions dual"
+            )
     console = Console(highlight=False)
     out = Path(args.out)
     store = open_store(out, config, experiment)

@@ -90,6 +90,23 @@ def identity(config: TrialConfig, experiment: str) -> dict[str, Any]:
     }
 
 
+def single_arm_refusal(config: TrialConfig) -> str | None:
+    """Why no single-arm trial of ``config`` can run (its task needs two arms: the two-arm
+    task it cannot do without, with its position in the LTM), or None: found before any trial
+    runs, so that a two-arm task's experiment does not stop at its first single-arm trial."""
+    from sas.executive.root import default_task, parse_task
+    from sas.ltm import load_ltm
+    from sas.ltm.arm_checks import arm_shortage
+
+    ltm = load_ltm(config.ltm_path)
+    task = default_task(ltm) if config.task is None else parse_task(config.task)
+    for arm in config.single_arms:
+        shortage = arm_shortage(ltm, task, (arm,))
+        if shortage is not None:
+            return str(shortage)
+    return None
+
+
 def wanted_jobs(seeds: Sequence[int], conditions: Sequence[Condition]) -> list[Job]:
     """Every (condition, seed) trial of the experiment, seed by seed."""
     return [(condition, seed) for seed in seeds for condition in conditions]

@@ -54,3 +54,16 @@ def test_sas_experiment_table_reports_the_two_arm_figures(
     results = json.loads((out / "results.json").read_text(encoding="utf-8"))
     (trial,) = results["trials"]
     assert trial["status"] == "done" and len(trial["two_arm"]) == 3
+
+
+def test_single_arm_trials_of_the_two_arm_task_are_refused_before_any_trial_runs(
+    learned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "table"
+    arguments = ["experiment", "table", str(learned), "--trials", "1", "--workers", "1"]
+    assert main([*arguments, "--out", str(out)]) == 2  # both conditions, the default
+    error = capsys.readouterr().err
+    assert "no single-arm trials of a task that needs two arms" in error
+    assert f"{learned}:" in error and "bring(both(A,B),tray,stand) needs two arms" in error
+    assert "--conditions dual" in error
+    assert not out.exists()
