@@ -39,6 +39,10 @@ RECEIVER_WAIT_M = 0.10
 GIVER_AWAY_M = np.array([-0.05, 0.10, 0.0])
 #: How far in from its ends (along y) each hand grips an object lifted with two hands (m).
 END_GRIP_IN_M = 0.02
+#: How much of the teacher's jitter a two-handed grip takes along x, y, z: a quarter across the
+#: object (the open fingers straddle the shipped tray's 8 cm width with 2 mm to spare on each
+#: side: a full 4 mm, or coming down from behind, brushed a long wall in MuJoCo).
+ACROSS = np.array([0.25, 1.0, 1.0])
 
 
 def sync(*paths: HandPath) -> None:
@@ -111,11 +115,11 @@ def lift(leader: HandPath, follower: HandPath, obj: str) -> None:
         path.hold(path.duration(0.4))
     grips = {}
     for path in (leader, follower):
-        grip = centre + np.array([0.0, path.sign * reach_y, 0.0]) + path.jitter(0.004)
+        grip = centre + np.array([0.0, path.sign * reach_y, 0.0]) + path.jitter(0.004) * ACROSS
         rotation = rotation_about_axis(Z_AXIS, math.atan2(-path.sign, 0.0))
         grips[path.arm] = (grip, rotation)
         keep_out = path.beneath(obj)
-        above = grip + np.array([-0.02, 0.0, 0.15])
+        above = grip + np.array([0.0, path.sign * 0.02, 0.15])  # from outside its end
         path.move(above, rotation, path.duration(1.2), keep_out=keep_out)
     sync(leader, follower)
     for path in (leader, follower):

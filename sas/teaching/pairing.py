@@ -7,9 +7,9 @@ what they emit is read here for the moments when the hands work on one object to
   first keeps it (for at least :data:`HOLD_ALONE_S`): the object passed from the giver (the
   leader) to the receiver;
 * a **two-handed grasp**: both hands close on one object and keep it together until both open
-  (within :data:`HOLD_ALONE_S` of each other): a *lift* (the two closing on it; the leader is the
-  hand that closed first), then a *carry* (from the moment both hold it to the moment they open)
-  onto the object right under it when they open.
+  (within :data:`HOLD_ALONE_S` of each other): a *lift* (the two reaching its proximity sphere,
+  coming in and closing on it; the leader is the hand that closed first), then a *carry* (from
+  the moment both hold it to the moment they open) onto the object right under it then.
 
 Each episode becomes one :class:`~sas.primitives.paired.PairedPrimitive` (:func:`learn_pair`)
 with the phases of the contract (docs/teaching.md, *Two-arm leaves*); a ``move`` step is learned
@@ -240,16 +240,12 @@ def _lift_and_carry(
         hold.arm: _run_before(result, hold.arm, obj, hold.grasp.sample)
         for hold in (leader, follower)
     }
-    moves = [
-        _move(
-            result,
-            hold.arm,
-            runs[hold.arm][0].start if runs[hold.arm] else hold.grasp.sample - 1,
-            hold.grasp.sample,
-            obj,
-            index,
+    phases = [
+        PairedPhase(*steps)
+        for steps in zip(
+            *(_reach(result, hold, runs[hold.arm], obj, index) for hold in (leader, follower)),
+            strict=True,
         )
-        for hold in (leader, follower)
     ]
     grasp = ArmStep("grasp")
     lifted: dict[str, tuple[Segment | HandAction, ...]] = {
@@ -262,7 +258,7 @@ def _lift_and_carry(
         obj,
         None,
         follower.grasp.sample,
-        PairedPrimitive((PairedPhase(*moves), PairedPhase(grasp, grasp))),
+        PairedPrimitive((*phases, PairedPhase(grasp, grasp))),
         lifted,
     )
     if leader.release is None or follower.release is None:
@@ -310,6 +306,24 @@ def _lift_and_carry(
     }
     carry = PairEpisode(index + 1, EpisodeKind.CARRY, arms, obj, target, end, motion, items)
     return [lift, carry]
+
+
+def _reach(
+    result: TwoHandResult, hold: _Hold, run: Sequence[Segment], obj: str, index: int
+) -> tuple[ArmStep, ArmStep]:
+    """A lifting hand's two moves to ``obj``: to the object's proximity sphere (where its NOA
+    begins), then in to its grip. Two phases, not one move: the far part converges wherever the
+    hand starts, so the near part (lining up above an end and coming straight down) starts
+    where it did in the demonstration; one DMP from another start comes down still converging
+    sideways, its fingers on the tray's wall."""
+    start = run[0].start if run else hold.grasp.sample - 1
+    near = next((s.start for s in run if s.kind is PrimitiveKind.NOA), None)
+    if near is None or near <= start + 1:
+        near = start + (hold.grasp.sample - start) // 2
+    return (
+        _move(result, hold.arm, start, near, obj, index),
+        _move(result, hold.arm, near, hold.grasp.sample, obj, index),
+    )
 
 
 def _resting_on(result: TwoHandResult, obj: str, sample: int) -> str | None:

@@ -20,6 +20,7 @@ from sas.ltm import LTM, load_ltm
 from sas.ltm.checks import check
 from sas.ltm.learned import learned_pairs
 from sas.ltm.loader import load_files
+from sas.primitives import DMP, LinearDS
 from sas.resources import shipped_ltm
 from sas.scene import load_scene
 from sas.teaching.arm_manager import HandAction
@@ -130,10 +131,12 @@ def test_the_handover_is_the_receiver_closing_before_the_giver_opens(taught: Tau
 
 def test_the_followers_grip_is_learned_in_the_trays_frame(taught: Taught) -> None:
     lift = _episode(taught.outcome, EpisodeKind.LIFT)
-    assert [(p.leader.action, p.follower.action) for p in lift.motion.phases][-1] == (
-        "grasp",
-        "grasp",
-    )
+    steps = [(p.leader.action, p.follower.action) for p in lift.motion.phases]
+    assert steps == [("move", "move"), ("move", "move"), ("grasp", "grasp")]
+    # To the tray's sphere (a far-object motion), then in to the grips (a near-object one).
+    assert {p.leader.frame for p in lift.motion.phases[:2]} == {"tray"}
+    assert isinstance(lift.motion.phases[0].leader.position, LinearDS)
+    assert isinstance(lift.motion.phases[1].follower.position, DMP)
     carry = _episode(taught.outcome, EpisodeKind.CARRY)
     leader, follower = carry.arms
     first = carry.motion.phases[0]
