@@ -14,25 +14,36 @@ Shape (issue 3): K parallel tasks of 10 leaves, one leaf running in each, all me
   that reads the fact ``table.flag`` (``table.flag | !a_i.o_i_j.finished``: true either way), so
   a flip of it re-evaluates every releaser; none can be shared.
 
-Three sas figures: a cycle in which every hand moves (every σ, λ and e recomputed and contention
-re-run; the target is ≥ 10x py_trees at ~1,000 nodes), a cycle in which also a fact read by every
-releaser flips (all releasers re-evaluated), and a cycle in which nothing changed (incremental
-evaluation: only the arms' statuses are polled).
+Three sas figures: a cycle in which every hand moves (every σ, λ and e recomputed; contention
+finds, as in the cycle before, every candidate's arm busy: it looks again only when the
+candidates, the arms' holders or the table's slots change, so here it is skipped), a cycle in
+which also a fact read by every releaser flips (every releaser's truth looked up, through the
+truth tables), and a cycle in which nothing changed (incremental evaluation: only the arms'
+statuses are polled). Issue 18's target: each of them ≥ 10x py_trees and ≥ BT.CPP's full
+tick, at ~1,000 and ~10,000 nodes.
+
+Rates are per CPU second of this process, and the five subjects (py_trees, BT.CPP, the three
+sas cycles) are measured in interleaved turns (``--turns``, each subject ``seconds / turns`` a
+turn): on a machine shared with other work the load moves between turns, and a ratio is taken
+within a turn, so it falls on both sides alike. Printed: medians over the turns.
 
 Then, for the largest K, the allocation of the whole WM (the executive built on the loaded LTM
 and cycled until every node is allocated) against py_trees building the same tree: wall time
 and memory per node (:mod:`tracemalloc`, measured apart from the timing).
 
-Run: ``python benchmarks/bench_wm.py [--seconds S] [--tasks K...]`` (``pip install .[bench]``).
+Run: ``python benchmarks/bench_wm.py [--seconds S] [--turns N] [--tasks K...]``
+(``pip install .[bench]``).
 """
 
 from __future__ import annotations
 
 import argparse
 import gc
+import statistics
 import time
 import tracemalloc
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 
 import behaviortreepy
 import numpy as np
@@ -156,55 +167,75 @@ def bt_cpp_xml(tasks: int) -> str:
     )
 
 
+@dataclass(frozen=True)
+class Subject:
+    """One thing measured: its step, and what puts it in its state before a turn."""
+
+    name: str
+    step: Callable[[], None]
+    prepare: Callable[[], None] = lambda: None
+
+
 def rate(step: Callable[[], None], seconds: float) -> float:
-    """Calls of ``step`` per second over about ``seconds``."""
+    """Calls of ``step`` per CPU second (this process's) over about ``seconds`` of it."""
     step()
-    count, start = 0, time.perf_counter()
+    count, start = 0, time.process_time()
     while True:
         for _ in range(10):
             step()
         count += 10
-        elapsed = time.perf_counter() - start
+        elapsed = time.process_time() - start
         if elapsed >= seconds:
             return count / elapsed
 
 
-def bench_sas(tasks: int, seconds: float) -> tuple[int, float, float, float]:
-    """(WM nodes, cycles/s when hands move, when also a fact flips, when nothing changes)."""
-    executive = allocated_executive(tasks)
+def interleaved(subjects: list[Subject], seconds: float, turns: int) -> list[dict[str, float]]:
+    """Per turn, the rate of every subject, measured one after the other for ``seconds / turns``
+    each: a change of the machine's load falls on all of them alike, not on one."""
+    measured = []
+    for _ in range(turns):
+        rates = {}
+        for subject in subjects:
+            subject.prepare()
+            rates[subject.name] = rate(subject.step, seconds / turns)
+        measured.append(rates)
+    return measured
+
+
+def sas_subjects(executive: Executive) -> list[Subject]:
+    """A cycle in which every hand moves, one in which also ``table.flag`` flips, one in which
+    nothing changes (the world's flags set by ``prepare``)."""
     world = executive.world
     assert isinstance(world, BenchWorld)
-    running = len(executive.running())
-    assert running == tasks, f"expected one running leaf per task, got {running}"
-    nodes = len(executive.wm)
 
     def step() -> None:
         executive.cycle()
         world.advance(0.01)
 
-    moving = rate(step, seconds)
-    world.flip_fact = True
-    flipping = rate(step, seconds)
-    world.flip_fact = False
-    world.moving = False
-    executive.cycle()
-    still = rate(step, seconds)
-    assert len(executive.running()) == tasks
-    return nodes, moving, flipping, still
+    def kind(moving: bool, flip_fact: bool) -> Callable[[], None]:
+        def prepare() -> None:
+            world.moving, world.flip_fact = moving, flip_fact
+
+        return prepare
+
+    return [
+        Subject("moving", step, kind(True, False)),
+        Subject("+facts", step, kind(True, True)),
+        Subject("still", step, kind(False, False)),
+    ]
 
 
-def bench_py_trees(tasks: int, seconds: float) -> tuple[int, float]:
-    """(tree nodes, full ticks/s)."""
+def py_trees_subject(tasks: int) -> tuple[int, Subject]:
+    """(tree nodes, a full tick of py_trees)."""
     root = py_trees_tree(tasks)
-    nodes = sum(1 for _ in root.iterate())
-    return nodes, rate(root.tick_once, seconds)
+    return sum(1 for _ in root.iterate()), Subject("py_trees", root.tick_once)
 
 
-def bench_bt_cpp(tasks: int, seconds: float) -> tuple[int, float]:
-    """(tree nodes, full ticks/s) of BehaviorTree.CPP."""
+def bt_cpp_subject(tasks: int) -> tuple[int, Subject]:
+    """(tree nodes, a full tick of BehaviorTree.CPP)."""
     tree = behaviortreepy.BehaviorTreeFactory().create_tree_from_text(bt_cpp_xml(tasks))
     assert tree.tick_exactly_once() == behaviortreepy.NodeStatus.RUNNING
-    return 1 + (LEAVES + 2) * tasks, rate(tree.tick_exactly_once, seconds)
+    return 1 + (LEAVES + 2) * tasks, Subject("BT.CPP", tree.tick_exactly_once)
 
 
 def allocated_executive(tasks: int, ltm: LTM | None = None) -> Executive:
@@ -238,28 +269,44 @@ def allocation(build: Callable[[], object], repeats: int = 3) -> tuple[float, in
     return best, after - before
 
 
+def median_of(turns: list[dict[str, float]], name: str, peer: str | None = None) -> float:
+    """The median over the turns of ``name``'s rate, or of its ratio to ``peer``'s."""
+    return statistics.median(t[name] / (t[peer] if peer else 1.0) for t in turns)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--seconds", type=float, default=2.0, help="time per measurement")
+    parser.add_argument("--seconds", type=float, default=2.0, help="CPU time per subject")
+    parser.add_argument("--turns", type=int, default=5, help="interleaved turns it is cut into")
     parser.add_argument("--tasks", type=int, nargs="*", default=[9, 91, 909], help="K values")
     args = parser.parse_args()
-    print("ratios: sas / py_trees, sas / BT.CPP (both ticked in full, measured in this run)")
+    print(
+        "rates per CPU second, medians over interleaved turns; ratios (medians of each turn's): "
+        "sas / py_trees, sas / BT.CPP (both ticked in full)"
+    )
     print(
         f"{'K':>5} {'nodes sas/pt/bt':>17} {'py_trees/s':>10} {'BT.CPP/s':>9} "
         f"{'moving/s':>9} {'ratios':>11} {'+facts/s':>9} {'ratios':>11} "
         f"{'still/s':>9} {'ratios':>13}"
     )
     for tasks in args.tasks:
-        tree_nodes, ticks = bench_py_trees(tasks, args.seconds)
-        bt_nodes, bt_ticks = bench_bt_cpp(tasks, args.seconds)
-        nodes, moving, flipping, still = bench_sas(tasks, args.seconds)
+        tree_nodes, py_trees_tick = py_trees_subject(tasks)
+        bt_nodes, bt_tick = bt_cpp_subject(tasks)
+        executive = allocated_executive(tasks)
+        running = len(executive.running())
+        assert running == tasks, f"expected one running leaf per task, got {running}"
+        kinds = sas_subjects(executive)
+        turns = interleaved([py_trees_tick, bt_tick, *kinds], args.seconds, args.turns)
+        assert len(executive.running()) == tasks
         cells = [
-            f"{rate_:>9.0f} {rate_ / ticks:>5.1f} {rate_ / bt_ticks:>5.2f}"
-            for rate_ in (moving, flipping, still)
+            f"{median_of(turns, k.name):>9.0f} {median_of(turns, k.name, 'py_trees'):>5.1f} "
+            f"{median_of(turns, k.name, 'BT.CPP'):>5.2f}"
+            for k in kinds
         ]
         print(
-            f"{tasks:>5} {f'{nodes}/{tree_nodes}/{bt_nodes}':>17} {ticks:>10.0f} "
-            f"{bt_ticks:>9.0f} {cells[0]} {cells[1]} {cells[2]}"
+            f"{tasks:>5} {f'{len(executive.wm)}/{tree_nodes}/{bt_nodes}':>17} "
+            f"{median_of(turns, 'py_trees'):>10.0f} {median_of(turns, 'BT.CPP'):>9.0f} "
+            f"{cells[0]} {cells[1]} {cells[2]}"
         )
     tasks = max(args.tasks)
     ltm = ltm_from_text(bench_ltm_text(tasks), "<bench>")
