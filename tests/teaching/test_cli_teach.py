@@ -188,6 +188,7 @@ def test_the_two_arm_task_is_taught_with_both_hands_and_passes_check(
     ("extra", "message"),
     [
         (["--synthetic", "--script", "take cup"], "demonstrated with both hands"),
+        (["--synthetic", "--follow"], "drop --script and --follow"),
         (["--arm", "both"], "give --demo and --events with --arm both"),
         (["--synthetic", "--arms", "left"], "needs two arms"),
     ],
