@@ -355,11 +355,11 @@ class WholeBodyIK:
     def _hand_error(
         self, state: KinematicState, arm: str, target: HandTarget
     ) -> tuple[FloatArray, FloatArray]:
-        position, rotation = state.pose(self._hand_frame[arm])
-        linear = np.asarray(target.position_m, dtype=np.float64) - position
+        placement = state.placement(self._hand_frame[arm])  # read at once, not copied
+        linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
         if target.rotation is None:
             return linear, np.zeros(3)
-        angular = pin.log3(np.asarray(target.rotation) @ rotation.T)
+        angular = pin.log3(np.asarray(target.rotation) @ placement.rotation.T)
         return linear, np.asarray(angular)
 
     def _stacked_task(

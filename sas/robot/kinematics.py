@@ -54,10 +54,10 @@ class KinematicState:
         """World rotation (3, 3) of a frame."""
         return np.array(self.robot.data.oMf[frame_id].rotation)
 
-    def pose(self, frame_id: int) -> tuple[FloatArray, FloatArray]:
-        """World position (3,) m and rotation (3, 3) of a frame (one look-up for both)."""
-        placement = self.robot.data.oMf[frame_id]
-        return np.array(placement.translation), np.array(placement.rotation)
+    def placement(self, frame_id: int) -> pin.SE3:
+        """Pinocchio's own world placement of a frame, not a copy: it changes with the next
+        state, so read it at once (the IK's hand errors, asked every control period)."""
+        return self.robot.data.oMf[frame_id]
 
     def point(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
         """World position (3,) m of a point given in a frame's coordinates."""

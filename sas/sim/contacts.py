@@ -76,8 +76,9 @@ class ArmContactMonitor:
         count = 0
         objects = False
         if data.ncon:
-            contact = data.contact  # a view MuJoCo builds on every read
-            sides = self._side[contact.geom1] * self._side[contact.geom2]
+            contact = data.contact  # a view MuJoCo builds on every read, as its fields
+            geoms = contact.geom
+            sides = self._side[geoms[:, 0]] * self._side[geoms[:, 1]]
             between = sides == 2
             count = int(np.count_nonzero(between))
             if count:
