@@ -97,9 +97,10 @@ class ConditionIndex:
         #: it is not read), so that its change is one pass over the masks, not a gather.
         self._dense: dict[Input, np.ndarray] = {}
         #: Per dense input, the slots whose truth a change of it alone flips (the other inputs
-        #: as they are now): kept while it is the only input to change, so that an input
-        #: flipping cycle after cycle updates the masks and nothing else.
-        self._flips: dict[Input, np.ndarray] = {}
+        #: as they are now), and a slot that reads it in a table with its bit there (which
+        #: tells what the input was): kept while it is the only input to change, so that an
+        #: input flipping cycle after cycle updates the masks and nothing else.
+        self._flips: dict[Input, tuple[np.ndarray, int, int]] = {}
         #: Truth of each ``done(...)`` input now.
         self._done: dict[Done, bool] = {}
 
@@ -243,12 +244,13 @@ class ConditionIndex:
         flipped = None if alone is None else self._changed_alone(alone, changed[alone])
         if flipped is None:
             flipped = self._look_up(changed)
-        self._truth[flipped] = ~self._truth[flipped]
         value, readers, predicates = self.value, self._readers, self._predicates
         nodes: set[int] = set()
-        for slot in flipped.tolist():
-            value[slot] = not value[slot]
-            nodes.update(readers[slot])
+        if flipped.size:
+            self._truth[flipped] = ~self._truth[flipped]
+            for slot in flipped.tolist():
+                value[slot] = not value[slot]
+                nodes.update(readers[slot])
         if predicates:
             wide = {s for key in changed for s in self._watchers[key] if s in predicates}
             for slot in wide:
@@ -264,25 +266,24 @@ class ConditionIndex:
         changed at all; a slot's truth flips with it where its table differs between the masks
         with and without the bit."""
         dense = self._dense_bits(key)
-        wide = self._predicates
-        tabled = next((w for w in self._watchers[key].items() if w[0] not in wide), None)
-        if dense is None or tabled is None:
+        if dense is None:
             return None
         mask = self._mask
-        slot, bit = tabled
-        if bool(int(mask[slot]) & bit) == now:
-            return np.zeros(0, dtype=np.int64)  # reported, but it was so already
-        if isinstance(key, Done):
-            self._done[key] = now
-        flips = self._flips.get(key)
-        if flips is None:
+        kept = self._flips.get(key)
+        if kept is None:
+            wide = self._predicates
+            probe = next((w for w in self._watchers[key].items() if w[0] not in wide), None)
+            if probe is None:
+                return None
             table, one = self._table, np.uint64(1)
             on, off = table >> (mask | dense), table >> (mask & ~dense)
-            flips = self._flips[key] = np.flatnonzero((on ^ off) & one)
-        if now:
-            mask |= dense
-        else:
-            mask &= ~dense
+            kept = self._flips[key] = (np.flatnonzero((on ^ off) & one), *probe)
+        flips, slot, bit = kept
+        if bool(int(mask[slot]) & bit) == now:
+            return flips[:0]  # reported, but it was so already
+        if isinstance(key, Done):
+            self._done[key] = now
+        mask ^= dense  # every reader's bit was the other way
         return flips
 
     def _look_up(self, changed: Mapping[Input, bool]) -> np.ndarray:
