@@ -12,8 +12,7 @@ from pathlib import Path
 import pytest
 
 from sas.cli.main import main
-from sas.experiment.task_table import task_config
-from sas.experiment.trial import Condition, run_trial
+from sas.experiment.trial import TrialResult
 from sas.resources import shipped_ltm
 
 SEED = 3  # a scene of the tuning seeds 0-10 (docs/execution.md)
@@ -27,9 +26,18 @@ def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return schema
 
 
-def test_the_taught_handover_task_succeeds_on_the_robot(learned: Path) -> None:
-    result = run_trial(task_config(learned, None, 60.0), Condition.DUAL, SEED)
-    assert result.success, result.failure_reason
+def test_the_taught_task_succeeds_on_the_robot_and_the_table_reports_its_two_arm_figures(
+    learned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "table"
+    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(SEED)]
+    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
+    assert main(arguments) == 0
+    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
+    assert results["failed"] == []
+    (data,) = results["trials"]
+    result = TrialResult.from_data(data)
+    assert result.success and result.arms == ("left", "right")
     assert result.contact_episodes == 0
     assert [record.verb for record in result.two_arm] == ["handover", "lift", "carry"]
     assert all(record.status != "failure" for record in result.two_arm)
@@ -38,22 +46,10 @@ def test_the_taught_handover_task_succeeds_on_the_robot(learned: Path) -> None:
     assert carry.coupled_samples > 100 and carry.coupling_max_m < 0.002
     done = {i.subtask for i in result.intervals if i.status != "failure"}
     assert {"subtask(left,take,cup)", "subtask(right,put,cup,mat)"} <= done
-
-
-def test_sas_experiment_table_reports_the_two_arm_figures(
-    learned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
-    out = tmp_path / "table"
-    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(SEED)]
-    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
-    assert main(arguments) == 0
     printed = capsys.readouterr().out
     for verb in ("handover", "lift", "carry"):
         assert f"two-arm {verb}: 1 ran" in printed
     assert "relative-pose error while coupled" in printed
-    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
-    (trial,) = results["trials"]
-    assert trial["status"] == "done" and len(trial["two_arm"]) == 3
 
 
 def test_single_arm_trials_of_the_two_arm_task_are_refused_before_any_trial_runs(
