@@ -117,6 +117,8 @@ def run(args: argparse.Namespace) -> int:
 
     from sas.executive.root import check_task, default_task
     from sas.language.parser import parse_task
+    from sas.language.printer import term_str as task_text
+    from sas.ltm.learned import abstract_view
     from sas.resources import shipped_ltm
     from sas.scene import task_scene_of
     from sas.teaching.arm_manager import SegmentationConfig
@@ -147,6 +149,12 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--script demonstrates with the synthetic teacher: add --synthetic")
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
+        if abstract_view(base).has_two_arm_tasks:
+            raise InputError(
+                f"{task_text(task)} has two-arm leaves, so one arm's demonstration cannot be "
+                f"bound to it (the task does not unfold for one arm): teach it from a recording "
+                f"of both hands with --arm both"
+            )
         outcomes = [_recorded(args, base, task, segmentation, task_scene, console)]
     write_taught(out, base_path, base, outcomes, parameters)
     for outcome in outcomes:

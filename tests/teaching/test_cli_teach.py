@@ -182,6 +182,19 @@ def test_the_two_arm_task_is_taught_with_both_hands_and_passes_check(
     assert status == 0
     strip = [line for line in again.read_text().splitlines() if not line.startswith("%")]
     assert strip == [line for line in out.read_text().splitlines() if not line.startswith("%")]
+    capsys.readouterr()
+    # One arm of the same recording: refused, since the task does not unfold for one arm.
+    left = tmp_path / "left.schema"
+    status = main(
+        ["teach", "--ltm", str(ltm), "--arm", "left",
+         "--demo", str(demos / "synthetic_both_2.mvnx"),
+         "--events", str(demos / "synthetic_both_2.events.jsonl"),
+         "--scene", str(demos / "synthetic_both_2.scene.json"), "--out", str(left)]
+    )  # fmt: skip
+    assert status == 2
+    err = capsys.readouterr().err
+    assert "handover has two-arm leaves" in err and "--arm both" in err
+    assert "Traceback" not in err and not left.exists()
 
 
 @pytest.mark.parametrize(
