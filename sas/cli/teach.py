@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from sas.cli.numbers import SEED, number_in
+from sas.cli.teach_two_hands import refuse_one_arm, two_hand_summary, two_hand_teacher
 from sas.errors import InputError
 
 
@@ -117,8 +118,6 @@ def run(args: argparse.Namespace) -> int:
 
     from sas.executive.root import check_task, default_task
     from sas.language.parser import parse_task
-    from sas.language.printer import term_str as task_text
-    from sas.ltm.learned import abstract_view
     from sas.resources import shipped_ltm
     from sas.scene import task_scene_of
     from sas.teaching.arm_manager import SegmentationConfig
@@ -135,7 +134,7 @@ def run(args: argparse.Namespace) -> int:
     prepare_output(out)
     segmentation = SegmentationConfig(args.radius, args.hysteresis)
     task_scene = task_scene_of(base_path)
-    two_hands = _two_hands(args, base, task_scene)
+    two_hands = two_hand_teacher(args, base, _scripts_given(args))
     if two_hands is not None:
         outcomes = [two_hands(args, base, task, segmentation, task_scene, console)]
     elif args.synthetic:
@@ -149,17 +148,12 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--script demonstrates with the synthetic teacher: add --synthetic")
         if not (args.demo and args.events and args.arm):
             raise InputError("give --arm, --demo and --events (or --synthetic)")
-        if abstract_view(base).has_two_arm_tasks:
-            raise InputError(
-                f"{task_text(task)} has two-arm leaves, so one arm's demonstration cannot be "
-                f"bound to it (the task does not unfold for one arm): teach it from a recording "
-                f"of both hands with --arm both"
-            )
+        refuse_one_arm(base, task)
         outcomes = [_recorded(args, base, task, segmentation, task_scene, console)]
     write_taught(out, base_path, base, outcomes, parameters)
     for outcome in outcomes:
         if two_hands is not None:
-            _two_hand_summary(outcome, console, args.verbose)
+            two_hand_summary(outcome, console, args.verbose)
         else:
             _summary(outcome, console, args.verbose)
     if args.video and not args.follow:
@@ -255,77 +249,6 @@ def _synthetic(
             demonstration = synthetic_demonstration(arm, folder, seed, script, scene, task_scene)
             outcomes.append(_teach(base, task, demonstration, segmentation, task_scene, console))
     return outcomes
-
-
-def _two_hands(args: argparse.Namespace, base: Any, task_scene: Any) -> Any:
-    """The two-hand teaching of a task with two-arm leaves (one demonstration with both hands:
-    ``--synthetic`` with both arms, or ``--arm both --demo F.mvnx``), else None."""
-    from sas.ltm.learned import abstract_view
-
-    if not abstract_view(base).has_two_arm_tasks:
-        return None
-    if args.synthetic and args.arms == "both" and not args.arm:
-        if _scripts_given(args) or args.follow:
-            raise InputError(
-                "a task with two-arm leaves is demonstrated with both hands from a script "
-                "derived from the task: drop --script and --follow"
-            )
-        return _synthetic_two_hands
-    if not args.synthetic and args.arm == "both":
-        return _recorded_two_hands
-    return None
-
-
-def _synthetic_two_hands(
-    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, task_scene: Any, console: Any
-) -> Any:
-    from sas.teaching.scene import read_scene
-    from sas.teaching.teach import synthetic_two_hand_demonstration, teach_two_hand_demonstration
-
-    if task_scene is None:
-        raise InputError("a two-hand demonstration needs the task's scene file beside it")
-    given = read_scene(args.scene) if args.scene else None
-    with tempfile.TemporaryDirectory() as scratch:
-        folder = Path(args.keep_demos) if args.keep_demos else Path(scratch)
-        demonstration = synthetic_two_hand_demonstration(
-            base, task, folder, args.seed, task_scene, given
-        )
-        console.print(f"both hands demonstrate in one session ({demonstration.source})")
-        return teach_two_hand_demonstration(base, task, demonstration, task_scene, segmentation)
-
-
-def _recorded_two_hands(
-    args: argparse.Namespace, base: Any, task: Any, segmentation: Any, task_scene: Any, console: Any
-) -> Any:
-    from sas.teaching.scene import read_scene, teaching_scene
-    from sas.teaching.teach import recorded_demonstration, teach_two_hand_demonstration
-
-    if not (args.demo and args.events):
-        raise InputError("give --demo and --events with --arm both")
-    if task_scene is None:
-        raise InputError("a two-hand demonstration needs the task's scene file beside it")
-    scene = read_scene(args.scene) if args.scene else teaching_scene(base.arms[0], 0, task_scene)
-    demonstration = recorded_demonstration("both", args.demo, args.events, scene)
-    return teach_two_hand_demonstration(base, task, demonstration, task_scene, segmentation)
-
-
-def _two_hand_summary(outcome: Any, console: Any, verbose: bool) -> None:
-    from sas.language.printer import term_str
-
-    for episode in outcome.episodes:
-        console.print(
-            f"{'+'.join(episode.arms)}: {episode.episode.value} of {episode.object}"
-            + (f" onto {episode.target}" if episode.target else "")
-            + f", {len(episode.motion.phases)} phases"
-        )
-    for teaching in outcome.teachings:
-        for subtask in teaching.subtasks:
-            console.print(f"{term_str(subtask.term)}: {len(subtask.items)} items")
-    if outcome.unbound:
-        console.print(f"[yellow]{len(outcome.unbound)} item(s) not bound to any subtask[/]")
-    if verbose:
-        for decision in outcome.decisions:
-            console.print(decision.reason, markup=False)
 
 
 def _follow(outcome: Any, video: str | None, per_arm: bool, console: Any) -> None:
