@@ -167,8 +167,9 @@ class ConditionIndex:
             self._table[slot] = table
             self._mask[slot] = mask
             self.value[slot] = self._truth[slot] = bool(table >> mask & 1)
+        wide = slot in self._predicates  # no mask: its bits stay 0 (and fit in a word)
         for i, key in enumerate(inputs):
-            self._watchers.setdefault(key, {})[slot] = 1 << i
+            self._watchers.setdefault(key, {})[slot] = 0 if wide else 1 << i
             self._forget_arrays(key)
         return slot
 

@@ -168,6 +168,27 @@ def test_a_condition_wider_than_a_table_is_evaluated_as_a_predicate() -> None:
     assert index.value[slot] is True
 
 
+def test_a_condition_reading_more_inputs_than_a_word_has_bits_is_still_followed() -> None:
+    """A releaser of 70 facts (a machine-written task, say) is a predicate: its inputs' bits
+    would not fit a 64-bit mask, and each fact it reads still updates it, however many other
+    conditions read that fact."""
+    names = [f"part{i}.fitted" for i in range(70)]
+    wide = And(tuple(_atom(f) for f in names))
+    facts: set[str] = set()
+    index = ConditionIndex(facts, {})
+    slot = index.add(1, wide)
+    narrow = [index.add(10 + i, _atom(f)) for i, f in enumerate(names)]
+    for name in names:
+        facts.add(name)
+        handed_back = index.facts_changed([name])
+        assert 10 + names.index(name) in handed_back
+        assert index.value[slot] is holds(wide, facts, {})
+    assert index.value[slot] is True and all(index.value[s] for s in narrow)
+    facts.discard(names[64])
+    assert index.facts_changed([names[64]]) == {1, 74}
+    assert index.value[slot] is False
+
+
 def test_nodes_share_a_condition_and_it_is_freed_with_its_last_reader() -> None:
     index = ConditionIndex(set(), {})
     condition = Or((_atom("a"), Not(_atom("d"))))
