@@ -29,8 +29,8 @@ class Interval:
 class WaitInterval:
     """A behaviour of ``arm`` kept waiting, ``start_s``..``end_s``: by the executive for an
     object (``resource``: held by, or promised to, ``rival``), or by the world at a segment's
-    start or at the pizza's rim for the space over the pizza (``resource`` ``space over the
-    pizza``, ``rival`` what it waits for)."""
+    start or at a shared object's rim for the space over it (``resource`` :data:`SHARED_SPACE`,
+    ``rival`` what it waits for)."""
 
     arm: str
     task: str
@@ -40,15 +40,15 @@ class WaitInterval:
     end_s: float
 
 
-#: The resource of the world's waits for the space over the pizza.
-SHARED_SPACE = "space over the pizza"
+#: The resource of the world's waits for the space over a shared object (the pizza, the bin).
+SHARED_SPACE = "space over a shared object"
 
 
 @dataclass
 class Recorder:
     """Gathers, cycle by cycle, the WM nodes, the behaviours as they ran and their objects.
 
-    A MuJoCo segment may wait at its start for the space over the pizza
+    A MuJoCo segment may wait at its start for the space over a shared object
     (:mod:`sas.execution.shared_area`) while the executive counts it as running; that wait
     (``waited_s`` of the world's behaviour) is the schedule's, so the bound's span leaves it out.
     """

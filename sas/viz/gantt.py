@@ -180,7 +180,7 @@ def _legend(figure: Figure, axes: object, colours: dict[str, str]) -> None:
             facecolor="none",
             edgecolor=WAIT_COLOUR,
             hatch="////",
-            label="waits (for an object, or the space over the pizza)",
+            label="waits (for an object, or the space over a shared one)",
         )
     )
     figure.legend(
