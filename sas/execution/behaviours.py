@@ -20,7 +20,10 @@
   succeeds when the primitive has converged (the demonstrated duration has passed, the DS
   state is within ``goal_tolerance_m`` of its goal, the real hand within ``hand_tolerance_m``
   and ``angle_tolerance_rad`` of its target); it fails when the hand cannot follow (further
-  than ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout.
+  than ``tracking_limit_m`` for ``lag_limit_s``: the IK cannot reach) or on timeout. It fails
+  at once, saying so, when its target object has fallen off the table (its centre more than
+  ``off_table_m`` below the table top, knocked down by a hand or by what a hand carried): no
+  hand reaches the floor, and "the IK does not reach" a point near it would hide the cause.
 * :class:`HandCommand` closes or opens the gripper (a learned grasp or release), then waits
   ``settle_s`` for the fingers; it succeeds when the physics says the hand holds the object
   (grasp) or holds nothing (release), never because it was commanded. A grasp first holds the
@@ -53,7 +56,8 @@ class MotionSettings:
     """Convergence, tracking and timing limits of :class:`PrimitiveMotion` and
     :class:`HandCommand` (metres, seconds, radians); ``settle_horizon_s`` is how long past the
     demonstrated duration a primitive is generated (its approach to the goal); ``max_arch_m``
-    bounds a clearance arch's lift and lowering."""
+    bounds a clearance arch's lift and lowering; an object whose centre is ``off_table_m``
+    below the table top has fallen off the table."""
 
     goal_tolerance_m: float = 0.003
     hand_tolerance_m: float = 0.01
@@ -65,6 +69,7 @@ class MotionSettings:
     settle_s: float = 0.25
     settle_horizon_s: float = 1.0
     max_arch_m: float = 0.30
+    off_table_m: float = 0.05
 
 
 class PrimitiveMotion(Behaviour):
@@ -92,6 +97,7 @@ class PrimitiveMotion(Behaviour):
         self._target_m = np.zeros(3)
         self._target_rotation = np.eye(3)
         self._lagging_s = 0.0
+        self._table_z_m = -np.inf
         self.waiting_for: str | None = None
         self.waited_s = 0.0  # how long it waited for the shared area (not motion)
 
@@ -131,13 +137,15 @@ class PrimitiveMotion(Behaviour):
             period,
             horizon,
         )
+        surroundings = self.plant.surroundings(arm)
+        self._table_z_m = surroundings.table_z_m
         lift, lower = 0.0, 0.0
         if self.spec.kind is PrimitiveKind.FOA:
             yaw = self.frame.rotation
             lift, lower = arch(
                 self.frame.origin_m + self._positions_m @ yaw.T,
                 yaw @ self._rotations,
-                self.plant.surroundings(arm),
+                surroundings,
                 self.plant.carried(arm),
                 max_height_m=self.settings.max_arch_m,
             )
@@ -148,6 +156,10 @@ class PrimitiveMotion(Behaviour):
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
+        fallen = self._fallen_target()
+        if fallen is not None:
+            self.failure_reason = fallen
+            return BehaviourStatus.FAILURE
         period = self.plant.control_period_s
         self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
         if self.waiting_for is not None:
@@ -216,6 +228,17 @@ class PrimitiveMotion(Behaviour):
         """Angle (rad) between the real hand's rotation and the last target rotation."""
         _, rotation = self.plant.measured_hand_pose(self.spec.arm)
         return _angle_between(rotation, self._target_rotation)
+
+    def _fallen_target(self) -> str | None:
+        """Why the segment cannot go on if its target object has fallen off the table."""
+        depth_m = self._table_z_m - float(self.frame.origin_m[2])
+        if self.spec.target is None or depth_m <= self.settings.off_table_m:
+            return None
+        return (
+            f"{self.spec.task} cannot reach {self.spec.target}: it has fallen off the table "
+            f"(it lies at {np.round(self.frame.origin_m, 3).tolist()}, {depth_m:.2f} m below "
+            f"the table top; something knocked it down)"
+        )
 
     def _origin(self) -> FloatArray:
         """The target's position now; where it was taken from if this hand holds it."""
