@@ -81,9 +81,13 @@ def test_an_arm_without_target_keeps_its_joints(
 
 def test_unreachable_target_fails_clearly_and_quickly(ik: WholeBodyIK, robot: RobotModel) -> None:
     far = {"left": HandTarget(np.array([2.0, 0.5, 1.0]), np.eye(3))}
-    start = time.perf_counter()
+    # "quickly": it gives up after its bounded attempts, on the CPU clock (wall time under a
+    # loaded machine said nothing about the solve and failed at load 6)
+    start = time.process_time()
     result = ik.solve(robot.home_q(), far)
-    assert time.perf_counter() - start < 5.0
+    assert time.process_time() - start < 5.0
+    attempts = ik.settings.restarts + 1
+    assert result.report.iterations <= attempts * ik.settings.max_iterations
     assert not result.report.converged
     assert result.report.errors["left"].position_m > 0.5
     assert np.all(result.q >= robot.lower_rad) and np.all(result.q <= robot.upper_rad)
