@@ -69,6 +69,16 @@ class SessionOutcome:
     commands: tuple[Command, ...]
 
 
+def require_positions(abstract: LTM, scene: TeachingScene) -> None:
+    """:class:`InputError` unless the teaching scene places every object of the task."""
+    missing = [name for name in abstract.objects if name not in scene.objects]
+    if missing:
+        raise InputError(
+            f"the teaching scene has no position for {', '.join(missing)} "
+            f"(scene objects: {', '.join(scene.objects)})"
+        )
+
+
 def teach_arm(
     base: LTM,
     task: Term,
@@ -90,12 +100,7 @@ def teach_arm(
     is the task's scene, whose fact bindings make the teaching world's facts.
     """
     abstract = abstract_view(base)
-    missing = [name for name in abstract.objects if name not in scene.objects]
-    if missing:
-        raise InputError(
-            f"the teaching scene has no position for {', '.join(missing)} "
-            f"(scene objects: {', '.join(scene.objects)})"
-        )
+    require_positions(abstract, scene)
     binder = Binder(abstract, task, arm, binding)
     learner = _Learner(binder)
     result = run_session(

@@ -40,6 +40,7 @@ from sas.teaching.learned_ltm import TaughtSubtask, Teaching, reachable_leaves
 from sas.teaching.learning import LearnedMotion, learn_segment
 from sas.teaching.mvnx import MotionCapture
 from sas.teaching.pairing import EpisodeKind, PairEpisode, episode_items, recognise
+from sas.teaching.pipeline import require_positions
 from sas.teaching.scene import TeachingScene
 from sas.teaching.session import TwoHandResult, run_two_hand_session
 from sas.teaching.world import TeachingWorld
@@ -185,12 +186,7 @@ def teach_two_hands(
 ) -> TwoHandOutcome:
     """Teach ``task`` (of ``base``) from one demonstration with both hands (module docstring)."""
     abstract = abstract_view(base)
-    missing = [name for name in abstract.objects if name not in scene.objects]
-    if missing:
-        raise InputError(
-            f"the teaching scene has no position for {', '.join(missing)} "
-            f"(scene objects: {', '.join(scene.objects)})"
-        )
+    require_positions(abstract, scene)
     arms = tuple(arm for arm in abstract.arms if arm in task_scene.arms)
     if len(arms) < 2:
         raise InputError(f"a two-hand demonstration needs two arms, the task has {len(arms)}")
