@@ -40,10 +40,7 @@ class PairedAction(TravelThenDwell):
     def _aim(self, starts_m: Mapping[str, np.ndarray], goals_m: Mapping[str, np.ndarray]) -> None:
         self.starts_m = {arm: starts_m[arm].copy() for arm in self.spec.arms}
         self.goals_m = {arm: goals_m[arm].copy() for arm in self.spec.arms}
-        self.travel_s = max(
-            float(np.linalg.norm(self.goals_m[a] - self.starts_m[a])) / self.speed_m_s
-            for a in self.spec.arms
-        )
+        self.travel_s = travel_time_s(self.starts_m, self.goals_m, self.speed_m_s)
 
     def reaim(
         self, time_s: float, starts_m: Mapping[str, np.ndarray], goals_m: Mapping[str, np.ndarray]
@@ -54,13 +51,29 @@ class PairedAction(TravelThenDwell):
 
     def hands_at(self, time_s: float) -> dict[str, np.ndarray]:
         """Each hand's position (m, shape (3,)) at ``time_s``: together along their lines."""
-        if self.travel_s <= 0.0:
-            return {arm: goal.copy() for arm, goal in self.goals_m.items()}
-        fraction = min(1.0, max(0.0, (time_s - self.started_s) / self.travel_s))
-        return {
-            arm: self.starts_m[arm] + fraction * (self.goals_m[arm] - self.starts_m[arm])
-            for arm in self.spec.arms
-        }
+        return hands_along(self.starts_m, self.goals_m, time_s - self.started_s, self.travel_s)
+
+
+def travel_time_s(
+    starts_m: Mapping[str, np.ndarray], goals_m: Mapping[str, np.ndarray], speed_m_s: float
+) -> float:
+    """How long hands travelling together take: as long as the farther one needs at
+    ``speed_m_s`` (each arm of ``goals_m`` from its start, metres)."""
+    return max(float(np.linalg.norm(goals_m[a] - starts_m[a])) / speed_m_s for a in goals_m)
+
+
+def hands_along(
+    starts_m: Mapping[str, np.ndarray],
+    goals_m: Mapping[str, np.ndarray],
+    elapsed_s: float,
+    travel_s: float,
+) -> dict[str, np.ndarray]:
+    """Each hand of ``goals_m`` ``elapsed_s`` into a travel of ``travel_s`` from its start to
+    its goal, all at the same fraction of the way (metres, (3,) each)."""
+    if travel_s <= 0.0:
+        return {arm: goal.copy() for arm, goal in goals_m.items()}
+    fraction = min(1.0, max(0.0, elapsed_s / travel_s))
+    return {arm: starts_m[arm] + fraction * (goal - starts_m[arm]) for arm, goal in goals_m.items()}
 
 
 def grip_goals(

@@ -26,6 +26,7 @@ import numpy as np
 
 from sas.primitives.paired import ROLES, PairedPhase
 from sas.world.behaviour import Behaviour
+from sas.world.paired import hands_along, travel_time_s
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
 #: Where the object ``frame`` is for ``arm`` (metres, (3,)), None if there is no such object.
@@ -149,13 +150,7 @@ class PhasedPairAction(Behaviour):
 
     def hands_at(self, time_s: float) -> dict[str, np.ndarray]:
         """Each hand's position (m, shape (3,)) at ``time_s``: together along their lines."""
-        if self.travel_s <= 0.0:
-            return {arm: goal.copy() for arm, goal in self.goals_m.items()}
-        fraction = min(1.0, max(0.0, (time_s - self.started_s) / self.travel_s))
-        return {
-            arm: self.starts_m[arm] + fraction * (self.goals_m[arm] - self.starts_m[arm])
-            for arm in self.goals_m
-        }
+        return hands_along(self.starts_m, self.goals_m, time_s - self.started_s, self.travel_s)
 
     def _start_phase(self, phase: int, time_s: float) -> None:
         self.phase = phase
@@ -169,9 +164,6 @@ class PhasedPairAction(Behaviour):
             self.travel_s = self.wait_s = 0.0
             return
         self.goals_m = goals
-        self.travel_s = max(
-            float(np.linalg.norm(goals[arm] - self.starts_m[arm])) / self.speed_m_s
-            for arm in self.spec.arms
-        )
+        self.travel_s = travel_time_s(self.starts_m, goals, self.speed_m_s)
         commands = phase_commands(self.phases[phase], roles_of(self.spec))
         self.wait_s = self.dwell_s if commands else 0.0
