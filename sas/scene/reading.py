@@ -18,6 +18,7 @@ from typing import Any
 from sas.errors import InputError
 from sas.io.reading import MAX_SCENE_BYTES, read_bounded
 from sas.io.typed import Fields
+from sas.language.ast import PrimitiveKind
 from sas.predicates.binding import (
     FactBindings,
     bindings_to_data,
@@ -187,16 +188,16 @@ def primitive_actions(facts: FactBindings) -> dict[str, dict[str, Any]]:
     held_at_release = hands.holding_fact("{A}", "{H}")
     free = hands.free_fact("{A}")
     return {
-        "foa": {"duration_s": 0.0, "moves_to": MoveTarget.APPROACH.value},
-        "noa": {"duration_s": 1.0, "moves_to": MoveTarget.TARGET.value},
-        "grasp": {
+        PrimitiveKind.FOA.value: {"duration_s": 0.0, "moves_to": MoveTarget.APPROACH.value},
+        PrimitiveKind.NOA.value: {"duration_s": 1.0, "moves_to": MoveTarget.TARGET.value},
+        PrimitiveKind.GRASP.value: {
             "duration_s": 0.5,
             "moves_to": MoveTarget.HAND.value,
             "closes": True,
             "adds": [held_by_grasp] if held_by_grasp else [],
             "removes": [free] if free else [],
         },
-        "release": {
+        PrimitiveKind.RELEASE.value: {
             "duration_s": 0.5,
             "moves_to": MoveTarget.HAND.value,
             "adds": [free] if free else [],
