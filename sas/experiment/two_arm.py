@@ -13,6 +13,7 @@ end: a handover's time), and the largest and mean coupling errors.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -112,7 +113,7 @@ def two_arm_lines(runs: Iterable[Sequence[TwoArmRecord]]) -> list[str]:
             line += (
                 f"; hands' relative-pose error while coupled: max "
                 f"{max(r.coupling_max_m for r in coupled) * 1000:.1f} mm, "
-                f"{max(r.coupling_max_rad for r in coupled) * 57.29577951308232:.2f} deg, "
+                f"{math.degrees(max(r.coupling_max_rad for r in coupled)):.2f} deg, "
                 f"mean {mean_m * 1000:.2f} mm"
             )
         lines.append(line)
