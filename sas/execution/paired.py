@@ -41,13 +41,13 @@ from sas.world.protocol import BehaviourSpec, BehaviourStatus
 @dataclass
 class CouplingErrors:
     """How far the hands' relative pose drifted while one followed the other: the largest and
-    the mean position (m) and angle (rad) errors over ``samples`` control periods."""
+    position (m) and angle (rad) errors and the mean position error over ``samples`` control
+    periods."""
 
     samples: int = 0
     max_m: float = 0.0
     max_rad: float = 0.0
     sum_m: float = field(default=0.0, repr=False)
-    sum_rad: float = field(default=0.0, repr=False)
 
     def add(self, error_m: float, error_rad: float) -> None:
         """Count one control period's errors."""
@@ -55,17 +55,11 @@ class CouplingErrors:
         self.max_m = max(self.max_m, error_m)
         self.max_rad = max(self.max_rad, error_rad)
         self.sum_m += error_m
-        self.sum_rad += error_rad
 
     @property
     def mean_m(self) -> float:
         """Mean position error (m), 0 without samples."""
         return self.sum_m / self.samples if self.samples else 0.0
-
-    @property
-    def mean_rad(self) -> float:
-        """Mean angle error (rad), 0 without samples."""
-        return self.sum_rad / self.samples if self.samples else 0.0
 
 
 class PairedMotion(Behaviour):
@@ -117,9 +111,6 @@ class PairedMotion(Behaviour):
 
     def update(self, time_s: float) -> BehaviourStatus:
         self._now_s = time_s
-        return self._update(time_s)
-
-    def _update(self, time_s: float) -> BehaviourStatus:
         while True:
             for arm, step in self._steps.items():
                 if step is None or step.status not in (
