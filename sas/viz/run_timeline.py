@@ -213,10 +213,15 @@ class ReportTimeline:
         self._builder = _Builder(arms)
 
     def add(self, report: CycleReport) -> None:
-        """Take in one cycle."""
+        """Take in one cycle. A quiet cycle (most of a MuJoCo run's) opens and closes nothing,
+        so only its time is kept; the line of any other leaves out the positions, which no bar
+        or wait reads."""
+        if report.quiet:
+            self._builder.time_s = float(report.time_s)
+            return
         from sas.trace.format import cycle_line
 
-        self._builder.line(cycle_line(report))
+        self._builder.line(cycle_line(report, moved=False))
 
     def finish(self, status: str, end_s: float) -> RunTimeline:
         """The timeline of the run, ended at ``end_s`` with ``status``."""

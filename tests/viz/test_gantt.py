@@ -13,7 +13,7 @@ import pytest
 from sas.errors import InputError
 from sas.viz.figure_io import save_figure
 from sas.viz.gantt import draw_gantt, short_label
-from sas.viz.run_timeline import plain_task, read_timeline, timeline_of_lines
+from sas.viz.run_timeline import ReportTimeline, plain_task, read_timeline, timeline_of_lines
 from sas.viz.trace_frames import TraceFrame
 
 
@@ -43,6 +43,35 @@ def test_waits_for_objects_come_from_waiting_decisions(
     assert {(w.node_id, w.resource) for w in timeline.waits} == waiting
     for wait in timeline.waits:
         assert wait.start_s <= wait.end_s
+
+
+def test_a_timeline_of_reports_is_that_of_their_trace_lines() -> None:
+    """ReportTimeline keeps only the time of a quiet cycle and drops the positions of the
+    others: the same timeline as every full line gives, on a stepped run with quiet cycles."""
+    from sas.executive import Executive, run_until_done
+    from sas.executive.report import CycleReport
+    from sas.ltm import load_ltm
+    from sas.resources import shipped_ltm
+    from sas.scene import load_scene
+    from sas.trace.format import cycle_line
+    from sas.world.symbolic import SymbolicWorld
+
+    ltm = load_ltm(shipped_ltm("pizza.schema"))
+    world = SymbolicWorld(load_scene(shipped_ltm("pizza.scene.toml")), 1)
+    executive = Executive(ltm, world)
+    timeline = ReportTimeline(executive.arms)
+    lines: list[dict[str, Any]] = []
+
+    def keep(report: CycleReport) -> None:
+        timeline.add(report)
+        lines.append(cycle_line(report))
+
+    result = run_until_done(executive, dt_s=0.1, on_report=keep)
+    quiet = sum(1 for line in lines if set(line) <= {"type", "cycle", "t", "moved", "outcome"})
+    assert quiet > len(lines) // 2 and any("moved" in line for line in lines)
+    expected = timeline_of_lines(executive.arms, lines)
+    assert expected.bars and expected.waits
+    assert timeline.finish(expected.status, result.time_s) == expected
 
 
 def test_a_failed_and_an_unfinished_behaviour() -> None:
