@@ -23,6 +23,12 @@ import numpy as np
 #: The collision bit used for arm-against-arm contacts (robot geoms use 2, scenery 1).
 ARM_CONTACT_BIT = 4
 
+#: A geom's side: one arm's, the other arm's, or an object's (0: anything else).
+ARM_A, ARM_B, OBJECT = 1, 2, 3
+
+#: What a contact touches (:func:`pair_kinds`): anything else, the two arms, an arm and an object.
+OTHER_PAIR, ARMS_PAIR, ARM_OBJECT_PAIR = 0, 1, 2
+
 
 def subtree_bodies(model: mujoco.MjModel, root_body: int) -> tuple[int, ...]:
     """Ids of ``root_body`` and every body below it."""
@@ -59,10 +65,16 @@ class ArmContactMonitor:
         # MuJoCo's broad phase filters on the bits of whole bodies, compiled from their geoms
         model.body_contype[list(first)] |= ARM_CONTACT_BIT
         model.body_conaffinity[list(second)] |= ARM_CONTACT_BIT
-        self._side = np.zeros(model.ngeom, dtype=np.int8)
-        self._side[self._geoms_a] = 1
-        self._side[self._geoms_b] = 2
-        self._side[np.isin(model.geom_bodyid, object_bodies)] = 3
+        side = np.zeros(model.ngeom, dtype=np.int64)
+        side[self._geoms_a] = ARM_A
+        side[self._geoms_b] = ARM_B
+        side[np.isin(model.geom_bodyid, object_bodies)] = OBJECT
+        self._side = side
+        #: What a contact between geoms g1 and g2 is, at row g1 * ngeom + g2 (a contact's geom
+        #: pair dotted with ``_strides``): one table look-up per contact, instead of the two
+        #: geoms' sides looked up and combined per contact every control step.
+        self._kind = pair_kinds(side).ravel()
+        self._strides = np.array([model.ngeom, 1], dtype=np.int32)
         self.contact_steps = 0
         self.episodes = 0
         self.max_penetration_m = 0.0
@@ -77,14 +89,13 @@ class ArmContactMonitor:
         objects = False
         if data.ncon:
             contact = data.contact  # a view MuJoCo builds on every read, as its fields
-            geoms = contact.geom
-            sides = self._side[geoms[:, 0]] * self._side[geoms[:, 1]]
-            between = sides == 2
-            count = int(np.count_nonzero(between))
+            kinds = self._kind[contact.geom @ self._strides]
+            tally = np.bincount(kinds, minlength=3)
+            count = int(tally[ARMS_PAIR])
             if count:
-                depth = float(-np.min(contact.dist[between]))
+                depth = float(-np.min(contact.dist[kinds == ARMS_PAIR]))
                 self.max_penetration_m = max(self.max_penetration_m, depth)
-            objects = bool(np.any((sides == 3) | (sides == 6)))
+            objects = bool(tally[ARM_OBJECT_PAIR])
         if objects:
             self.object_contact_steps += 1
             if not self._touching_object:
@@ -96,6 +107,20 @@ class ArmContactMonitor:
                 self.episodes += 1
         self._touching = count > 0
         return count
+
+
+def pair_kinds(side: np.ndarray) -> np.ndarray:
+    """The kind (:data:`ARMS_PAIR`, ...) of a contact between geoms i and j at ``[i, j]``, from
+    each geom's side (``side``: :data:`ARM_A`, :data:`ARM_B`, :data:`OBJECT` or 0 for the rest):
+    the two arms' geoms touching, in either order, or an arm's geom touching an object's."""
+    first, second = side[:, None], side[None, :]
+    kinds = np.full((len(side), len(side)), OTHER_PAIR, dtype=np.int64)
+    arms = ((first == ARM_A) & (second == ARM_B)) | ((first == ARM_B) & (second == ARM_A))
+    kinds[arms] = ARMS_PAIR
+    arm = (first == ARM_A) | (first == ARM_B)
+    other_arm = (second == ARM_A) | (second == ARM_B)
+    kinds[(arm & (second == OBJECT)) | ((first == OBJECT) & other_arm)] = ARM_OBJECT_PAIR
+    return kinds
 
 
 def link_points(
