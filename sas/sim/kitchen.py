@@ -245,6 +245,15 @@ class KitchenSim:
         """The arms whose hands hold object ``name``, in the robot's order (empty: none)."""
         return tuple(arm for arm in self.robot.arm_names if self._held.get(arm) == name)
 
+    def holder(self, name: str) -> str | None:
+        """The first of :meth:`holders` (``None``: no hand holds ``name``); a running segment
+        asks it for its target every control period."""
+        held = self._held
+        for arm in self.robot.arm_names:
+            if held.get(arm) == name:
+                return arm
+        return None
+
     @property
     def used(self) -> frozenset[str]:
         """Objects poured so far (a ``poured_onto`` fact became true)."""

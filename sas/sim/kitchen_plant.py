@@ -54,9 +54,7 @@ class KitchenPlant:
         return self.kitchen.data.xpos[self._object_body[name]].copy()
 
     def holder(self, name: str) -> str | None:
-        return next(
-            (arm for arm in self.kitchen.robot.arm_names if self.kitchen.held(arm) == name), None
-        )
+        return self.kitchen.holder(name)
 
     def taken_from(self, name: str) -> FloatArray:
         if name not in self._taken_from:

@@ -116,6 +116,7 @@ class MujocoWorld(KitchenPlant):
         self._hand_body = {arm.name: model.body(arm.hand_body).id for arm in kitchen.robot.arms}
         self._object_body = {name: model.body(name).id for name in kitchen.objects}
         self._object_rows = np.array(list(self._object_body.values()), dtype=np.int64)
+        self._object_index = {name: k for k, name in enumerate(self._object_body)}
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in kitchen.graspable}
         self._behaviours: dict[str, Behaviour] = {}
@@ -157,17 +158,22 @@ class MujocoWorld(KitchenPlant):
         return self.kitchen.time_s
 
     def facts(self) -> frozenset[str]:
+        return self._facts(self.kitchen.data.xpos[self._object_rows])
+
+    def _facts(self, places: FloatArray) -> frozenset[str]:
+        """The facts, given the objects' places now (n, 3; a copy this may write into)."""
         physical = self.kitchen.facts()
         if self._others:
             physical = frozenset(f for f in physical if not f.startswith(self._others))
-        return physical | self._workable(physical)
+        return physical | self._workable(physical, places)
 
-    def _workable(self, physical: frozenset[str]) -> frozenset[str]:
+    def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
         that some arm does not work in (a held bottle, one ``physical`` says is taken: where it
         was taken from, where it goes back), so the executive knows which arm can do what
-        before it asks. Asked every control period, it is worked out again only when an object
-        was taken or let go, or moved beyond ``position_tolerance_m``."""
+        before it asks; ``places`` are the objects' positions now (a copy, overwritten here by
+        the held ones' places). Asked every control period, it is worked out again only when
+        an object was taken or let go, or moved beyond ``position_tolerance_m``."""
         if self.work_areas is None:
             return frozenset()
         if self._held_known is None or self._held_known[0] != physical:
@@ -175,10 +181,8 @@ class MujocoWorld(KitchenPlant):
             found = {match[1] for fact in physical if (match := held_in(fact)) is not None}
             self._held_known = (physical, found)
         held = self._held_known[1]
-        places = self.kitchen.data.xpos[self._object_rows]
-        for k, name in enumerate(self._object_body):
-            if name in held:
-                places[k] = self._taken_from[name]
+        for name in held:
+            places[self._object_index[name]] = self._taken_from[name]
         last = self._workable_known
         tolerance = self.settings.position_tolerance_m
         if last is None or last[0] != held or float(np.abs(places - last[1]).max()) > tolerance:
@@ -197,17 +201,20 @@ class MujocoWorld(KitchenPlant):
         return found
 
     def changes(self) -> WorldChanges:
-        facts = self.facts()
-        added, removed = facts - self._reported_facts, self._reported_facts - facts
-        self._reported_facts = facts
+        # the hands' and objects' positions read once, for what moved and where objects stand
         now = self.kitchen.data.xpos[self._reported_bodies]
         offsets = now - self._reported_m
         # each row's length as np.linalg.norm(axis=1) works it out, without its checks
         moved_rows = np.flatnonzero(
             np.sqrt(np.add.reduce(offsets * offsets, axis=1)) > self.settings.position_tolerance_m
         )
-        self._reported_m[moved_rows] = now[moved_rows]
-        moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
+        moved: dict[str, np.ndarray] = {}
+        if len(moved_rows):
+            self._reported_m[moved_rows] = now[moved_rows]
+            moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
+        facts = self._facts(now[len(self._arms) :])
+        added, removed = facts - self._reported_facts, self._reported_facts - facts
+        self._reported_facts = facts
         return WorldChanges(added, removed, moved)
 
     def start(self, behaviour: BehaviourSpec) -> None:
