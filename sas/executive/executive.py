@@ -33,6 +33,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from sas.attention.config import AttentionConfig
 from sas.attention.emphasis import emphasis
 from sas.attention.period import period_s
 from sas.attention.stimulus import distances_m, stimulus
@@ -49,7 +50,7 @@ from sas.language.ast import Term
 from sas.ltm import LTM
 from sas.ltm.arm_checks import arm_shortage
 from sas.wm.alive import Alive, RunOutcome
-from sas.wm.table import NONE
+from sas.wm.table import NONE, Attention
 from sas.wm.tree import WorkingMemory
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, World
 
@@ -307,21 +308,20 @@ class Executive:
 
     def _attend(self) -> None:
         """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once (the slots below the
-        table's ``end``: no behaviour was ever above)."""
+        table's ``end``: no behaviour was ever above), from the hands, targets, ε and μ of now,
+        worked out when first read (contention, a picture of the WM): in most cycles of a
+        physical run the hands moved and nobody reads them."""
         table = self.wm.table
         end = table.end
         hands = self._hands_m.take(table.arm[:end], axis=0)
+        followers = self._hands_m.take(table.follower[:end], axis=0) if self._two_arm else None
         targets = self._target_positions()
-        # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
-        distance = distances_m(hands, targets)
-        np.fmax(distance, 0.0, out=distance)
-        if self._two_arm:  # a two-arm behaviour is as far as its farther hand: the smaller e
-            followers = self._hands_m.take(table.follower[:end], axis=0)
-            np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0), out=distance)
+        running = table.running[:end].copy()
+        mu = table.magnitude[:end].copy()
         config = self.config.attention
-        sigma = table.stimulus[:end] = stimulus(distance, config.distance_scale_m)
-        lam = table.period_s[:end] = period_s(sigma, table.running[:end], config)
-        table.emphasis[:end] = emphasis(table.magnitude[:end], lam)
+        table.defer_attention(
+            end, lambda: _attention(hands, followers, targets, running, mu, config)
+        )
 
     def _target_positions(self) -> np.ndarray:
         """Per behaviour slot, its target's position (NaN rows: no target), kept until a slot
@@ -515,6 +515,26 @@ class Executive:
         for resource, holder in list(self._held_running.items()):
             if holder.node_id == node_id:
                 del self._held_running[resource]
+
+
+def _attention(
+    hands: np.ndarray,
+    followers: np.ndarray | None,
+    targets: np.ndarray,
+    running: np.ndarray,
+    mu: np.ndarray,
+    config: AttentionConfig,
+) -> Attention:
+    """σ, λ and e per slot, from its hand's (and a two-arm behaviour's follower's) position, its
+    target's (NaN: none or not seen yet), ε (running) and μ."""
+    # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
+    distance = distances_m(hands, targets)
+    np.fmax(distance, 0.0, out=distance)
+    if followers is not None:  # a two-arm behaviour is as far as its farther hand: the smaller e
+        np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0), out=distance)
+    sigma = stimulus(distance, config.distance_scale_m)
+    lam = period_s(sigma, running, config)
+    return sigma, lam, emphasis(mu, lam)
 
 
 #: Rows in the hand and object arrays of a run of moved names, and which of the names they are:

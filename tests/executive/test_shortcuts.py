@@ -1,5 +1,6 @@
 """The cycle's shortcuts change nothing: contention is skipped while nothing it reads changed
-since it last found no free candidate, and the run is the same as with contention every cycle."""
+since it last found no free candidate, and σ, λ, e are worked out only when read; the run and
+its WM are the same as with contention every cycle and attention worked out at once."""
 
 from __future__ import annotations
 
@@ -42,11 +43,16 @@ class Counted(Executive):
 
 
 class EveryCycle(Executive):
-    """Contention in full every cycle: what it found last is forgotten before each."""
+    """Contention in full every cycle: what it found last is forgotten before each; and
+    attention worked out as soon as it is due, not when read."""
 
     def _contend(self) -> Contended:
         self._none_free_for = None
         return super()._contend()
+
+    def _attend(self) -> None:
+        super()._attend()
+        self.wm.table.emphasis  # noqa: B018 (reading it works it out)
 
 
 def _run(
@@ -55,7 +61,10 @@ def _run(
     seed: int,
     events: Sequence[WorldEvent],
     preemption: bool,
+    every: int = 1,
 ) -> tuple[Executive, list[tuple[dict[str, object], object]]]:
+    """The run's cycle lines, and its WM after every ``every``-th cycle (None between: a WM not
+    read for cycles on end must still show the attention of its last cycle)."""
     ltm = ltm_from_text(task.ltm_text, "<generated>")
     world = SymbolicWorld(task.scene, seed)
     executive = kind(ltm, world, ExecutiveConfig(preemption=preemption), task.task)
@@ -63,7 +72,8 @@ def _run(
     seen: list[tuple[dict[str, object], object]] = []
 
     def keep(report: CycleReport) -> None:
-        seen.append((cycle_line(report), executive.wm.snapshot()))
+        read = report.cycle % every == 0
+        seen.append((cycle_line(report), executive.wm.snapshot() if read else None))
         while pending and pending[0].time_s <= world.time_s():
             apply_event(world, pending.pop(0))
 
@@ -73,16 +83,17 @@ def _run(
 
 
 @settings(max_examples=40)
-@given(st.data(), generated_tasks(), st.integers(0, 2**16), st.booleans())
+@given(st.data(), generated_tasks(), st.integers(0, 2**16), st.booleans(), st.integers(1, 5))
 def test_skipped_contention_runs_as_contention_every_cycle(
-    data: st.DataObject, task: GeneratedTask, seed: int, preemption: bool
+    data: st.DataObject, task: GeneratedTask, seed: int, preemption: bool, every: int
 ) -> None:
     events = data.draw(world_events(task.plan.objects))
-    _, fast = _run(Counted, task, seed, events, preemption)
+    _, fast = _run(Counted, task, seed, events, preemption, every)
     _, full = _run(EveryCycle, task, seed, events, preemption)
     assert len(fast) == len(full)
-    for cycle, (shortcut, reference) in enumerate(zip(fast, full, strict=True)):
-        assert shortcut == reference, f"cycle {cycle} differs"
+    for cycle, ((line, wm), (full_line, full_wm)) in enumerate(zip(fast, full, strict=True)):
+        assert line == full_line, f"cycle {cycle} differs"
+        assert wm is None or wm == full_wm, f"the WM after cycle {cycle} differs"
 
 
 def test_contention_is_skipped_while_hands_move_and_nothing_else_changes() -> None:
@@ -115,3 +126,26 @@ def test_a_behaviour_released_while_the_arms_stay_as_they_were_still_starts() ->
     world.set(add={"box.ready"})
     assert [s.task for s in executive.cycle().started] == ["work(right,box)"]
     assert executive.looked == looked + 1
+
+
+def test_deferred_attention_is_that_of_the_cycle_that_deferred_it() -> None:
+    """Changing ε, μ or a hand after the cycle (as the next one does, before it attends again)
+    leaves what the cycle's attention reads as when it was worked out at once."""
+    tables = []
+    for kind in (Counted, EveryCycle):
+        world = ScriptedWorld(("left", "right"), positions={"cup": (0.3, 0.1, 0.0)})
+        executive = kind(ltm_from_text(RELEASED_LATER, "test.schema"), world)
+        assert [s.task for s in executive.cycle().started] == ["work(left,cup)"]
+        world.move("left", (0.1, 0.0, 0.0))
+        executive.cycle()
+        table = executive.wm.table
+        table.running[:] = ~table.running
+        table.magnitude[:] *= 2.0
+        executive._hands_m[:] += 1.0
+        tables.append(table)
+    lazy, eager = tables
+    end = lazy.end
+    assert end == eager.end == 2
+    assert lazy.stimulus[0] != 1.0  # the left hand is off its cup
+    for column in ("stimulus", "period_s", "emphasis"):
+        assert getattr(lazy, column)[:end].tolist() == getattr(eager, column)[:end].tolist()
