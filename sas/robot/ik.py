@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+from numpy.linalg import _umath_linalg
 
 from sas.arrays import FloatArray, IntArray
 from sas.errors import SasError
@@ -193,7 +194,8 @@ class WholeBodyIK:
                 self.robot.upper_rad[active],
             )
         low, high = limits
-        locked_rows = _identity(len(active))[locked]
+        identity = _identity(len(active))
+        locked_rows = identity[locked] if len(locked) else identity[:0]  # mostly none: no copy
         # the first pass, with no joint saturated, needs no masks
         step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
         unclipped = q_active + step
@@ -236,19 +238,17 @@ class WholeBodyIK:
         # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
         # error of a millimetre or so on the hands.
         systems = gram + self._dampings(len(error))
-        solved = np.linalg.solve(systems, jacobian[np.newaxis])  # J broadcast over both
+        solved = _solve(systems, jacobian[np.newaxis])  # J broadcast over both
         pseudo_inverse, exact_inverse = solved[0].T, solved[1].T
         size = len(constraints)
         first = _identity(size) - exact_inverse @ jacobian
-        step = pseudo_inverse @ error + first @ (constraints + preferences)
+        step: FloatArray = pseudo_inverse @ error + first @ (constraints + preferences)
         if len(locked) and preferences.any():
             both = np.vstack([jacobian, locked])
-            inverse = np.linalg.solve(
-                both @ both.T + _PROJECTOR_DAMPING**2 * _identity(len(both)), both
-            ).T
+            inverse = _solve(both @ both.T + self._dampings(len(both))[1], both).T
             second = _identity(size) - inverse @ both
             step += (second - first) @ preferences
-        return np.asarray(step)
+        return step
 
     def _dampings(self, size: int) -> FloatArray:
         """``lambda^2 I`` and the projector's damping times ``I``, stacked (2, size, size)."""
@@ -368,20 +368,36 @@ class WholeBodyIK:
         targets: Mapping[str, HandTarget],
         arms: tuple[str, ...],
     ) -> tuple[FloatArray, FloatArray]:
-        """Hand Jacobians and errors (clipped per iteration) of the active arms, stacked."""
-        rows: list[FloatArray] = []
+        """Hand Jacobians and errors (clipped per iteration) of the active arms, stacked.
+
+        The hands' full Jacobians are stacked first and restricted to the active columns in
+        one indexing (the same numbers as restricting each: it runs every control period)."""
+        blocks: list[FloatArray] = []
         errors: list[FloatArray] = []
         for arm in arms:
-            jacobian = state.jacobian(self._hand_frame[arm])
-            linear, angular = self._hand_error(state, arm, targets[arm])
-            linear = _clip_norm(linear, self.settings.max_step_m)
-            angular = _clip_norm(angular, self.settings.max_step_rad)
-            rows.append(jacobian[:3])
-            errors.append(linear)
-            if targets[arm].rotation is not None:
-                rows.append(jacobian[3:])
-                errors.append(angular)
-        return np.concatenate(rows), np.concatenate(errors)
+            target = targets[arm]
+            frame = self._hand_frame[arm]
+            jacobian = state.full_jacobian(frame)
+            placement = state.placement(frame)  # read at once, not copied
+            linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
+            errors.append(_clip_norm(linear, self.settings.max_step_m))
+            if target.rotation is None:
+                blocks.append(jacobian[:3])
+            else:
+                blocks.append(jacobian)
+                angular = pin.log3(np.asarray(target.rotation) @ placement.rotation.T)
+                errors.append(_clip_norm(np.asarray(angular), self.settings.max_step_rad))
+        return np.concatenate(blocks)[:, state.active], np.concatenate(errors)
+
+
+def _solve(systems: FloatArray, right: FloatArray) -> FloatArray:
+    """``np.linalg.solve(systems, right)`` for float64 matrices: the same LAPACK gufunc (the
+    same numbers), called without the wrapper's checks and error state, which cost a third of
+    a solve, and the IK solves once or twice every control period. The wrapper's one use here
+    would be raising on a singular system, and these never are: each is a Gram matrix plus a
+    positive multiple of the identity (``lambda^2`` or the projector's damping squared)."""
+    solved: FloatArray = _umath_linalg.solve(systems, right, signature="dd->d")
+    return solved
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:

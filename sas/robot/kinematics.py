@@ -73,11 +73,15 @@ class KinematicState:
 
     def jacobian(self, frame_id: int) -> FloatArray:
         """Jacobian (6, n_active) of a frame: linear rows first, then angular."""
+        columns: FloatArray = self.full_jacobian(frame_id)[:, self.active]  # a copy: fancy indexing
+        return columns
+
+    def full_jacobian(self, frame_id: int) -> FloatArray:
+        """Jacobian (6, nv) of a frame over every coordinate, active or not (a new array)."""
         if not self._jacobians_ready:  # only the IK step needs them, not a report
             pin.computeJointJacobians(self.robot.model, self.robot.data, self.q)
             self._jacobians_ready = True
-        full = pin.getFrameJacobian(
+        full: FloatArray = pin.getFrameJacobian(
             self.robot.model, self.robot.data, frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         )
-        columns: FloatArray = full[:, self.active]  # a copy: fancy indexing
-        return columns
+        return full

@@ -34,9 +34,9 @@ class ElbowSphereTask:
     def _radial(
         self, state: KinematicState, frame: int, center: FloatArray
     ) -> tuple[float, FloatArray]:
-        offset = state.position(frame) - center
-        distance = norm(offset)
-        return distance, offset / max(distance, 1e-9)
+        """Distance (m) of an elbow frame from the centre, and the offset to it (3,)."""
+        offset: FloatArray = state.placement(frame).translation - center  # no copy first
+        return norm(offset), offset
 
     def _center(self, state: KinematicState) -> FloatArray:
         return state.point(self.center_frame, self._offset)
@@ -54,10 +54,11 @@ class ElbowSphereTask:
         for arm, frame in self.elbow_frames:
             if arm not in arms:
                 continue
-            distance, normal = self._radial(state, frame, center_m)
+            distance, offset = self._radial(state, frame, center_m)
             depth = self.radius_m + self.margin_m - distance
-            if depth <= 0.0:
+            if depth <= 0.0:  # the usual case: the direction is not needed
                 continue
+            normal = offset / max(distance, 1e-9)
             # The centre moves with the torso: the relative velocity is what matters.
             if center_jacobian is None:
                 center_jacobian = state.point_jacobian(self.center_frame, self._offset)

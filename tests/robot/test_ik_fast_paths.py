@@ -1,0 +1,70 @@
+"""The IK's shortcuts give the numbers of the plain computations they replace, bit for bit.
+
+The IK step runs every control period, so it takes a few shortcuts (a stacked Jacobian indexed
+once, LAPACK's solve without numpy's wrapper); a simulation run's trace depends on every last
+bit of the step, so each shortcut is checked here against the plain way of computing the same.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from sas.robot.ik import HandTarget, WholeBodyIK, _clip_norm, _solve
+from sas.robot.kinematics import KinematicState
+from sas.robot.model import RobotModel
+
+
+def _drawn_q(robot: RobotModel, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return rng.uniform(robot.lower_rad, robot.upper_rad)
+
+
+@settings(max_examples=40)
+@given(seed=st.integers(0, 2**32 - 1), rows=st.sampled_from([6, 9, 12]), locked=st.integers(0, 3))
+def test_solve_is_numpys_solve_bit_for_bit(seed: int, rows: int, locked: int) -> None:
+    rng = np.random.default_rng(seed)
+    jacobian = rng.normal(size=(rows, 16))
+    dampings = np.stack([4e-4 * np.eye(rows), 1e-8 * np.eye(rows)])
+    systems = jacobian @ jacobian.T + dampings
+    batched = _solve(systems, jacobian[np.newaxis])
+    assert np.array_equal(batched, np.linalg.solve(systems, jacobian[np.newaxis]))
+    both = np.vstack([jacobian, np.eye(16)[:locked]])
+    single = both @ both.T + 1e-8 * np.eye(len(both))
+    assert np.array_equal(_solve(single, both), np.linalg.solve(single, both))
+
+
+@settings(max_examples=30)
+@given(seed=st.integers(0, 2**32 - 1), free_left=st.booleans(), right=st.booleans())
+def test_stacked_task_is_each_hands_rows_and_clipped_errors(
+    ik: WholeBodyIK, robot: RobotModel, seed: int, free_left: bool, right: bool
+) -> None:
+    q = _drawn_q(robot, seed)
+    rng = np.random.default_rng(seed + 1)
+    targets = {
+        "left": HandTarget(
+            rng.uniform(-0.5, 0.5, 3) + np.array([0.5, 0.2, 1.0]),
+            None if free_left else pin.exp3(rng.uniform(-2, 2, 3)),
+        )
+    }
+    if right:
+        targets["right"] = HandTarget(
+            rng.uniform(-0.5, 0.5, 3) + np.array([0.5, -0.2, 1.0]), np.eye(3)
+        )
+    arms = tuple(targets)
+    state = KinematicState(robot, q, ik.active_indices(arms))
+    jacobian, error = ik._stacked_task(state, targets, arms)
+    rows, errors = [], []
+    for arm in arms:
+        hand = robot.frame_id(robot.description.arm(arm).hand_body)
+        full = state.jacobian(hand)  # restricted to the active columns arm by arm
+        linear, angular = ik._hand_error(state, arm, targets[arm])
+        rows.append(full[:3])
+        errors.append(_clip_norm(linear, ik.settings.max_step_m))
+        if targets[arm].rotation is not None:
+            rows.append(full[3:])
+            errors.append(_clip_norm(angular, ik.settings.max_step_rad))
+    assert np.array_equal(jacobian, np.concatenate(rows))
+    assert np.array_equal(error, np.concatenate(errors))
