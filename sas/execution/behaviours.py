@@ -98,6 +98,9 @@ class PrimitiveMotion(Behaviour):
         self._target_rotation = np.eye(3)
         self._lagging_s = 0.0
         self._table_z_m = -np.inf
+        self._duration_s = self.duration_s
+        self._time_limit_s = self.time_limit_s
+        self._last = 0
         self.waiting_for: str | None = None
         self.waited_s = 0.0  # how long it waited for the shared area (not motion)
 
@@ -153,6 +156,10 @@ class PrimitiveMotion(Behaviour):
         self._shaped_m = self.arch.apply_all(self._positions_m)
         self._step = 0
         self.waited_s = 0.0
+        # asked every control period; the primitive and the settings stay for the segment
+        self._duration_s = self.duration_s
+        self._time_limit_s = self.time_limit_s
+        self._last = len(self._positions_m) - 1
         self._send()
 
     def update(self, time_s: float) -> BehaviourStatus:
@@ -169,27 +176,25 @@ class PrimitiveMotion(Behaviour):
             return BehaviourStatus.RUNNING
         measured_m = self.plant.measured_hand_position(self.spec.arm)
         error_m = length(measured_m - self._target_m)
-        self._lagging_s = (
-            self._lagging_s + period if error_m > self.settings.tracking_limit_m else 0.0
-        )
+        settings = self.settings
+        self._lagging_s = self._lagging_s + period if error_m > settings.tracking_limit_m else 0.0
         elapsed = self._step * period
-        if self._lagging_s >= self.settings.lag_limit_s:
+        if self._lagging_s >= settings.lag_limit_s:
             self.failure_reason = (
                 f"the {self.spec.arm} hand cannot follow {self.spec.task}: "
                 f"{error_m * 100:.1f} cm from its target for {self._lagging_s:.1f} s "
                 f"(the IK does not reach {np.round(self._target_m, 3).tolist()})"
             )
             return BehaviourStatus.FAILURE
-        local = self._positions_m[min(self._step, len(self._positions_m) - 1)]
         finished = (
-            elapsed >= self.duration_s - 1e-9
-            and length(local - self.arch.goal_m) <= self.settings.goal_tolerance_m
-            and error_m <= self.settings.hand_tolerance_m
+            elapsed >= self._duration_s - 1e-9
+            and length(self._local(self._step) - self.arch.goal_m) <= settings.goal_tolerance_m
+            and error_m <= settings.hand_tolerance_m
         )
         angle = self._angle_error() if finished or self._lagging_s > 0.0 else 0.0
-        if finished and angle <= self.settings.angle_tolerance_rad:
+        if finished and angle <= settings.angle_tolerance_rad:
             return BehaviourStatus.SUCCESS
-        if elapsed >= self.time_limit_s:
+        if elapsed >= self._time_limit_s:
             self.failure_reason = (
                 f"{self.spec.task} timed out after {elapsed:.1f} s (demonstrated "
                 f"{self.duration_s:.1f} s): hand {error_m * 100:.1f} cm, "
@@ -249,8 +254,13 @@ class PrimitiveMotion(Behaviour):
             return self.plant.taken_from(target)
         return self.plant.object_position(target)
 
+    def _local(self, step: int) -> FloatArray:
+        """The local motion's sample at ``step``, the last one held after the rollout's end."""
+        local: FloatArray = self._positions_m[min(step, self._last)]
+        return local
+
     def _send(self) -> None:
-        index = min(self._step, len(self._positions_m) - 1)
+        index = min(self._step, self._last)
         self._target_m = self.frame.to_world(self._shaped_m[index])
         self._target_rotation = self.frame.rotation_to_world(self._rotations[index])
         self.plant.set_hand_target(self.spec.arm, self._target_m, self._target_rotation)

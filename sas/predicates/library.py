@@ -72,6 +72,9 @@ class Predicate:
     parameters: tuple[Parameter, ...]
     test: Test
     doc: str = ""
+    #: The test reads nothing of the state but what each arm holds (``held_by``): a monitor
+    #: keeps its results while no hand takes or lets go of anything.
+    holding_only: bool = False
 
     @property
     def role_names(self) -> tuple[str, ...]:
@@ -90,19 +93,22 @@ def register_predicate(
     roles: Mapping[str, RoleKind | str],
     parameters: tuple[Parameter, ...] = (),
     replace: bool = False,
+    holding_only: bool = False,
 ) -> Callable[[Test], Test]:
     """Register the decorated test as predicate ``name`` (before any scene naming it is read).
 
     ``roles`` maps each role to what it names (``"arm"``, ``"object"`` or ``"area"``), in the
-    order a binding fills them from its fact's variables. A second predicate of the same name
-    is a :class:`ValueError` unless ``replace``.
+    order a binding fills them from its fact's variables. ``holding_only`` says the test reads
+    nothing but ``state.held_by`` (:attr:`Predicate.holding_only`). A second predicate of the
+    same name is a :class:`ValueError` unless ``replace``.
     """
 
     def register(test: Test) -> Test:
         if name in PREDICATES and not replace:
             raise ValueError(f"a predicate {name!r} is already registered")
         kinds = tuple((role, RoleKind(kind)) for role, kind in roles.items())
-        PREDICATES[name] = Predicate(name, kinds, parameters, test, (test.__doc__ or "").strip())
+        doc = (test.__doc__ or "").strip()
+        PREDICATES[name] = Predicate(name, kinds, parameters, test, doc, holding_only)
         return test
 
     return register
@@ -130,13 +136,13 @@ def holder(state: PhysicalState, name: str) -> str | None:
     return None
 
 
-@register_predicate("held", {"arm": "arm", "object": "object"})
+@register_predicate("held", {"arm": "arm", "object": "object"}, holding_only=True)
 def held(state: PhysicalState, of: Mapping[str, str], params: Params) -> bool:
     """The arm holds the object."""
     return state.held_by(of["arm"]) == of["object"]
 
 
-@register_predicate("hand_free", {"arm": "arm"})
+@register_predicate("hand_free", {"arm": "arm"}, holding_only=True)
 def hand_free(state: PhysicalState, of: Mapping[str, str], params: Params) -> bool:
     """The arm holds nothing."""
     return state.held_by(of["arm"]) is None

@@ -6,10 +6,12 @@ physics step, the teaching world at every sample) and :meth:`FactMonitor.facts` 
 asked for its facts. A world may have some untimed bindings tested less often than it is asked
 (``sampled``, every ``sample_period_s`` of the elapsed time, and when first asked): the MuJoCo
 kitchen tests the relations between objects (``on``, ``inside``: tens of pairs) at 20 Hz,
-which the executive, at 100 Hz, sees at most 50 ms late. A timed fact becomes true once its
-test has held for ``for_s`` without a break (measured by the elapsed times ``update`` is
-given, with a nanosecond's slack for their rounding); a latched one then stays true, another
-one is false again as soon as its test fails.
+which the executive, at 100 Hz, sees at most 50 ms late. The other untimed bindings whose
+predicate reads only what the hands hold (``held``, ``hand_free``: :attr:`~sas.predicates.
+library.Predicate.holding_only`) are tested again only when some arm's ``held_by`` changed.
+A timed fact becomes true once its test has held for ``for_s`` without a break (measured by
+the elapsed times ``update`` is given, with a nanosecond's slack for their rounding); a
+latched one then stays true, another one is false again as soon as its test fails.
 """
 
 from __future__ import annotations
@@ -76,24 +78,38 @@ class FactMonitor:
         sampled: Callable[[FactBinding], bool] | None = None,
         sample_period_s: float = 0.0,
     ) -> None:
+        arms = tuple(arms)
         self.ground_facts = ground(bindings, arms, objects, areas)
         # (fact, test, roles, parameters): asked every control step, so looked up once.
-        untimed = [
-            (g.fact, g.binding.predicate.test, g.of, g.binding.params)
-            for g in self.ground_facts
-            if not g.binding.timed
-        ]
-        slow = [
-            sampled is not None and sample_period_s > 0.0 and sampled(g.binding)
-            for g in self.ground_facts
-            if not g.binding.timed
-        ]
-        self._instant = tuple(item for item, late in zip(untimed, slow, strict=True) if not late)
-        self._sampled = tuple(item for item, late in zip(untimed, slow, strict=True) if late)
+        instant: list[_Untimed] = []
+        slow: list[_Untimed] = []
+        by_holding: list[_Untimed] = []
+        for g in self.ground_facts:
+            if g.binding.timed:
+                continue
+            item = (g.fact, g.binding.predicate.test, g.of, g.binding.params)
+            if sampled is not None and sample_period_s > 0.0 and sampled(g.binding):
+                slow.append(item)
+            elif g.binding.predicate.holding_only:
+                by_holding.append(item)
+            else:
+                instant.append(item)
+        self._instant = tuple(instant)
+        self._sampled = tuple(slow)
+        #: Those that read only what the hands hold: tested again when that changed.
+        self._by_holding = tuple(by_holding)
+        self._arms = arms
+        self._holding: tuple[str | None, ...] | None = None
+        self._holding_true: frozenset[str] = frozenset()
         self._sample_period_s = sample_period_s
         self._since_sample_s = 0.0
         self._sampled_true: frozenset[str] | None = None
-        self._timed = tuple(g for g in self.ground_facts if g.binding.timed)
+        # (fact, test, roles, parameters, for_s, ground fact): looked up once too
+        self._timed = tuple(
+            (g.fact, g.binding.predicate.test, g.of, g.binding.params, g.binding.for_s, g)
+            for g in self.ground_facts
+            if g.binding.timed
+        )
         self._held_s: dict[str, float] = {}
         self._true: set[str] = set()
         self._latched: set[str] = set()
@@ -107,22 +123,21 @@ class FactMonitor:
                 self._sampled_true = self._test(self._sampled, state)
                 self._since_sample_s = 0.0
         became: list[GroundFact] = []
-        for item in self._timed:
-            fact = item.fact
-            if fact in self._latched:
+        latched, true, held = self._latched, self._true, self._held_s
+        for fact, test, of, params, for_s, item in self._timed:
+            if fact in latched:
                 continue
-            binding = item.binding
-            if not binding.predicate.test(state, item.of, binding.params):
-                self._held_s.pop(fact, None)
-                self._true.discard(fact)
+            if not test(state, of, params):
+                held.pop(fact, None)
+                true.discard(fact)
                 continue
-            held_s = self._held_s.get(fact, 0.0) + elapsed_s
-            self._held_s[fact] = held_s
-            if held_s >= binding.for_s - TIME_SLACK_S and fact not in self._true:
-                self._true.add(fact)
+            held_s = held.get(fact, 0.0) + elapsed_s
+            held[fact] = held_s
+            if held_s >= for_s - TIME_SLACK_S and fact not in true:
+                true.add(fact)
                 became.append(item)
-                if binding.latched:
-                    self._latched.add(fact)
+                if item.binding.latched:
+                    latched.add(fact)
         return became
 
     def resample(self) -> None:
@@ -136,7 +151,14 @@ class FactMonitor:
         timed ones as the last :meth:`update` left them."""
         if self._sampled_true is None:
             self._sampled_true = self._test(self._sampled, state)
-        return self._test(self._instant, state).union(self._sampled_true, self._true)
+        if self._by_holding:
+            holding = tuple(map(state.held_by, self._arms))
+            if holding != self._holding:
+                self._holding = holding
+                self._holding_true = self._test(self._by_holding, state)
+        return self._test(self._instant, state).union(
+            self._holding_true, self._sampled_true, self._true
+        )
 
     @staticmethod
     def _test(items: tuple[_Untimed, ...], state: PhysicalState) -> frozenset[str]:

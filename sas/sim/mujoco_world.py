@@ -204,12 +204,13 @@ class MujocoWorld(KitchenPlant):
         # the hands' and objects' positions read once, for what moved and where objects stand
         now = self.kitchen.data.xpos[self._reported_bodies]
         offsets = now - self._reported_m
-        # each row's length as np.linalg.norm(axis=1) works it out, without its checks
-        moved_rows = np.flatnonzero(
-            np.sqrt(np.add.reduce(offsets * offsets, axis=1)) > self.settings.position_tolerance_m
-        )
+        # each row's length as np.linalg.norm(axis=1) works it out, without its checks,
+        # compared as Python floats (the same comparison, without two more tiny arrays)
+        lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
+        tolerance = self.settings.position_tolerance_m
+        moved_rows = [k for k, length in enumerate(lengths) if length > tolerance]
         moved: dict[str, np.ndarray] = {}
-        if len(moved_rows):
+        if moved_rows:
             self._reported_m[moved_rows] = now[moved_rows]
             moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
         facts = self._facts(now[len(self._arms) :])

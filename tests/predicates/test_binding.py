@@ -173,3 +173,31 @@ def test_sampled_bindings_are_tested_at_their_period_and_the_others_when_asked()
     assert "cup.in.bin" not in monitor.facts(state)
     monitor.update(state, 0.02)
     assert monitor.facts(state) == {"left.hand.free", "cup.in.bin"}
+
+
+def test_the_hand_facts_follow_every_take_and_release_as_if_tested_each_time() -> None:
+    """``held`` and ``hand_free`` read only what the hands hold, so the monitor tests them
+    again only when that changed: the facts equal every binding tested at every ask, through
+    takes, a handover-like second grasp, a swap and releases."""
+    state = Snapshot(
+        {name: np.array(START_M[name]) for name in ("cup", "bin")},
+        arms=("left", "right"),
+        geometries={name: GEOMETRIES[name] for name in ("cup", "bin")},
+    )
+    bindings = read_facts(PIZZA_LIKE)
+    monitor = FactMonitor(bindings, state.arms, state.objects)
+    assert {b.predicate.name for b in bindings if b.predicate.holding_only} == {
+        "held",
+        "hand_free",
+    }
+    holdings = [{}, {"left": "cup"}, {"left": "cup", "right": "cup"}, {"right": "cup"}]
+    holdings += [{"right": "bin"}, {"left": "bin", "right": "cup"}, {}, {}]
+    for holding in holdings:
+        state.holding.clear()
+        state.holding.update(holding)
+        fresh = FactMonitor(bindings, state.arms, state.objects)  # asked for the first time
+        assert monitor.facts(state) == fresh.facts(state)
+        taken = {f"{arm}.{name}.taken" for arm, name in holding.items()}
+        free = {f"{arm}.hand.free" for arm in state.arms if arm not in holding}
+        hand = {f for f in monitor.facts(state) if f.endswith((".taken", ".hand.free"))}
+        assert hand == taken | free
