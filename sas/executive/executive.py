@@ -93,9 +93,9 @@ class Executive:
         #: One row per object (NaN: not seen yet), and a last row that stays NaN: the row that
         #: the index NONE (-1) of a slot without a target takes.
         self._objects_m = np.full((len(self.objects) + 1, 3), np.nan)
-        #: The names of the last positions read, and their rows (see :func:`_position_rows`).
-        self._moved_names: tuple[str, ...] = ()
-        self._moved_rows = _position_rows((), {}, {})
+        #: The rows of each run of moved names read so far (see :func:`_position_rows`): a
+        #: world moves a few runs of names (the hands; a hand and what it carries) again and again.
+        self._rows_of: dict[tuple[str, ...], PositionRows] = {}
         #: Per behaviour slot, its target's position (NaN: no target or not seen yet), and the
         #: (table layout, object moves) it was worked out for.
         self._targets_m = np.zeros((0, 3))
@@ -192,13 +192,13 @@ class Executive:
             cycle=number,
             time_s=inputs.time_s,
             inputs=inputs,
-            allocated=tuple(Allocation(*a) for a in events.allocated),
+            allocated=tuple(Allocation(*a) for a in events.allocated) if events.allocated else (),
             deallocated=tuple(events.deallocated),
             decisions=tuple(decisions),
             started=tuple(started),
             stopped=tuple(stopped),
             ended=tuple(ended),
-            retired=tuple(Retired(*r) for r in events.retired),
+            retired=tuple(Retired(*r) for r in events.retired) if events.retired else (),
             failed=tuple(events.failed),
             outcome=self.outcome,
         )
@@ -208,8 +208,10 @@ class Executive:
     def _read_world(self) -> tuple[CycleInputs, list[Ended]]:
         world = self.world
         time_s = world.time_s()
-        cues = tuple(self._cues)
-        self._cues.clear()
+        cues: tuple[tuple[int | str, float], ...] = ()
+        if self._cues:
+            cues = tuple(self._cues)
+            self._cues.clear()
         for target, factor in cues:
             if isinstance(target, int):
                 if target in self.wm:
@@ -217,27 +219,24 @@ class Executive:
             else:
                 self.alive.cue(target, factor)
         changes = world.changes()
-        added = tuple(sorted(changes.facts_added))
-        removed = tuple(sorted(changes.facts_removed))
-        self.alive.apply_facts(added, removed)
-        for fact in removed:
-            taken = self._hand_fact(fact)
-            if taken is not None:
-                self._in_hand.pop(taken[1], None)
-        for fact in added:
-            taken = self._hand_fact(fact)
-            if taken is not None:
-                self._in_hand[taken[1]] = taken[0]
+        added: tuple[str, ...] = ()
+        removed: tuple[str, ...] = ()
+        if changes.facts_added or changes.facts_removed:  # most cycles only move
+            added = tuple(sorted(changes.facts_added))
+            removed = tuple(sorted(changes.facts_removed))
+            self._read_facts(added, removed)
         positions = self._read_positions(changes.positions_m)
-        ended: list[Ended] = []
-        statuses: list[tuple[str, BehaviourStatus, str]] = []
-        released: set[int] = set()
         status_of, still = world.status, BehaviourStatus.RUNNING
         stopped = [
             (self._arm_order[arm], arm, node_id, status)
             for arm, node_id in self._running.items()
             if (status := status_of(arm)) is not still
         ]
+        if not stopped:  # most cycles: every behaviour still runs
+            return CycleInputs(time_s, added, removed, positions, (), cues), []
+        ended: list[Ended] = []
+        statuses: list[tuple[str, BehaviourStatus, str]] = []
+        released: set[int] = set()
         for _, arm, node_id, status in sorted(stopped):
             reason = world.failure_reason(arm) if status is BehaviourStatus.FAILURE else ""
             statuses.append((arm, status, reason))
@@ -259,6 +258,18 @@ class Executive:
         inputs = CycleInputs(time_s, added, removed, positions, tuple(statuses), cues)
         return inputs, ended
 
+    def _read_facts(self, added: tuple[str, ...], removed: tuple[str, ...]) -> None:
+        """Hand changed facts to alive, and keep which hand holds which object."""
+        self.alive.apply_facts(added, removed)
+        for fact in removed:
+            taken = self._hand_fact(fact)
+            if taken is not None:
+                self._in_hand.pop(taken[1], None)
+        for fact in added:
+            taken = self._hand_fact(fact)
+            if taken is not None:
+                self._in_hand[taken[1]] = taken[0]
+
     def _hand_fact(self, fact: str) -> tuple[str, str] | None:
         """(arm, object) of a fact saying one of this run's arms holds one of its objects (the
         world's :attr:`~sas.world.protocol.World.hand_facts`, e.g. ``left.tomato.taken``)."""
@@ -273,10 +284,10 @@ class Executive:
         if not moved:
             return {}
         names = tuple(moved)
-        if names != self._moved_names:  # a world moves the same names cycle after cycle
-            self._moved_names = names
-            self._moved_rows = _position_rows(names, self._arm_order, self._object_index)
-        hand_rows, hand_picks, object_rows, object_picks = self._moved_rows
+        rows = self._rows_of.get(names)
+        if rows is None:
+            rows = self._rows_of[names] = _position_rows(names, self._arm_order, self._object_index)
+        hand_rows, hand_picks, object_rows, object_picks = rows
         positions = list(moved.values())
         if hand_picks:
             hands = positions if len(hand_picks) == len(positions) else _pick(positions, hand_picks)

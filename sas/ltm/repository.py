@@ -166,6 +166,7 @@ class LTM:
         for primitive in self.primitives:
             head = _rename_head(primitive.task, variable_names(primitive.task))
             self._primitive_index.add(primitive.task, (primitive, head))
+        self._primitive_of: dict[Term, Primitive | None] = {}
 
     @staticmethod
     def _prepare(schema: Schema) -> _Prepared:
@@ -226,7 +227,18 @@ class LTM:
         return methods[0].body if methods else ()
 
     def primitive(self, task: Term) -> Primitive | None:
-        """The first primitive whose task unifies with ``task``, with the bindings applied."""
+        """The first primitive whose task unifies with ``task``, with the bindings applied.
+
+        Kept per task: allocation asks for the same tasks several times (is it concrete, its
+        arms, its objects, its spec), and a learned LTM has many primitives of one functor
+        (``segment/2``) to unify with."""
+        if task in self._primitive_of:
+            return self._primitive_of[task]
+        found = self._find_primitive(task)
+        self._primitive_of[task] = found
+        return found
+
+    def _find_primitive(self, task: Term) -> Primitive | None:
         for primitive, head in self._primitive_index.candidates(task):
             unifier = unify(head, task)
             if unifier is not None:

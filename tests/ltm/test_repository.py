@@ -134,6 +134,28 @@ def test_concrete_leaves_arms_and_objects() -> None:
     bound = ltm.primitive(parse_task("seg(right,oil,2)"))
     assert bound is not None and (bound.arm, bound.target) == (Const("right"), Const("oil"))
     assert ltm.primitive(parse_task("seg(left,tomato,3)")) is None
+
+
+def test_a_primitive_kept_per_task_is_the_one_looked_up_afresh() -> None:
+    """LTM.primitive keeps its answer per task; a fresh look-up of each task (ground, with
+    variables, none matching) gives the same, and asking again changes nothing."""
+    ltm = ltm_from_text(
+        BASE + 'primitive(seg(left,tomato,1), noa, left, tomato, "add_tomato/1").\n'
+        'primitive(seg(A,O,2), grasp, A, O, "grasp").\n'
+    )
+    tasks = [
+        parse_task(text)
+        for text in ("seg(left,tomato,1)", "seg(right,oil,2)", "seg(A,O,2)", "seg(A,O,N)")
+    ] + [parse_task("seg(left,tomato,3)"), parse_task("subtask(left,pour,oil)")]
+    kept = [ltm.primitive(task) for task in tasks]
+    assert kept[0] is not None and kept[-1] is None
+    fresh = ltm_from_text(
+        BASE + 'primitive(seg(left,tomato,1), noa, left, tomato, "add_tomato/1").\n'
+        'primitive(seg(A,O,2), grasp, A, O, "grasp").\n'
+    )
+    for task, primitive in zip(tasks, kept, strict=True):
+        assert ltm.primitive(task) is primitive
+        assert fresh._find_primitive(task) == primitive
     assert ltm.arms == ("left", "right") and ltm.objects == ("pizza", "tomato", "oil")
 
 
