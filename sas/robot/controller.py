@@ -58,8 +58,34 @@ class Coupling:
     def follower_pose(self, leader_m: FloatArray, leader_rotation: FloatArray) -> HandTarget:
         """The follower's pose when the leader's hand is at ``leader_m``, ``leader_rotation``."""
         return HandTarget(
-            leader_m + leader_rotation @ self.position_m, leader_rotation @ self.rotation
+            leader_m + leader_rotation.dot(self.position_m), leader_rotation.dot(self.rotation)
         )
+
+
+def _same(a: FloatArray, b: FloatArray) -> bool:
+    """Whether two positions or rotations are equal: at once when they are one array (a ramp
+    that has arrived commands its goal's own position), else number by number."""
+    return a is b or a.tolist() == b.tolist()
+
+
+def _same_goals(goals: Mapping[str, HandTarget], others: Mapping[str, HandTarget]) -> bool:
+    """Whether two sets of goals are the same arms at the same poses. Asked every control
+    period, and a goal being played differs in its first numbers: compared arm by arm, up to
+    the first difference, rather than as two tuples of every number."""
+    if goals.keys() != others.keys():
+        return False
+    for arm, goal in goals.items():
+        other = others[arm]
+        if goal is other:
+            continue
+        if not _same(goal.position_m, other.position_m):
+            return False
+        if goal.rotation is None or other.rotation is None:
+            if goal.rotation is not other.rotation:
+                return False
+        elif not _same(goal.rotation, other.rotation):
+            return False
+    return True
 
 
 class SimulatedRobot(Protocol):
@@ -118,7 +144,7 @@ class WholeBodyController:
         self.ik = WholeBodyIK(self.robot, ik_settings)
         self.joint_map = JointMap.build(self.robot, sim.model)
         self.q_command: FloatArray = self.joint_map.pin_q(sim.data)
-        self._driven = self.ik.active_indices(sim.robot.arm_names)
+        self._actuation = self.joint_map.actuation(self.ik.active_indices(sim.robot.arm_names))
         self._goals: dict[str, HandTarget] = {}
         self._commanded: dict[str, HandTarget] = {}
         self._holds = {arm: self._current_pose(arm) for arm in sim.robot.arm_names}
@@ -128,7 +154,8 @@ class WholeBodyController:
         #: The last watched update's error, or its command and goals to work it out from.
         self._last: float | tuple[FloatArray, dict[str, HandTarget]] = math.inf
         self._unplannable: tuple[float, ...] | None = None
-        self._watched: tuple[float, ...] | None = None
+        #: The goals of the last watched update (goals are never changed in place).
+        self._watched: dict[str, HandTarget] | None = None
         timestep = float(sim.model.opt.timestep)
         self.substeps = max(1, round(self.settings.control_period_s / timestep))
 
@@ -136,16 +163,17 @@ class WholeBodyController:
         self, arm: str, position_m: FloatArray, rotation: FloatArray | None = None
     ) -> None:
         """Make ``arm`` go to ``position_m`` (3,) m with hand ``rotation`` (3, 3) or any."""
-        self.sim.robot.arm(arm)
-        position = np.asarray(position_m, dtype=np.float64)
+        if arm not in self._holds:  # every arm has a hold pose: only an unknown one has none
+            self.sim.robot.arm(arm)
+        position = np.array(position_m, dtype=np.float64)  # its own: goals never change in place
         if position.shape != (3,) or not all(map(math.isfinite, position.tolist())):
             raise InputError(
                 f"target position of {arm} must be 3 finite numbers, not {position_m!r}"
             )
         matrix = None
         if rotation is not None:
-            matrix = np.asarray(rotation, dtype=np.float64)
-            if matrix.shape != (3, 3) or float(np.abs(matrix.T @ matrix - _IDENTITY).max()) > 1e-6:
+            matrix = np.array(rotation, dtype=np.float64)
+            if matrix.shape != (3, 3) or np.abs(matrix.T.dot(matrix) - _IDENTITY).max() > 1e-6:
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)
@@ -208,7 +236,7 @@ class WholeBodyController:
             self._commanded.update({arm: self._ramp(arm) for arm in self._goals})
             for _ in range(self.settings.iterations_per_update):
                 self.q_command = self.ik.step(self.q_command, self._tasks())
-        self.joint_map.set_ctrl(self.sim.data, self.q_command, self._driven)
+        self._actuation.send(self.sim.data, self.q_command)
         if self._plan is None and not self._couplings:
             self._watch_for_stall()
 
@@ -244,12 +272,13 @@ class WholeBodyController:
         they are, so the update is kept and its error worked out only if the next one
         compares with it (the same error, later: a quarter of the control step saved)."""
         ramps_done = all(
-            self._commanded[arm].position_m.tolist() == goal.position_m.tolist()
+            _same(self._commanded[arm].position_m, goal.position_m)
             for arm, goal in self._goals.items()
         )
-        goal = self._goal_key()
-        moved, self._watched = goal != self._watched, goal
-        last, self._last = self._last, (self.q_command, dict(self._goals))
+        watched = self._watched
+        moved = watched is None or not _same_goals(self._goals, watched)
+        self._watched = dict(self._goals)
+        last, self._last = self._last, (self.q_command, self._watched)
         if not ramps_done or moved:
             self._stalled = 0
             return
@@ -309,9 +338,9 @@ class WholeBodyController:
         if goal.rotation is None:
             return HandTarget(position, None)
         start = current.rotation if current.rotation is not None else goal.rotation
-        rotation_vector = pin.log3(start.T @ goal.rotation)
+        rotation_vector = pin.log3(start.T.dot(goal.rotation))
         angle = norm(rotation_vector)
         turn = self.settings.max_angular_speed_rad_s * period
         if angle > turn:
             rotation_vector = rotation_vector * (turn / angle)
-        return HandTarget(position, start @ pin.exp3(rotation_vector))
+        return HandTarget(position, start.dot(pin.exp3(rotation_vector)))

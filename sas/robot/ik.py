@@ -48,6 +48,10 @@ from sas.robot.tasks.joint_range import JointRangeTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
 from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 
+# The step runs every control period, so its products are written ``a.dot(b)``: the BLAS call
+# of ``a @ b`` with the same numbers (tests/robot/test_ik_fast_paths.py checks the shapes used
+# here), at half the dispatch cost of the matmul ufunc on these small matrices.
+
 #: Damping of the null-space projector: tiny, only to keep it finite at singularities.
 _PROJECTOR_DAMPING = 1e-4
 
@@ -207,7 +211,7 @@ class WholeBodyIK:
             free = ~saturated
             step = self._dls_step(
                 jacobian * free,
-                error - jacobian @ saturated_step,
+                error - jacobian.dot(saturated_step),
                 constraints * free,
                 preferences * free,
                 locked_rows * free,
@@ -232,7 +236,7 @@ class WholeBodyIK:
         """``J# e + N1 v_c + N2 v_p`` for a stacked ``jacobian`` (m, n), ``error`` (m,), the
         constraint tasks' velocity ``v_c`` and the preferences' ``v_p`` (n,): ``N1`` projects
         onto the null space of ``J``, ``N2`` onto that of ``J`` and the ``locked`` rows (k, n)."""
-        gram = jacobian @ jacobian.T
+        gram = jacobian.dot(jacobian.T)
         # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
         # One batched solve gives the damped inverse and the (nearly) undamped one of the
         # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
@@ -241,13 +245,13 @@ class WholeBodyIK:
         solved = _solve(systems, jacobian[np.newaxis])  # J broadcast over both
         pseudo_inverse, exact_inverse = solved[0].T, solved[1].T
         size = len(constraints)
-        first = _identity(size) - exact_inverse @ jacobian
-        step: FloatArray = pseudo_inverse @ error + first @ (constraints + preferences)
+        first = _identity(size) - exact_inverse.dot(jacobian)
+        step: FloatArray = pseudo_inverse.dot(error) + first.dot(constraints + preferences)
         if len(locked) and preferences.any():
             both = np.vstack([jacobian, locked])
-            inverse = _solve(both @ both.T + self._dampings(len(both))[1], both).T
-            second = _identity(size) - inverse @ both
-            step += (second - first) @ preferences
+            inverse = _solve(both.dot(both.T) + self._dampings(len(both))[1], both).T
+            second = _identity(size) - inverse.dot(both)
+            step += (second - first).dot(preferences)
         return step
 
     def _dampings(self, size: int) -> FloatArray:
@@ -359,7 +363,7 @@ class WholeBodyIK:
         linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
         if target.rotation is None:
             return linear, np.zeros(3)
-        angular = pin.log3(np.asarray(target.rotation) @ placement.rotation.T)
+        angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
         return linear, np.asarray(angular)
 
     def _stacked_task(
@@ -385,7 +389,7 @@ class WholeBodyIK:
                 blocks.append(jacobian[:3])
             else:
                 blocks.append(jacobian)
-                angular = pin.log3(np.asarray(target.rotation) @ placement.rotation.T)
+                angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
                 errors.append(_clip_norm(np.asarray(angular), self.settings.max_step_rad))
         return np.concatenate(blocks)[:, state.active], np.concatenate(errors)
 

@@ -67,9 +67,9 @@ class KinematicState:
     def point_jacobian(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
         """Linear Jacobian (3, n_active) of a point fixed in a frame (``offset_m`` in its axes)."""
         jacobian = self.jacobian(frame_id)
-        x, y, z = self.robot.data.oMf[frame_id].rotation @ offset_m
+        x, y, z = self.robot.data.oMf[frame_id].rotation.dot(offset_m)
         lever_cross = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-        return np.asarray(jacobian[:3] - lever_cross @ jacobian[3:])
+        return np.asarray(jacobian[:3] - lever_cross.dot(jacobian[3:]))
 
     def jacobian(self, frame_id: int) -> FloatArray:
         """Jacobian (6, n_active) of a frame: linear rows first, then angular."""

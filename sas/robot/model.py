@@ -127,11 +127,24 @@ class JointMap:
         """Write a Pinocchio configuration into MuJoCo's ``qpos``."""
         mj_data.qpos[self.qpos_address] = q
 
-    def set_ctrl(self, mj_data: mujoco.MjData, q: FloatArray, indices: IntArray) -> None:
-        """Send position targets ``q[indices]`` to the actuators of those coordinates."""
+    def actuation(self, indices: IntArray) -> Actuation:
+        """The actuators of coordinates ``indices`` and the coordinates that have one."""
         actuators = self.actuator[indices]
         driven = actuators >= 0
-        mj_data.ctrl[actuators[driven]] = q[indices[driven]]
+        return Actuation(actuators=actuators[driven], coordinates=indices[driven])
+
+
+@dataclass(frozen=True)
+class Actuation:
+    """Position actuators ``actuators`` driving Pinocchio coordinates ``coordinates``, matched
+    once: the controller sends its command through them every control period."""
+
+    actuators: IntArray
+    coordinates: IntArray
+
+    def send(self, mj_data: mujoco.MjData, q: FloatArray) -> None:
+        """Send the position targets ``q[coordinates]`` to their actuators."""
+        mj_data.ctrl[self.actuators] = q[self.coordinates]
 
 
 def joint_order_mismatches(robot: RobotModel, mj_model: mujoco.MjModel) -> list[str]:

@@ -201,3 +201,29 @@ def test_the_stall_watch_works_out_errors_only_for_a_goal_that_holds() -> None:
     added = np.diff([0, *counts]).tolist()
     first = added.index(2)  # the first update that counts also works out the one before it
     assert set(added[:first]) == {0} and set(added[first + 1 :]) == {1}, added
+
+
+def test_a_goal_sent_anew_with_the_same_numbers_holds() -> None:
+    """The stall watch compares goals by their numbers, not by the arrays that carry them:
+    a goal sent every period as fresh arrays of one pose holds (its errors are worked out),
+    while the slightest change of one number is a goal that moves."""
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    asked: list[int] = []
+    errors = controller.ik.errors
+    controller.ik.errors = lambda q, targets: asked.append(1) or errors(q, targets)  # type: ignore[method-assign]
+    position, rotation = _carry_goal(3.0)
+    for _ in range(200):  # the ramp arrives, then the same pose sent anew holds
+        controller.set_target("right", position.copy(), rotation.copy())
+        controller.step()
+        kitchen.step(controller.substeps)
+    held = len(asked)
+    assert held > 0
+    for step in range(20):  # one rotation number off by one ulp each period: moving
+        turned = rotation.copy()
+        if step % 2 == 0:  # off, back, off, ...: every period differs from the one before
+            turned[0, 0] = np.nextafter(turned[0, 0], 2.0)
+        controller.set_target("right", position.copy(), turned)
+        controller.step()
+        kitchen.step(controller.substeps)
+    assert len(asked) == held

@@ -68,3 +68,32 @@ def test_stacked_task_is_each_hands_rows_and_clipped_errors(
             errors.append(_clip_norm(angular, ik.settings.max_step_rad))
     assert np.array_equal(jacobian, np.concatenate(rows))
     assert np.array_equal(error, np.concatenate(errors))
+
+
+@settings(max_examples=40)
+@given(seed=st.integers(0, 2**32 - 1), rows=st.sampled_from([3, 6, 9, 12, 13, 14]))
+def test_dot_is_matmul_bit_for_bit_on_the_shapes_of_the_ik(seed: int, rows: int) -> None:
+    """``a.dot(b)`` stands for ``a @ b`` in the IK and the controller: the same numbers for
+    stacked Jacobians and their transposes, inverses (transposed views), vectors and 3x3
+    rotations (Pinocchio hands those out in Fortran order)."""
+    rng = np.random.default_rng(seed)
+    jacobian = rng.normal(size=(rows, 16))
+    inverse = rng.normal(size=(rows, 16)).T  # a transposed view, as solve's result is used
+    square = rng.normal(size=(16, 16))
+    error, velocity = rng.normal(size=rows), rng.normal(size=16)
+    rotation = np.asfortranarray(pin.exp3(rng.normal(size=3)))
+    other, offset = pin.exp3(rng.normal(size=3)), rng.normal(size=3)
+    pairs = [
+        (jacobian, jacobian.T),
+        (inverse, jacobian),
+        (inverse, error),
+        (square, velocity),
+        (error, jacobian),
+        (velocity, velocity),
+        (rotation, offset),
+        (rotation.T, other),
+        (other, rotation.T),
+        (rotation, other),
+    ]
+    for a, b in pairs:
+        assert np.array_equal(a.dot(b), a @ b), (a.shape, b.shape)

@@ -63,8 +63,8 @@ class ElbowSphereTask:
             if center_jacobian is None:
                 center_jacobian = state.point_jacobian(self.center_frame, self._offset)
             relative = state.jacobian(frame)[:3] - center_jacobian
-            row = normal @ relative
-            velocity += row * (self.gain * depth / max(float(row @ row), 1e-6))
+            row = normal.dot(relative)
+            velocity += row * (self.gain * depth / max(float(row.dot(row)), 1e-6))
         return velocity
 
     def violations(self, state: KinematicState, arms: tuple[str, ...]) -> tuple[TaskViolation, ...]:
