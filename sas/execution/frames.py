@@ -80,7 +80,7 @@ class SegmentFrame:
 
     def moved_to(self, origin_m: FloatArray) -> SegmentFrame:
         """The same frame at a new origin (the object moved)."""
-        return SegmentFrame(np.asarray(origin_m, dtype=np.float64).copy(), self.yaw_rad)
+        return SegmentFrame(np.array(origin_m, dtype=np.float64), self.yaw_rad)
 
     def to_local(self, position_m: FloatArray) -> FloatArray:
         """A world position (3,) as the taught local offset ``Rz(-Δψ) (p - o)``."""

@@ -71,7 +71,8 @@ class SharedAreaSettings:
 
 @dataclass(frozen=True)
 class Spot:
-    """A shared object's space: its position now (``position_m()``, (3,) m) and radius (m)."""
+    """A shared object's space: its position now (``position_m()``, (3,) m, read at once and
+    never kept: it may be the physics' own row) and radius (m)."""
 
     name: str
     position_m: Callable[[], FloatArray]

@@ -127,7 +127,8 @@ class KitchenPlant:
         running = self._behaviours.get(behaviour.spec.arm)
         if running is not None and running.spec.followers:
             return None
-        hand_m = self.measured_hand_position(behaviour.spec.arm)
+        # the hand's row of the physics' positions in place: the shared area only compares it
+        hand_m = self.kitchen.data.xpos[self._hand_body[behaviour.spec.arm]]
         return self.shared_area.blocker(behaviour, target_m, hand_m)
 
     def set_hand_target(self, arm: str, position_m: FloatArray, rotation: FloatArray) -> None:

@@ -311,8 +311,11 @@ class MujocoWorld(KitchenPlant):
     def _shared_spots(self) -> list[Spot]:
         """The objects standing in a shared work area now, each with its footprint radius."""
         shared = self.work_areas.shared() if self.work_areas is not None else ()
+        # a spot reads its object's row of the physics' positions in place (asked several
+        # times every control period, never kept)
+        xpos = self.kitchen.data.xpos
         return [
-            Spot(name, partial(self.object_position, name), radius)
+            Spot(name, partial(xpos.__getitem__, self._object_body[name]), radius)
             for name, radius in (
                 (o.name, o.footprint_radius_m) for o in self.kitchen.scene.objects.values()
             )
