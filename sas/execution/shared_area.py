@@ -148,7 +148,11 @@ class SharedArea:
     def enters(self, target_m: FloatArray) -> bool:
         """Whether a segment with its target at ``target_m`` (3,) enters a spot."""
         margin = self.settings.near_margin_m
-        return any(s.covers(target_m, margin) for s in self.spots)
+        # a loop, not any(): asked every control period, where the generator costs most
+        for spot in self.spots:  # noqa: SIM110
+            if spot.covers(target_m, margin):
+                return True
+        return False
 
     def blocker(self, behaviour: Behaviour, target_m: FloatArray, hand_m: FloatArray) -> str | None:
         """The arm that keeps ``behaviour`` (target at ``target_m`` (3,), its hand at ``hand_m``

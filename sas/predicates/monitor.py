@@ -156,9 +156,8 @@ class FactMonitor:
             if holding != self._holding:
                 self._holding = holding
                 self._holding_true = self._test(self._by_holding, state)
-        return self._test(self._instant, state).union(
-            self._holding_true, self._sampled_true, self._true
-        )
+        instant = self._test(self._instant, state) if self._instant else frozenset()
+        return instant.union(self._holding_true, self._sampled_true, self._true)
 
     @staticmethod
     def _test(items: tuple[_Untimed, ...], state: PhysicalState) -> frozenset[str]:

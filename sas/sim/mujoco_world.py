@@ -208,7 +208,10 @@ class MujocoWorld(KitchenPlant):
         # compared as Python floats (the same comparison, without two more tiny arrays)
         lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
         tolerance = self.settings.position_tolerance_m
-        moved_rows = [k for k, length in enumerate(lengths) if length > tolerance]
+        moved_rows: list[int] = []
+        for k, length in enumerate(lengths):
+            if length > tolerance:
+                moved_rows.append(k)
         moved: dict[str, np.ndarray] = {}
         if moved_rows:
             self._reported_m[moved_rows] = now[moved_rows]
@@ -329,7 +332,13 @@ class MujocoWorld(KitchenPlant):
         self.kitchen.step(self.controller.substeps)
         self.contacts.update(self.kitchen.data)
         now = self.time_s()
-        for behaviour in {id(b): b for b in self._behaviours.values()}.values():
+        # a two-arm behaviour is on both its arms: ticked once (loops, not comprehensions:
+        # a comprehension's frame costs more than the work here, every control step)
+        ticked: set[int] = set()
+        for behaviour in list(self._behaviours.values()):
+            if id(behaviour) in ticked:
+                continue
+            ticked.add(id(behaviour))
             if behaviour.status is BehaviourStatus.RUNNING:
                 behaviour.tick(now)
         for observer in self._observers:
