@@ -41,6 +41,9 @@ class KinematicState:
         )
         self._jacobians_ready = False
         pin.framesForwardKinematics(robot.model, robot.data, q)
+        #: Pinocchio's frame placements, read in place (a reference, not a copy: asking the
+        #: data for them costs as much as reading one, and a period reads several).
+        self._placements = robot.data.oMf
 
     def column(self, q_index: int) -> int | None:
         """Column of coordinate ``q_index`` among the active ones, ``None`` if it is fixed."""
@@ -48,26 +51,25 @@ class KinematicState:
 
     def position(self, frame_id: int) -> FloatArray:
         """World position (3,) m of a frame."""
-        return np.array(self.robot.data.oMf[frame_id].translation)
+        return np.array(self._placements[frame_id].translation)
 
     def rotation(self, frame_id: int) -> FloatArray:
         """World rotation (3, 3) of a frame."""
-        return np.array(self.robot.data.oMf[frame_id].rotation)
+        return np.array(self._placements[frame_id].rotation)
 
     def placement(self, frame_id: int) -> pin.SE3:
         """Pinocchio's own world placement of a frame, not a copy: it changes with the next
         state, so read it at once (the IK's hand errors, asked every control period)."""
-        return self.robot.data.oMf[frame_id]
+        return self._placements[frame_id]
 
     def point(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
         """World position (3,) m of a point given in a frame's coordinates."""
-        placement = self.robot.data.oMf[frame_id]
-        return np.array(placement.act(offset_m))
+        return np.asarray(self._placements[frame_id].act(offset_m))  # a new array already
 
     def point_jacobian(self, frame_id: int, offset_m: FloatArray) -> FloatArray:
         """Linear Jacobian (3, n_active) of a point fixed in a frame (``offset_m`` in its axes)."""
         jacobian = self.jacobian(frame_id)
-        x, y, z = self.robot.data.oMf[frame_id].rotation.dot(offset_m)
+        x, y, z = self._placements[frame_id].rotation.dot(offset_m)
         lever_cross = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
         return np.asarray(jacobian[:3] - lever_cross.dot(jacobian[3:]))
 
