@@ -173,7 +173,8 @@ class WholeBodyController:
         matrix = None
         if rotation is not None:
             matrix = np.array(rotation, dtype=np.float64)
-            if matrix.shape != (3, 3) or np.abs(matrix.T.dot(matrix) - _IDENTITY).max() > 1e-6:
+            # "not <=": a NaN anywhere fails the test (it passed "> 1e-6" and reached the IK)
+            if matrix.shape != (3, 3) or not np.abs(matrix.T.dot(matrix) - _IDENTITY).max() <= 1e-6:
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)

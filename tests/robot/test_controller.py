@@ -95,7 +95,12 @@ def test_unreachable_target_is_reported_not_converged() -> None:
 
 @pytest.mark.parametrize(
     ("position", "rotation"),
-    [(np.zeros(2), None), (np.array([0.4, np.nan, 1.0]), None), (np.zeros(3), np.ones((3, 3)))],
+    [
+        (np.zeros(2), None),
+        (np.array([0.4, np.nan, 1.0]), None),
+        (np.zeros(3), np.ones((3, 3))),
+        (np.zeros(3), np.diag([1.0, np.nan, 1.0])),
+    ],
 )
 def test_bad_targets_are_refused(position: np.ndarray, rotation: np.ndarray | None) -> None:
     kitchen = KitchenSim.build(seed=0)
