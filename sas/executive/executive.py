@@ -18,8 +18,10 @@
 
 A cycle is a function of the WM and what it read, so a trace of the inputs replays it exactly
 (:mod:`sas.trace`). When nothing changed, steps 3 and 4 are skipped: their result could not
-differ. So is step 4 when it last found no free candidate and neither the candidates, the arms'
-holders nor the table's slots changed since: it would find none again and record nothing.
+differ. So is step 4 when it last started nothing without preemption (no candidate's arm was
+free, or every such candidate waited for a held object) and neither the candidates, the arms'
+holders, the table's slots nor the facts changed since: it would start nothing again and record
+nothing. σ, λ and e are worked out only when read (:meth:`BehaviourTable.defer_attention`).
 
 Longer than 400 lines on purpose: the four steps of one cycle read top to bottom in the
 paper's order, and they share the executive's per-cycle state (what was read, the slots of the
@@ -110,9 +112,11 @@ class Executive:
         #: Per arm (declaration order), the node id of its running behaviour or NONE.
         self._busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
         self._holds = 0  # changes of _busy
-        #: (table layout, candidate writes, arm holds) when contention last found no free
-        #: candidate: until one of them changes it would find none again and record nothing.
-        self._none_free_for: tuple[int, int, int] | None = None
+        self._fact_reads = 0  # cycles that read changed facts
+        #: (table layout, candidate writes, arm holds, fact reads) when contention last started
+        #: nothing without preemption: until one of them changes it would start nothing again
+        #: and record nothing (see :meth:`_contend`).
+        self._idle_for: tuple[int, int, int, int] | None = None
         self._last_wait: dict[int, tuple[object, ...]] = {}
         self._cues: list[tuple[int | str, float]] = []
         self._cycle = 0
@@ -225,6 +229,7 @@ class Executive:
             added = tuple(sorted(changes.facts_added))
             removed = tuple(sorted(changes.facts_removed))
             self._read_facts(added, removed)
+            self._fact_reads += 1
         positions = self._read_positions(changes.positions_m)
         status_of, still = world.status, BehaviourStatus.RUNNING
         stopped = [
@@ -348,9 +353,19 @@ class Executive:
     # ------------------------------------------------------------------- contention
 
     def _contend(self) -> tuple[list[Decision], list[BehaviourSpec], list[Ended]]:
+        """Winner-takes-all among the candidates whose arm is free, then preemption.
+
+        Skipped while nothing it reads changed since it last started nothing without preemption
+        (no candidate's arm was free, or every such candidate waited for a held or promised
+        object): the same candidates would wait for the same resources, whatever their
+        emphasis (none wins, so each waits for the first of its resources that is held), and
+        the look-ahead would promise nothing new; no decision would be new. What it reads:
+        the table's slots and candidates, the arms' holders (and so the running behaviours'
+        resources and the instance commitments), and the facts (objects in hands; the WM and
+        the promises change only with them, an ending or a start)."""
         table = self.wm.table
-        read = (table.layout, table.competing, self._holds)
-        if read == self._none_free_for:
+        read = (table.layout, table.competing, self._holds, self._fact_reads)
+        if read == self._idle_for:
             return [], [], []
         # Per slot, the behaviour running on its arm if it is a candidate, else NONE
         blocker = np.where(table.candidate, self._busy.take(table.arm), NONE)
@@ -358,9 +373,8 @@ class Executive:
         free = np.flatnonzero(table.candidate & (blocker == NONE))
         if free.size == 0 and (not self.config.preemption or not table.candidate.any()):
             self._last_wait.clear()  # no free candidate: none wins, none waits for an object
-            self._none_free_for = read
+            self._idle_for = read
             return decisions, [], []
-        self._none_free_for = None
         competing = table.candidate.copy() if self.config.preemption else None
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
         self._look_ahead(candidates)
@@ -392,6 +406,7 @@ class Executive:
                 decisions.append(decision)
                 stopped += ended
                 started.append(self._start(preemption.candidate.node_id))
+        self._idle_for = read if not started and competing is None else None
         return decisions, started, stopped
 
     def _look_ahead(self, candidates: list[Candidate]) -> None:

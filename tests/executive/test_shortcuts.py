@@ -47,7 +47,7 @@ class EveryCycle(Executive):
     attention worked out as soon as it is due, not when read."""
 
     def _contend(self) -> Contended:
-        self._none_free_for = None
+        self._idle_for = None
         return super()._contend()
 
     def _attend(self) -> None:
@@ -149,3 +149,32 @@ def test_deferred_attention_is_that_of_the_cycle_that_deferred_it() -> None:
     assert lazy.stimulus[0] != 1.0  # the left hand is off its cup
     for column in ("stimulus", "period_s", "emphasis"):
         assert getattr(lazy, column)[:end].tolist() == getattr(eager, column)[:end].tolist()
+
+
+IN_THE_OTHER_HAND = """
+arms left, right.
+objects cup.
+schema(job, <(work(right,cup), true)>, cup.finished).
+schema(work(A,O), <>, O.finished).
+"""
+
+
+def test_a_behaviour_waiting_for_an_object_in_the_other_hand_is_not_decided_again() -> None:
+    """Its arm is free, so it is a free candidate; while only the hands move it would wait
+    for the same hand again, so contention does not look; once the hand lets go it starts."""
+    world = ScriptedWorld(("left", "right"), facts={"left.cup.taken"})
+    executive = Counted(ltm_from_text(IN_THE_OTHER_HAND, "test.schema"), world)
+    first = executive.cycle()
+    assert [d.reason for d in first.decisions] == [
+        "right: work(right,cup) waits: cup is in the left hand"
+    ]
+    looked = executive.looked
+    for x in (0.1, 0.2, 0.3):
+        world.move("left", (x, 0.0, 0.0))
+        world.move("right", (0.0, x, 0.0))
+        report = executive.cycle()
+        assert not report.decisions and not report.started
+    assert executive.looked == looked
+    world.set(remove={"left.cup.taken"})
+    assert [s.task for s in executive.cycle().started] == ["work(right,cup)"]
+    assert executive.looked == looked + 1
