@@ -239,6 +239,10 @@ def poured_onto(state: PhysicalState, of: Mapping[str, str], params: Params) -> 
     if name == target or holder(state, name) is None:
         return False
     rotation = state.rotation(name)
+    # the tilt first: one entry of the rotation, and a held bottle is upright most of the time
+    tilt = float(np.arccos(min(max(float(rotation[2, 2]), -1.0), 1.0)))
+    if not tilt >= np.deg2rad(_number(params, "tilt_deg")):
+        return False
     axis = rotation[:, 2]
     spout_m = params["spout_m"]
     if spout_m is None:
@@ -250,10 +254,7 @@ def poured_onto(state: PhysicalState, of: Mapping[str, str], params: Params) -> 
         over = state.geometry(target).covers(state.rotation(target).T @ (spout - base))
     else:
         over = length(spout[:2] - base[:2]) <= over_m
-    if not (over and spout[2] > base[2]):
-        return False
-    tilt = float(np.arccos(min(max(float(rotation[2, 2]), -1.0), 1.0)))
-    return bool(tilt >= np.deg2rad(_number(params, "tilt_deg")))
+    return bool(over and spout[2] > base[2])
 
 
 @register_predicate(
