@@ -184,8 +184,7 @@ class MujocoWorld(KitchenPlant):
         for name in held:
             places[self._object_index[name]] = self._taken_from[name]
         last = self._workable_known
-        tolerance = self.settings.position_tolerance_m
-        if last is None or last[0] != held or float(np.abs(places - last[1]).max()) > tolerance:
+        if last is None or last[0] != held or self._beyond_tolerance(places - last[1]):
             allowed = {
                 name: [arm for arm in self._arms if not self.work_areas.refusal(arm, name, where)]
                 for name, where in zip(self._object_body, places, strict=True)
@@ -193,6 +192,11 @@ class MujocoWorld(KitchenPlant):
             last = (held, places, workable_facts(allowed, self._arms))
             self._workable_known = last
         return last[2]
+
+    def _beyond_tolerance(self, offsets: FloatArray) -> bool:
+        """Whether any coordinate of ``offsets`` is beyond ``position_tolerance_m`` (in plain
+        floats: a few numbers, asked every control period)."""
+        return max(map(abs, offsets.ravel().tolist())) > self.settings.position_tolerance_m
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos
@@ -208,14 +212,12 @@ class MujocoWorld(KitchenPlant):
         # compared as Python floats (the same comparison, without two more tiny arrays)
         lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
         tolerance = self.settings.position_tolerance_m
-        moved_rows: list[int] = []
+        reported, names = self._reported_m, self._reported_names
+        moved: dict[str, np.ndarray] = {}
         for k, length in enumerate(lengths):
             if length > tolerance:
-                moved_rows.append(k)
-        moved: dict[str, np.ndarray] = {}
-        if moved_rows:
-            self._reported_m[moved_rows] = now[moved_rows]
-            moved = {self._reported_names[k]: now[k].copy() for k in moved_rows}
+                reported[k] = now[k]
+                moved[names[k]] = now[k].copy()
         facts = self._facts(now[len(self._arms) :])
         added, removed = facts - self._reported_facts, self._reported_facts - facts
         self._reported_facts = facts
