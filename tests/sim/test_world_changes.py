@@ -1,0 +1,68 @@
+"""What the MuJoCo world reports as changed, cycle by cycle, against the same worked out from
+scratch: every hand and object that moved beyond the tolerance since it was last reported (its
+position now), the facts that appeared and went, and the workable facts of where the objects
+stand now (also after an object was moved to the other arm's area)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sas.execution.withdrawal import Withdrawals
+from sas.resources import shipped_ltm
+from sas.scene import draw_positions, load_scene
+from sas.sim.kitchen import KitchenSim
+from sas.sim.mujoco_world import MujocoWorld
+from sas.sim.work_areas import WorkAreas
+from sas.world.workable import workable_facts
+
+PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
+ARMS = ("left", "right")
+
+
+def _facts_from_scratch(world: MujocoWorld, areas: WorkAreas) -> frozenset[str]:
+    """The physics' facts and the workable facts of every object where it stands (no hand
+    holds one here)."""
+    positions = world.positions()
+    allowed = {
+        name: [arm for arm in ARMS if not areas.refusal(arm, name, positions[name])]
+        for name in world.kitchen.objects
+    }
+    return world.kitchen.facts() | workable_facts(allowed, ARMS)
+
+
+def test_the_changes_are_what_moved_and_what_flipped_since_the_last_report() -> None:
+    kitchen = KitchenSim.build(draw_positions(PIZZA_SCENE, 0), seed=0)
+    areas = WorkAreas.of_scene(PIZZA_SCENE, ARMS)
+    world = MujocoWorld(kitchen, {}, ARMS, work_areas=areas)
+    world.withdrawals = Withdrawals(world, {})  # the hands are driven here
+    tolerance = world.settings.position_tolerance_m
+    for arm, target in zip(ARMS, ([0.40, 0.15, 1.05], [0.45, -0.10, 1.00]), strict=True):
+        world.set_hand_target(arm, np.array(target), world.commanded_hand_pose(arm)[1])
+    # the tomato to the middle of the other side's area, where the other arm works alone
+    side = 1.0 if kitchen.positions()["tomato"][1] < 0.0 else -1.0
+    reported: dict[str, np.ndarray] = {}
+    facts: frozenset[str] = frozenset()
+    flips = moves = 0
+    for step in range(150):
+        if step == 60:
+            world.move_object("tomato", np.array([0.45, side * 0.325, 0.0]))
+        world.advance(world.control_period_s)
+        changes = world.changes()
+        now = world.positions()
+        moved = {
+            name
+            for name, place in now.items()
+            if name not in reported or float(np.linalg.norm(place - reported[name])) > tolerance
+        }
+        assert set(changes.positions_m) == moved
+        for name in moved:
+            assert np.array_equal(changes.positions_m[name], now[name])
+            reported[name] = now[name]
+        expected = _facts_from_scratch(world, areas)
+        assert world.facts() == expected
+        assert changes.facts_added == expected - facts
+        assert changes.facts_removed == facts - expected
+        flips += bool(changes.facts_added or changes.facts_removed) and step > 0
+        moves += bool(moved) and step > 0
+        facts = expected
+    assert flips >= 1 and moves >= 10  # the tomato's workable facts flipped, the hands moved
