@@ -30,6 +30,7 @@ lists their violations at the result. An unreachable target ends after
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -378,19 +379,20 @@ class WholeBodyIK:
         one indexing (the same numbers as restricting each: it runs every control period)."""
         blocks: list[FloatArray] = []
         errors: list[FloatArray] = []
+        max_step_m, max_step_rad = self.settings.max_step_m, self.settings.max_step_rad
         for arm in arms:
             target = targets[arm]
             frame = self._hand_frame[arm]
             jacobian = state.full_jacobian(frame)
             placement = state.placement(frame)  # read at once, not copied
             linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
-            errors.append(_clip_norm(linear, self.settings.max_step_m))
+            errors.append(_clip_norm(linear, max_step_m))
             if target.rotation is None:
                 blocks.append(jacobian[:3])
             else:
                 blocks.append(jacobian)
                 angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
-                errors.append(_clip_norm(np.asarray(angular), self.settings.max_step_rad))
+                errors.append(_clip_norm(angular, max_step_rad))
         return np.concatenate(blocks)[:, state.active], np.concatenate(errors)
 
 
@@ -405,7 +407,8 @@ def _solve(systems: FloatArray, right: FloatArray) -> FloatArray:
 
 
 def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
-    length = norm(vector)
+    """``vector`` shortened to length ``limit`` if it is longer (:func:`norm`, inlined)."""
+    length = math.sqrt(float(vector.dot(vector)))
     return vector if length <= limit else vector * (limit / length)
 
 
