@@ -14,9 +14,10 @@
   local motion never changes once started, so it is generated once at the start by
   ``rollout`` at the control period (the same samples as stepping online, tested in
   :mod:`sas.primitives`; a vectorised DMP rollout costs less than a hundred steps) over the
-  demonstrated duration plus ``settle_horizon_s`` (a DMP reaches its goal asymptotically), then
-  read one sample per control period, the last one held after that (a primitive not yet within
-  ``goal_tolerance_m`` of its goal by then is generated on up to the segment's time limit). It
+  demonstrated duration plus ``settle_horizon_s`` (a DMP reaches its goal asymptotically) and
+  turned into the world's axes (the frame's yaw stays), then read one sample per control
+  period, the last one held after that (a primitive not yet within ``goal_tolerance_m`` of its
+  goal by then is generated on up to the segment's time limit). It
   succeeds when the primitive has converged (the demonstrated duration has passed, the DS
   state is within ``goal_tolerance_m`` of its goal, the real hand within ``hand_tolerance_m``
   and ``angle_tolerance_rad`` of its target); it fails when the hand cannot follow (further
@@ -93,6 +94,8 @@ class PrimitiveMotion(Behaviour):
         self._positions_m = np.zeros((1, 3))
         self._shaped_m = np.zeros((1, 3))
         self._rotations = np.eye(3)[None]
+        self._world_offsets_m = np.zeros((1, 3))
+        self._world_rotations = np.eye(3)[None]
         self._step = 0
         self._target_m = np.zeros(3)
         self._target_rotation = np.eye(3)
@@ -154,6 +157,13 @@ class PrimitiveMotion(Behaviour):
             )
         self.arch = Arch(start, goal.copy(), lift, lower)
         self._shaped_m = self.arch.apply_all(self._positions_m)
+        # the frame's yaw stays for the segment (only its origin follows the object), so each
+        # sample is turned into the world's axes here, R q and R R_k, once: one matrix product
+        # per sample in a stacked matmul, the same numbers as frame.to_world and
+        # frame.rotation_to_world of each sample (tests/execution/test_world_samples.py)
+        yaw = self.frame.rotation
+        self._world_offsets_m = np.matmul(yaw, self._shaped_m[:, :, None])[:, :, 0]
+        self._world_rotations = np.matmul(yaw, self._rotations)
         self._step = 0
         self.waited_s = 0.0
         # asked every control period; the primitive and the settings stay for the segment
@@ -261,8 +271,8 @@ class PrimitiveMotion(Behaviour):
 
     def _send(self) -> None:
         index = min(self._step, self._last)
-        self._target_m = self.frame.to_world(self._shaped_m[index])
-        self._target_rotation = self.frame.rotation_to_world(self._rotations[index])
+        self._target_m = self.frame.origin_m + self._world_offsets_m[index]
+        self._target_rotation = self._world_rotations[index]
         self.plant.set_hand_target(self.spec.arm, self._target_m, self._target_rotation)
 
 
