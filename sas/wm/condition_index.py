@@ -313,6 +313,18 @@ class ConditionIndex:
             truth = ((self._table >> mask) & np.uint64(1)).astype(bool)
             flipped: np.ndarray = np.flatnonzero(truth != self._truth)
             return flipped
-        slots = np.unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
+        slots = _sorted_unique(np.concatenate(touched)) if len(touched) > 1 else touched[0]
         truth = ((self._table[slots] >> mask[slots]) & np.uint64(1)).astype(bool)
         return slots[truth != self._truth[slots]]
+
+
+def _sorted_unique(slots: np.ndarray) -> np.ndarray:
+    """The distinct values of a fresh 1-d array (sorted in place), in order: ``np.unique``'s
+    result without its checks, and without the import of ``numpy.ma`` that its first call
+    costs (~30 ms, inside the first cycle that reads two changed facts)."""
+    slots.sort()
+    keep = np.empty(slots.shape, dtype=bool)
+    keep[:1] = True
+    np.not_equal(slots[1:], slots[:-1], out=keep[1:])
+    result: np.ndarray = slots[keep]
+    return result

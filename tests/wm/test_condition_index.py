@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -26,7 +27,7 @@ from sas.ltm import ltm_from_text, term_str
 from sas.testing import GeneratedTask, WorldEvent, apply_event, generated_tasks, world_events
 from sas.testing.reference import plain_conditions
 from sas.trace.format import cycle_line
-from sas.wm.condition_index import MAX_INPUTS, ConditionIndex, inputs_of
+from sas.wm.condition_index import MAX_INPUTS, ConditionIndex, _sorted_unique, inputs_of
 from sas.wm.conditions import holds
 from sas.world.symbolic import SymbolicWorld
 
@@ -231,3 +232,11 @@ def test_the_executive_runs_as_with_the_plain_evaluator(
     assert len(compiled) == len(plain)
     for cycle, (fast, reference) in enumerate(zip(compiled, plain, strict=True)):
         assert fast == reference, f"cycle {cycle} differs"
+
+
+@given(st.lists(st.lists(st.integers(0, 40), min_size=1, max_size=6), min_size=2, max_size=5))
+def test_the_touched_slots_are_those_np_unique_gives(parts: list[list[int]]) -> None:
+    arrays = [np.array(part, dtype=np.int64) for part in parts]
+    expected = np.unique(np.concatenate(arrays))
+    found = _sorted_unique(np.concatenate(arrays))
+    assert found.dtype == expected.dtype and found.tolist() == expected.tolist()
