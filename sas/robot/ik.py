@@ -177,7 +177,7 @@ class WholeBodyIK:
         if not arms:
             return q.copy()
         active, columns = self._active(arms)
-        state = KinematicState(self.robot, q, active, columns)
+        state = KinematicState(self.robot, q, active, columns, jacobians=True)
         jacobian, error = self._stacked_task(state, targets, arms)
         zero = np.zeros(len(active))
         preferences, everything = zero, zero

@@ -97,3 +97,25 @@ def test_dot_is_matmul_bit_for_bit_on_the_shapes_of_the_ik(seed: int, rows: int)
     ]
     for a, b in pairs:
         assert np.array_equal(a.dot(b), a @ b), (a.shape, b.shape)
+
+
+@settings(max_examples=30)
+@given(seed=st.integers(0, 2**32 - 1))
+def test_a_state_with_jacobians_at_once_is_the_state_computed_on_first_use(
+    ik: WholeBodyIK, robot: RobotModel, seed: int
+) -> None:
+    """The IK step asks for the Jacobians with the placements (one kinematics pass fewer):
+    the same placements and Jacobians, bit for bit, as a state that computes them later."""
+    q = _drawn_q(robot, seed)
+    active = ik.active_indices(("left", "right"))
+    frames = [robot.frame_id(arm.hand_body) for arm in robot.description.arms]
+    frames += [robot.frame_id(arm.elbow_body) for arm in robot.description.arms]
+    lazy = KinematicState(robot, q, active)
+    placements = [(lazy.position(f), lazy.rotation(f)) for f in frames]
+    jacobians = [lazy.jacobian(f) for f in frames]
+    robot.data.oMf[frames[0]].translation = np.zeros(3)  # nothing left over from before
+    at_once = KinematicState(robot, q, active, jacobians=True)
+    for f, (position, rotation), jacobian in zip(frames, placements, jacobians, strict=True):
+        assert np.array_equal(at_once.position(f), position)
+        assert np.array_equal(at_once.rotation(f), rotation)
+        assert np.array_equal(at_once.jacobian(f), jacobian)
