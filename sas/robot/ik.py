@@ -39,7 +39,7 @@ import pinocchio as pin
 from numpy.linalg import _umath_linalg
 
 from sas.arrays import FloatArray, IntArray
-from sas.errors import SasError
+from sas.errors import InputError, SasError
 from sas.robot.ik_report import ArmError, IKReport, IKResult, worst_error
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel, norm
@@ -78,7 +78,8 @@ class IKSettings:
     within ``position_tolerance_m`` and ``orientation_tolerance_rad``. A solve that does not
     converge from its start is restarted up to ``restarts`` times from configurations drawn
     (with ``restart_seed``) inside the joint limits and the torso bounds: a local method can
-    stall at joint limits while a solution exists in another posture.
+    stall at joint limits while a solution exists in another posture. The damping must be
+    positive: it is what keeps the step's system regular at a singular posture.
     """
 
     damping: float = 0.02
@@ -89,6 +90,10 @@ class IKSettings:
     max_iterations: int = 300
     restarts: int = 6
     restart_seed: int = 0
+
+    def __post_init__(self) -> None:
+        if not self.damping > 0.0:  # "not >": a NaN is refused too
+            raise InputError(f"IK damping must be positive, not {self.damping!r}")
 
 
 class WholeBodyIK:
@@ -401,7 +406,8 @@ def _solve(systems: FloatArray, right: FloatArray) -> FloatArray:
     same numbers), called without the wrapper's checks and error state, which cost a third of
     a solve, and the IK solves once or twice every control period. The wrapper's one use here
     would be raising on a singular system, and these never are: each is a Gram matrix plus a
-    positive multiple of the identity (``lambda^2`` or the projector's damping squared)."""
+    positive multiple of the identity (``lambda^2``, which :class:`IKSettings` keeps positive,
+    or the projector's damping squared)."""
     solved: FloatArray = _umath_linalg.solve(systems, right, signature="dd->d")
     return solved
 

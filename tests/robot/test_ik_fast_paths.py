@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sas.robot.ik import HandTarget, WholeBodyIK, _clip_norm, _solve
+from sas.errors import InputError
+from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK, _clip_norm, _solve
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel
 
@@ -119,3 +121,11 @@ def test_a_state_with_jacobians_at_once_is_the_state_computed_on_first_use(
         assert np.array_equal(at_once.position(f), position)
         assert np.array_equal(at_once.rotation(f), rotation)
         assert np.array_equal(at_once.jacobian(f), jacobian)
+
+
+@pytest.mark.parametrize("damping", [0.0, -0.02, float("nan")])
+def test_the_damping_that_keeps_the_systems_regular_must_be_positive(damping: float) -> None:
+    """The solve has no check of its own for a singular system (see ``_solve``): a damping
+    that would let one through is refused up front."""
+    with pytest.raises(InputError, match="damping must be positive"):
+        IKSettings(damping=damping)
