@@ -14,9 +14,11 @@ Shape (issue 3): K parallel tasks of 10 leaves, one leaf running in each, all me
   that reads the fact ``table.flag`` (``table.flag | !a_i.o_i_j.finished``: true either way), so
   a flip of it re-evaluates every releaser; none can be shared.
 
-Three sas figures: a cycle in which every hand moves (every σ, λ and e recomputed; contention
-finds, as in the cycle before, every candidate's arm busy: it looks again only when the
-candidates, the arms' holders or the table's slots change, so here it is skipped), a cycle in
+Three sas figures: a cycle in which every hand moves (every σ, λ and e due; contention finds,
+as in the cycle before, every candidate's arm busy: it looks again only when the candidates,
+the arms' holders or the table's slots change, so here it is skipped, and since nothing else
+reads σ, λ and e they are not worked out: :meth:`sas.wm.table.BehaviourTable.defer_attention`),
+a cycle in
 which also a fact read by every releaser flips (every releaser's truth looked up, through the
 truth tables), and a cycle in which nothing changed (incremental evaluation: only the arms'
 statuses are polled). Issue 18's target: each of them ≥ 10x py_trees and ≥ BT.CPP's full

@@ -113,10 +113,11 @@ class Executive:
         self._busy = np.full(max(len(self.arms), 1), NONE, dtype=np.int64)
         self._holds = 0  # changes of _busy
         self._fact_reads = 0  # cycles that read changed facts
-        #: (table layout, candidate writes, arm holds, fact reads) when contention last started
-        #: nothing without preemption: until one of them changes it would start nothing again
+        #: (table layout, candidate writes, arm holds) when contention last started nothing
+        #: without preemption, and the fact reads then if a candidate's arm was free (None: no
+        #: free candidate, whatever the facts): until they change it would start nothing again
         #: and record nothing (see :meth:`_contend`).
-        self._idle_for: tuple[int, int, int, int] | None = None
+        self._idle_for: tuple[tuple[int, int, int], int | None] | None = None
         self._last_wait: dict[int, tuple[object, ...]] = {}
         self._cues: list[tuple[int | str, float]] = []
         self._cycle = 0
@@ -361,11 +362,13 @@ class Executive:
         emphasis (none wins, so each waits for the first of its resources that is held), and
         the look-ahead would promise nothing new; no decision would be new. What it reads:
         the table's slots and candidates, the arms' holders (and so the running behaviours'
-        resources and the instance commitments), and the facts (objects in hands; the WM and
-        the promises change only with them, an ending or a start)."""
+        resources and the instance commitments), and, once a candidate's arm is free, the facts
+        (objects in hands; the WM and the promises change only with them, an ending or a
+        start)."""
         table = self.wm.table
-        read = (table.layout, table.competing, self._holds, self._fact_reads)
-        if read == self._idle_for:
+        read = (table.layout, table.competing, self._holds)
+        idle = self._idle_for
+        if idle is not None and idle[0] == read and idle[1] in (None, self._fact_reads):
             return [], [], []
         # Per slot, the behaviour running on its arm if it is a candidate, else NONE
         blocker = np.where(table.candidate, self._busy.take(table.arm), NONE)
@@ -373,7 +376,7 @@ class Executive:
         free = np.flatnonzero(table.candidate & (blocker == NONE))
         if free.size == 0 and (not self.config.preemption or not table.candidate.any()):
             self._last_wait.clear()  # no free candidate: none wins, none waits for an object
-            self._idle_for = read
+            self._idle_for = (read, None)
             return decisions, [], []
         competing = table.candidate.copy() if self.config.preemption else None
         candidates = [self._candidate(int(table.node[s]), int(s)) for s in free]
@@ -406,7 +409,7 @@ class Executive:
                 decisions.append(decision)
                 stopped += ended
                 started.append(self._start(preemption.candidate.node_id))
-        self._idle_for = read if not started and competing is None else None
+        self._idle_for = (read, self._fact_reads) if not started and competing is None else None
         return decisions, started, stopped
 
     def _look_ahead(self, candidates: list[Candidate]) -> None:
