@@ -19,15 +19,17 @@ from __future__ import annotations
 
 import enum
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from sas.errors import InputError
 from sas.executive.report import CycleReport
 from sas.experiment.lower_bound import LowerBound, lower_bound
 from sas.experiment.recording import Interval, Recorder, WaitInterval
 from sas.experiment.two_arm import TwoArmRecord, records_of
+from sas.ltm import LTM
 
 
 class Condition(enum.Enum):
@@ -199,6 +201,32 @@ class TrialResult:
         )
 
 
+#: The LTMs this process loaded for its trials, by path: a worker runs many trials of one LTM,
+#: and parsing and checking it again cost each ~80 ms (pizza). An LTM does not change once
+#: loaded (what it keeps, it works out from its statements alone).
+_LOADED: dict[str, LTM] = {}
+
+
+def trial_ltm(path: str) -> LTM:
+    """The LTM at ``path`` (:func:`sas.ltm.load_ltm`), loaded once per process and used again
+    while every file it was read from (includes too) still has the text it had."""
+    from sas.ltm import load_ltm
+
+    ltm = _LOADED.get(path)
+    if ltm is None or not _unchanged(ltm.sources):
+        ltm = _LOADED[path] = load_ltm(path)
+    return ltm
+
+
+def _unchanged(sources: Mapping[str, str]) -> bool:
+    from sas.language.source import read_source
+
+    try:
+        return all(read_source(file) == text for file, text in sources.items())
+    except InputError:
+        return False  # gone or unreadable now: loading it again says why
+
+
 #: Called with every cycle's report and the executive (e.g. to snapshot the WM for a picture).
 ReportHook = Callable[[CycleReport, Any], None]
 
@@ -214,13 +242,12 @@ def run_trial(
     """Run one trial (see the module docstring); ``video`` records it (MuJoCo world, 10 frames
     per simulated second) and ``on_report`` watches it, neither changing its result."""
     from sas.executive import Executive, ExecutiveConfig, run_until_done
-    from sas.ltm import load_ltm
     from sas.scene import load_scene
     from sas.sim.video import video_recording
     from sas.world.factory import WorldRequest, make_world
 
     started = time.perf_counter()
-    ltm = load_ltm(config.ltm_path)
+    ltm = trial_ltm(config.ltm_path)
     scene = load_scene(config.scene_path)
     arms = config.arms(condition, seed)
     request = WorldRequest(ltm, scene, seed, arms, config.bottle_area(condition, seed))
