@@ -254,7 +254,7 @@ class WholeBodyIK:
         first = _identity(size) - exact_inverse.dot(jacobian)
         step: FloatArray = pseudo_inverse.dot(error) + first.dot(constraints + preferences)
         if len(locked) and preferences.any():
-            both = np.vstack([jacobian, locked])
+            both = np.concatenate((jacobian, locked))  # vstack of two 2-D arrays, no wrapper
             inverse = _solve(both.dot(both.T) + self._dampings(len(both))[1], both).T
             second = _identity(size) - inverse.dot(both)
             step += (second - first).dot(preferences)
