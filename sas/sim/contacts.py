@@ -90,12 +90,12 @@ class ArmContactMonitor:
         if data.ncon:
             contact = data.contact  # a view MuJoCo builds on every read, as its fields
             kinds = self._kind[contact.geom @ self._strides]
-            tally = np.bincount(kinds, minlength=3).tolist()  # kinds are 0, 1 and 2
-            count = tally[ARMS_PAIR]
+            listed = kinds.tolist()  # a few dozen at most: counted as Python numbers
+            count = listed.count(ARMS_PAIR)
             if count:
                 depth = float(-np.min(contact.dist[kinds == ARMS_PAIR]))
                 self.max_penetration_m = max(self.max_penetration_m, depth)
-            objects = tally[ARM_OBJECT_PAIR] > 0
+            objects = ARM_OBJECT_PAIR in listed
         if objects:
             self.object_contact_steps += 1
             if not self._touching_object:
