@@ -35,7 +35,6 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from sas.attention.config import AttentionConfig
 from sas.attention.emphasis import emphasis
 from sas.attention.period import period_s
 from sas.attention.stimulus import distances_m, stimulus
@@ -91,18 +90,9 @@ class Executive:
         self.objects = self.alive.objects
         self._arm_order = {arm: i for i, arm in enumerate(self.arms)}
         self._object_index = {name: i for i, name in enumerate(self.objects)}
-        self._hands_m = np.zeros((max(len(self.arms), 1), 3))
-        #: One row per object (NaN: not seen yet), and a last row that stays NaN: the row that
-        #: the index NONE (-1) of a slot without a target takes.
-        self._objects_m = np.full((len(self.objects) + 1, 3), np.nan)
-        #: The rows of each run of moved names read so far (see :func:`_position_rows`): a
-        #: world moves a few runs of names (the hands; a hand and what it carries) again and again.
-        self._rows_of: dict[tuple[str, ...], PositionRows] = {}
-        #: Per behaviour slot, its target's position (NaN: no target or not seen yet), and the
-        #: (table layout, object moves) it was worked out for.
-        self._targets_m = np.zeros((0, 3))
-        self._targets_for = (-1, -1)
-        self._object_moves = 0
+        #: The last position read of every hand and object (the world's arrays, which it does
+        #: not change afterwards): attention arranges them in rows only when worked out.
+        self._seen: dict[str, np.ndarray] = {}
         self._in_hand: dict[str, str] = {}
         self._hand_facts = world.hand_facts
         #: Arm -> node id of the behaviour running on it (both arms of a two-arm one).
@@ -285,25 +275,11 @@ class Executive:
         return None
 
     def _read_positions(self, moved: Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:
-        """Copy moved hands and objects into the position arrays; return them as read (the
-        world hands over fresh arrays, shape (3,), that it does not change afterwards)."""
+        """Keep the moved hands' and objects' positions; return them as read (the world hands
+        over fresh arrays, shape (3,), that it does not change afterwards)."""
         if not moved:
             return {}
-        names = tuple(moved)
-        rows = self._rows_of.get(names)
-        if rows is None:
-            rows = self._rows_of[names] = _position_rows(names, self._arm_order, self._object_index)
-        hand_rows, hand_picks, object_rows, object_picks = rows
-        positions = list(moved.values())
-        if hand_picks:
-            hands = positions if len(hand_picks) == len(positions) else _pick(positions, hand_picks)
-            _copy_rows(self._hands_m, hand_rows, hands)
-        if object_picks:
-            objects = (
-                positions if len(object_picks) == len(positions) else _pick(positions, object_picks)
-            )
-            _copy_rows(self._objects_m, object_rows, objects)
-            self._object_moves += 1
+        self._seen.update(moved)
         return dict(moved)
 
     def _stop_dropped(self) -> list[Ended]:
@@ -327,29 +303,44 @@ class Executive:
         """σ, λ = g(σ, ε), e = μ/λ for every behaviour slot at once (the slots below the
         table's ``end``: no behaviour was ever above), from the hands, targets, ε and μ of now,
         worked out when first read (contention, a picture of the WM): in most cycles of a
-        physical run the hands moved and nobody reads them."""
+        physical run the hands moved and nobody reads them. The slots' arms and targets need no
+        copy: they change only when a slot is handed out, which works out what is due first."""
         table = self.wm.table
         end = table.end
-        hands = self._hands_m.take(table.arm[:end], axis=0)
-        followers = self._hands_m.take(table.follower[:end], axis=0) if self._two_arm else None
-        targets = self._target_positions()
-        running = table.running[:end].copy()
+        seen = dict(self._seen)
+        arm, follower = table.arm[:end], table.follower[:end] if self._two_arm else None
+        target, running = table.target[:end], table.running[:end].copy()
         mu = table.magnitude[:end].copy()
-        config = self.config.attention
         table.defer_attention(
-            end, lambda: _attention(hands, followers, targets, running, mu, config)
+            end, lambda: self._attention(seen, arm, follower, target, running, mu)
         )
 
-    def _target_positions(self) -> np.ndarray:
-        """Per behaviour slot, its target's position (NaN rows: no target), kept until a slot
-        changes hands or an object moves."""
-        table = self.wm.table
-        key = (table.layout, self._object_moves)
-        if key != self._targets_for:
-            # NONE takes the last row, which stays NaN
-            self._targets_m = self._objects_m.take(table.target[: table.end], axis=0)
-            self._targets_for = key
-        return self._targets_m
+    def _attention(
+        self,
+        seen: Mapping[str, np.ndarray],
+        arm: np.ndarray,
+        follower: np.ndarray | None,
+        target: np.ndarray,
+        running: np.ndarray,
+        mu: np.ndarray,
+    ) -> Attention:
+        """σ, λ and e per slot, from its hand's (and a two-arm behaviour's follower's) position
+        and its target's among the positions ``seen``, ε (``running``) and μ (``mu``)."""
+        # a hand not seen yet is at the origin; a target not seen yet, or none (NONE: the
+        # last row), is NaN
+        hands_m = np.array([seen.get(a, _ORIGIN) for a in self.arms] or [_ORIGIN], dtype=float)
+        objects_m = np.array([seen.get(o, _UNSEEN) for o in self.objects] + [_UNSEEN], dtype=float)
+        targets = objects_m.take(target, axis=0)
+        # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
+        distance = distances_m(hands_m.take(arm, axis=0), targets)
+        np.fmax(distance, 0.0, out=distance)
+        if follower is not None:  # a two-arm behaviour is as far as its farther hand: smaller e
+            followers = hands_m.take(follower, axis=0)
+            np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0), out=distance)
+        config = self.config.attention
+        sigma = stimulus(distance, config.distance_scale_m)
+        lam = period_s(sigma, running, config)
+        return sigma, lam, emphasis(mu, lam)
 
     # ------------------------------------------------------------------- contention
 
@@ -546,67 +537,9 @@ class Executive:
                 del self._held_running[resource]
 
 
-def _attention(
-    hands: np.ndarray,
-    followers: np.ndarray | None,
-    targets: np.ndarray,
-    running: np.ndarray,
-    mu: np.ndarray,
-    config: AttentionConfig,
-) -> Attention:
-    """σ, λ and e per slot, from its hand's (and a two-arm behaviour's follower's) position, its
-    target's (NaN: none or not seen yet), ε (running) and μ."""
-    # d = 0 (σ = 1) without a target, and for a target not seen yet (fmax drops the NaN)
-    distance = distances_m(hands, targets)
-    np.fmax(distance, 0.0, out=distance)
-    if followers is not None:  # a two-arm behaviour is as far as its farther hand: the smaller e
-        np.fmax(distance, np.fmax(distances_m(followers, targets), 0.0), out=distance)
-    sigma = stimulus(distance, config.distance_scale_m)
-    lam = period_s(sigma, running, config)
-    return sigma, lam, emphasis(mu, lam)
-
-
-#: Rows in the hand and object arrays of a run of moved names, and which of the names they are:
-#: (hand rows, hand picks, object rows, object picks); names of neither are left out. Rows that
-#: follow one another in order are a slice (every arm moves, in declaration order: the usual).
-Rows = np.ndarray | slice
-PositionRows = tuple[Rows, tuple[int, ...], Rows, tuple[int, ...]]
-
-
-def _position_rows(
-    names: tuple[str, ...], arm_order: Mapping[str, int], object_index: Mapping[str, int]
-) -> PositionRows:
-    hand_rows, hand_picks, object_rows, object_picks = [], [], [], []
-    for i, name in enumerate(names):
-        row = arm_order.get(name)
-        if row is not None:
-            hand_rows.append(row)
-            hand_picks.append(i)
-        else:
-            row = object_index.get(name)
-            if row is not None:
-                object_rows.append(row)
-                object_picks.append(i)
-    return _rows(hand_rows), tuple(hand_picks), _rows(object_rows), tuple(object_picks)
-
-
-def _rows(rows: list[int]) -> Rows:
-    if rows and rows == list(range(rows[0], rows[0] + len(rows))):
-        return slice(rows[0], rows[0] + len(rows))
-    return np.array(rows, dtype=np.int64)
-
-
-def _copy_rows(into: np.ndarray, rows: Rows, positions: list[np.ndarray]) -> None:
-    """Copy ``positions`` (each of shape (3,)) into ``rows`` of ``into`` (shape (n, 3))."""
-    if isinstance(rows, slice):  # concatenated straight into the rows: one copy
-        flat = into.reshape(-1)  # a view: the position arrays are contiguous
-        np.concatenate(positions, out=flat[3 * rows.start : 3 * rows.stop])
-    else:
-        into[rows] = np.concatenate(positions).reshape(-1, 3)
-
-
-def _pick(positions: list[np.ndarray], picks: tuple[int, ...]) -> list[np.ndarray]:
-    return [positions[i] for i in picks]
+#: Where a hand is before it was seen, and a target that was not seen or that there is none of.
+_ORIGIN = np.zeros(3)
+_UNSEEN = np.full(3, np.nan)
 
 
 def _arms_label(arms: tuple[str, ...], arm: str) -> str:

@@ -141,7 +141,7 @@ def test_deferred_attention_is_that_of_the_cycle_that_deferred_it() -> None:
         table = executive.wm.table
         table.running[:] = ~table.running
         table.magnitude[:] *= 2.0
-        executive._hands_m[:] += 1.0
+        executive._seen["left"] = np.ones(3)  # as a later read would
         tables.append(table)
     lazy, eager = tables
     end = lazy.end
