@@ -136,6 +136,8 @@ class MujocoWorld(KitchenPlant):
         self._reported_facts: frozenset[str] = frozenset()
         #: The held objects, their places (n, 3) and the workable facts last worked out.
         self._workable_known: tuple[set[str], FloatArray, frozenset[str]] | None = None
+        #: The physical facts last asked and those of them that are not the other arms'.
+        self._own_known: tuple[frozenset[str], frozenset[str]] | None = None
         #: The physical facts last asked and the objects they say are held.
         self._held_known: tuple[frozenset[str], set[str]] | None = None
         self._reported_names = (*self._arms, *self._object_body)
@@ -164,8 +166,16 @@ class MujocoWorld(KitchenPlant):
         """The facts, given the objects' places now (n, 3; a copy this may write into)."""
         physical = self.kitchen.facts()
         if self._others:
-            physical = frozenset(f for f in physical if not f.startswith(self._others))
+            physical = self._own(physical)
         return physical | self._workable(physical, places)
+
+    def _own(self, physical: frozenset[str]) -> frozenset[str]:
+        """``physical`` without the other arms' facts: worked out again only when the physical
+        facts changed (asked every control period, they seldom do)."""
+        if self._own_known is None or self._own_known[0] != physical:
+            own = frozenset(f for f in physical if not f.startswith(self._others))
+            self._own_known = (physical, own)
+        return self._own_known[1]
 
     def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area

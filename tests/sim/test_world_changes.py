@@ -6,6 +6,7 @@ stand now (also after an object was moved to the other arm's area)."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from sas.execution.withdrawal import Withdrawals
 from sas.resources import shipped_ltm
@@ -16,28 +17,35 @@ from sas.sim.work_areas import WorkAreas
 from sas.world.workable import workable_facts
 
 PIZZA_SCENE = load_scene(shipped_ltm("pizza.scene.toml"))
-ARMS = ("left", "right")
+TARGETS = {"left": [0.40, 0.15, 1.05], "right": [0.45, -0.10, 1.00]}
 
 
-def _facts_from_scratch(world: MujocoWorld, areas: WorkAreas) -> frozenset[str]:
-    """The physics' facts and the workable facts of every object where it stands (no hand
-    holds one here)."""
+def _facts_from_scratch(
+    world: MujocoWorld, areas: WorkAreas, arms: tuple[str, ...]
+) -> frozenset[str]:
+    """The physics' facts of the world's arms and the objects, and the workable facts of
+    every object where it stands (no hand holds one here)."""
     positions = world.positions()
     allowed = {
-        name: [arm for arm in ARMS if not areas.refusal(arm, name, positions[name])]
+        name: [arm for arm in arms if not areas.refusal(arm, name, positions[name])]
         for name in world.kitchen.objects
     }
-    return world.kitchen.facts() | workable_facts(allowed, ARMS)
+    others = tuple(f"{arm}." for arm in TARGETS if arm not in arms)
+    physical = {f for f in world.kitchen.facts() if not others or not f.startswith(others)}
+    return frozenset(physical) | workable_facts(allowed, arms)
 
 
-def test_the_changes_are_what_moved_and_what_flipped_since_the_last_report() -> None:
+@pytest.mark.parametrize("arms", [("left", "right"), ("left",)])
+def test_the_changes_are_what_moved_and_what_flipped_since_the_last_report(
+    arms: tuple[str, ...],
+) -> None:
     kitchen = KitchenSim.build(draw_positions(PIZZA_SCENE, 0), seed=0)
-    areas = WorkAreas.of_scene(PIZZA_SCENE, ARMS)
-    world = MujocoWorld(kitchen, {}, ARMS, work_areas=areas)
+    areas = WorkAreas.of_scene(PIZZA_SCENE, arms)
+    world = MujocoWorld(kitchen, {}, arms, work_areas=areas)
     world.withdrawals = Withdrawals(world, {})  # the hands are driven here
     tolerance = world.settings.position_tolerance_m
-    for arm, target in zip(ARMS, ([0.40, 0.15, 1.05], [0.45, -0.10, 1.00]), strict=True):
-        world.set_hand_target(arm, np.array(target), world.commanded_hand_pose(arm)[1])
+    for arm in arms:
+        world.set_hand_target(arm, np.array(TARGETS[arm]), world.commanded_hand_pose(arm)[1])
     # the tomato to the middle of the other side's area, where the other arm works alone
     side = 1.0 if kitchen.positions()["tomato"][1] < 0.0 else -1.0
     reported: dict[str, np.ndarray] = {}
@@ -58,11 +66,13 @@ def test_the_changes_are_what_moved_and_what_flipped_since_the_last_report() -> 
         for name in moved:
             assert np.array_equal(changes.positions_m[name], now[name])
             reported[name] = now[name]
-        expected = _facts_from_scratch(world, areas)
+        expected = _facts_from_scratch(world, areas, arms)
         assert world.facts() == expected
         assert changes.facts_added == expected - facts
         assert changes.facts_removed == facts - expected
         flips += bool(changes.facts_added or changes.facts_removed) and step > 0
         moves += bool(moved) and step > 0
         facts = expected
-    assert flips >= 1 and moves >= 10  # the tomato's workable facts flipped, the hands moved
+    assert moves >= 10  # the hands moved
+    # the tomato's workable facts flipped (a lone arm works everywhere: none to flip)
+    assert flips >= 1 if len(arms) == 2 else flips == 0
