@@ -232,52 +232,116 @@ def read_mvnx(path: str | Path) -> MotionCapture:
     source = Path(path)
     layout: _SegmentLayout | None = None
     frame_rate_hz: float | None = None
-    times_ms: list[float] = []
-    indices: list[str] = []
-    rows_position: list[FloatArray] = []
-    rows_orientation: list[FloatArray] = []
+    frames: list[_RawFrame] = []
     depth = 0
-    for event, element in _iter_events(source):
-        name = _local(element.tag)
-        if event == "start":
-            if depth == 0 and name != "mvnx":
-                raise InputError(f"{source}: not an MVNX file (root element <{name}>)")
-            depth += 1
-            if name == "subject":
-                frame_rate_hz = _frame_rate(element, source)
-            continue
-        depth -= 1
-        if name == "segments":
-            layout = _segment_layout(element, source)
-        elif name == "frame":
-            kind = element.get("type", "normal")
-            if kind not in CALIBRATION_FRAME_TYPES:
-                if kind != "normal":
-                    raise InputError(f"{source}: frame of unknown type {kind!r}")
-                if layout is None or frame_rate_hz is None:
-                    raise InputError(f"{source}: frames before the <subject>/<segments> header")
-                where = f"{source}: frame {len(times_ms)} (index {element.get('index', '?')})"
-                position, orientation = _frame_parts(element, layout, where)
-                times_ms.append(_frame_time_ms(element, where))
-                indices.append(element.get("index", str(len(indices))))
-                rows_position.append(position)
-                rows_orientation.append(orientation)
-            element.clear()
-    if depth != 0:
-        raise InputError(f"{source}: the MVNX file ends before its root element closes")
+    try:
+        for event, element in _iter_events(source):
+            name = _local(element.tag)
+            if event == "start":
+                if depth == 0 and name != "mvnx":
+                    raise InputError(f"{source}: not an MVNX file (root element <{name}>)")
+                depth += 1
+                if name == "subject":
+                    frame_rate_hz = _frame_rate(element, source)
+                continue
+            depth -= 1
+            if name == "segments":
+                layout = _segment_layout(element, source)
+            elif name == "frame":
+                kind = element.get("type", "normal")
+                if kind not in CALIBRATION_FRAME_TYPES:
+                    if kind != "normal":
+                        raise InputError(f"{source}: frame of unknown type {kind!r}")
+                    if layout is None or frame_rate_hz is None:
+                        raise InputError(f"{source}: frames before the <subject>/<segments> header")
+                    frames.append(_raw_frame(element, len(frames)))
+                element.clear()
+        if depth != 0:
+            raise InputError(f"{source}: the MVNX file ends before its root element closes")
+    except InputError:
+        if layout is not None:  # a bad frame before this error is the file's first error
+            _frame_arrays(frames, layout, source)
+        raise
     if frame_rate_hz is None:
         raise InputError(f"{source}: no <subject> element with a frame rate")
-    if not times_ms:
+    if layout is None or not frames:
         raise InputError(f"{source}: no normal frames (only calibration frames, or none)")
+    times_ms, positions, orientations = _frame_arrays(frames, layout, source)
+    indices = [frame.index for frame in frames]
     times = _checked_times_s(np.array(times_ms), indices, frame_rate_hz, source)
     return MotionCapture(
         source=str(source),
         frame_rate_hz=frame_rate_hz,
         start_time_s=times_ms[0] / 1000.0,
         times_s=times,
-        positions_m=np.stack(rows_position),
-        orientations_wxyz=np.stack(rows_orientation),
+        positions_m=positions,
+        orientations_wxyz=orientations,
     )
+
+
+@dataclass(frozen=True)
+class _RawFrame:
+    """A normal frame's text as read (its element is cleared at once to keep memory flat);
+    ``None`` for an element the frame does not have."""
+
+    index: str
+    time: str | None
+    position: str | None
+    orientation: str | None
+
+
+def _raw_frame(frame: ET.Element, count: int) -> _RawFrame:
+    position, orientation = _child(frame, "position"), _child(frame, "orientation")
+    return _RawFrame(
+        frame.get("index", str(count)),
+        frame.get("time"),
+        None if position is None else position.text or "",
+        None if orientation is None else orientation.text or "",
+    )
+
+
+def _frame_arrays(
+    frames: list[_RawFrame], layout: _SegmentLayout, source: Path
+) -> tuple[list[float], FloatArray, FloatArray]:
+    """The frames' times (ms), positions (n, 11, 3) and orientations (n, 11, 4), or the first
+    bad frame's error.
+
+    All frames are converted at once (a recording has thousands; one frame's arithmetic is a
+    few microseconds of work under tens of numpy calls); any doubt sends them through the
+    frame-by-frame reader, :func:`_frame_parts`, which finds and names the first bad one. Both
+    do the same float operations on each value, so they give the same numbers bit for bit.
+    """
+    segments = layout.segment_count
+    texts = [(f.position, f.orientation) for f in frames]
+    try:
+        times_ms = [float(f.time) for f in frames]  # type: ignore[arg-type]
+        split = [(p.split(), o.split()) for p, o in texts]  # type: ignore[union-attr]
+        if all(math.isfinite(t) for t in times_ms) and all(
+            len(p) == 3 * segments and len(o) == 4 * segments for p, o in split
+        ):
+            values_p = np.array([v for p, _ in split for v in p], dtype=float)
+            values_o = np.array([v for _, o in split for v in o], dtype=float)
+            if np.isfinite(values_p).all() and np.isfinite(values_o).all():
+                columns = [layout.columns[part] for part in BODY_PARTS]
+                positions = values_p.reshape(len(frames), segments, 3)[:, columns]
+                orientations = values_o.reshape(len(frames), segments, 4)[:, columns]
+                norms = np.linalg.norm(orientations, axis=2)
+                if not np.any(norms < 1e-6):
+                    orientations /= norms[:, :, None]
+                    _add_palm_offsets(positions, orientations, layout)
+                    return times_ms, positions, orientations
+    except (TypeError, AttributeError, ValueError):
+        pass  # a missing time or element, or a word that is not a number: named below
+    times: list[float] = []
+    rows_position: list[FloatArray] = []
+    rows_orientation: list[FloatArray] = []
+    for k, frame in enumerate(frames):
+        where = f"{source}: frame {k} (index {frame.index})"
+        position, orientation = _frame_parts(frame, layout, where)
+        times.append(_frame_time_ms(frame.time, where))
+        rows_position.append(position)
+        rows_orientation.append(orientation)
+    return times, np.stack(rows_position), np.stack(rows_orientation)
 
 
 def _frame_rate(subject: ET.Element, source: Path) -> float:
@@ -291,8 +355,7 @@ def _frame_rate(subject: ET.Element, source: Path) -> float:
     return rate
 
 
-def _frame_time_ms(frame: ET.Element, where: str) -> float:
-    text = frame.get("time")
+def _frame_time_ms(text: str | None, where: str) -> float:
     try:
         value = float(text) if text is not None else math.nan
     except ValueError:
@@ -303,14 +366,17 @@ def _frame_time_ms(frame: ET.Element, where: str) -> float:
 
 
 def _frame_parts(
-    frame: ET.Element, layout: _SegmentLayout, where: str
+    frame: _RawFrame, layout: _SegmentLayout, where: str
 ) -> tuple[FloatArray, FloatArray]:
+    """One frame's positions (11, 3) and orientations (11, 4), checked value by value."""
     arrays = {}
-    for name, width in (("position", 3), ("orientation", 4)):
-        element = _child(frame, name)
-        if element is None:
+    for name, text, width in (
+        ("position", frame.position, 3),
+        ("orientation", frame.orientation, 4),
+    ):
+        if text is None:
             raise InputError(f"{where}: no <{name}> element")
-        values = _numbers(element.text, f"{where}: <{name}>")
+        values = _numbers(text, f"{where}: <{name}>")
         if values.shape[0] != width * layout.segment_count:
             raise InputError(
                 f"{where}: <{name}> has {values.shape[0]} values, expected "
@@ -330,11 +396,20 @@ def _frame_parts(
     if np.any(norms < 1e-6):
         raise InputError(f"{where}: a zero orientation quaternion")
     orientations /= norms[:, None]
+    _add_palm_offsets(positions, orientations, layout)
+    return positions, orientations
+
+
+def _add_palm_offsets(
+    positions: FloatArray, orientations: FloatArray, layout: _SegmentLayout
+) -> None:
+    """Move each hand's position (wrist) to its palm centre: its offset turned by the hand's
+    orientation, in one frame (arrays (11, ...)) or many at once (arrays (n, 11, ...))."""
     for part, offset in layout.palm_offsets_m.items():
         column = _PART_COLUMN[part]
-        unit = orientations[column] / np.linalg.norm(orientations[column], axis=-1, keepdims=True)
-        positions[column] += matrix_from_quaternion(unit) @ offset
-    return positions, orientations
+        quaternion = orientations[..., column, :]
+        unit = quaternion / np.linalg.norm(quaternion, axis=-1, keepdims=True)
+        positions[..., column, :] += matrix_from_quaternion(unit) @ offset
 
 
 def _checked_times_s(
