@@ -29,17 +29,15 @@ lists their violations at the result. An unreachable target ends after
 
 from __future__ import annotations
 
-import functools
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
-from numpy.linalg import _umath_linalg
 
 from sas.arrays import FloatArray, IntArray
 from sas.errors import InputError, SasError
+from sas.robot.ik_linalg import clip_norm, identity_matrix, solve
 from sas.robot.ik_report import ArmError, IKReport, IKResult, worst_error
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel, norm
@@ -49,9 +47,7 @@ from sas.robot.tasks.joint_range import JointRangeTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
 from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 
-# The step runs every control period, so its products are written ``a.dot(b)``: the BLAS call
-# of ``a @ b`` with the same numbers (tests/robot/test_ik_fast_paths.py checks the shapes used
-# here), at half the dispatch cost of the matmul ufunc on these small matrices.
+# The step runs every control period: products are ``a.dot(b)`` (see sas.robot.ik_linalg).
 
 #: Damping of the null-space projector: tiny, only to keep it finite at singularities.
 _PROJECTOR_DAMPING = 1e-4
@@ -204,7 +200,7 @@ class WholeBodyIK:
                 self.robot.upper_rad[active],
             )
         low, high = limits
-        identity = _identity(len(active))
+        identity = identity_matrix(len(active))
         locked_rows = identity[locked] if len(locked) else identity[:0]  # mostly none: no copy
         # the first pass, with no joint saturated, needs no masks
         step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
@@ -248,15 +244,15 @@ class WholeBodyIK:
         # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
         # error of a millimetre or so on the hands.
         systems = gram + self._dampings(len(error))
-        solved = _solve(systems, jacobian[np.newaxis])  # J broadcast over both
+        solved = solve(systems, jacobian[np.newaxis])  # J broadcast over both
         pseudo_inverse, exact_inverse = solved[0].T, solved[1].T
         size = len(constraints)
-        first = _identity(size) - exact_inverse.dot(jacobian)
+        first = identity_matrix(size) - exact_inverse.dot(jacobian)
         step: FloatArray = pseudo_inverse.dot(error) + first.dot(constraints + preferences)
         if len(locked) and preferences.any():
             both = np.concatenate((jacobian, locked))  # vstack of two 2-D arrays, no wrapper
-            inverse = _solve(both.dot(both.T) + self._dampings(len(both))[1], both).T
-            second = _identity(size) - inverse.dot(both)
+            inverse = solve(both.dot(both.T) + self._dampings(len(both))[1], both).T
+            second = identity_matrix(size) - inverse.dot(both)
             step += (second - first).dot(preferences)
         return step
 
@@ -264,7 +260,7 @@ class WholeBodyIK:
         """``lambda^2 I`` and the projector's damping times ``I``, stacked (2, size, size)."""
         found = self._damping_cache.get(size)
         if found is None:
-            identity = _identity(size)
+            identity = identity_matrix(size)
             found = np.stack(
                 [self.settings.damping**2 * identity, _PROJECTOR_DAMPING**2 * identity]
             )
@@ -391,36 +387,11 @@ class WholeBodyIK:
             jacobian = state.full_jacobian(frame)
             placement = state.placement(frame)  # read at once, not copied
             linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
-            errors.append(_clip_norm(linear, max_step_m))
+            errors.append(clip_norm(linear, max_step_m))
             if target.rotation is None:
                 blocks.append(jacobian[:3])
             else:
                 blocks.append(jacobian)
                 angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
-                errors.append(_clip_norm(angular, max_step_rad))
+                errors.append(clip_norm(angular, max_step_rad))
         return np.concatenate(blocks)[:, state.active], np.concatenate(errors)
-
-
-def _solve(systems: FloatArray, right: FloatArray) -> FloatArray:
-    """``np.linalg.solve(systems, right)`` for float64 matrices: the same LAPACK gufunc (the
-    same numbers), called without the wrapper's checks and error state, which cost a third of
-    a solve, and the IK solves once or twice every control period. The wrapper's one use here
-    would be raising on a singular system, and these never are: each is a Gram matrix plus a
-    positive multiple of the identity (``lambda^2``, which :class:`IKSettings` keeps positive,
-    or the projector's damping squared)."""
-    solved: FloatArray = _umath_linalg.solve(systems, right, signature="dd->d")
-    return solved
-
-
-def _clip_norm(vector: FloatArray, limit: float) -> FloatArray:
-    """``vector`` shortened to length ``limit`` if it is longer (:func:`norm`, inlined)."""
-    length = math.sqrt(float(vector.dot(vector)))
-    return vector if length <= limit else vector * (limit / length)
-
-
-@functools.cache
-def _identity(size: int) -> FloatArray:
-    """Identity matrix of ``size`` (cached: the IK asks for the same few sizes every step)."""
-    matrix = np.eye(size)
-    matrix.flags.writeable = False
-    return matrix

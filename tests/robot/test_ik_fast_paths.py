@@ -14,7 +14,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sas.errors import InputError
-from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK, _clip_norm, _solve
+from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
+from sas.robot.ik_linalg import clip_norm, solve
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel
 
@@ -31,11 +32,11 @@ def test_solve_is_numpys_solve_bit_for_bit(seed: int, rows: int, locked: int) ->
     jacobian = rng.normal(size=(rows, 16))
     dampings = np.stack([4e-4 * np.eye(rows), 1e-8 * np.eye(rows)])
     systems = jacobian @ jacobian.T + dampings
-    batched = _solve(systems, jacobian[np.newaxis])
+    batched = solve(systems, jacobian[np.newaxis])
     assert np.array_equal(batched, np.linalg.solve(systems, jacobian[np.newaxis]))
     both = np.vstack([jacobian, np.eye(16)[:locked]])
     single = both @ both.T + 1e-8 * np.eye(len(both))
-    assert np.array_equal(_solve(single, both), np.linalg.solve(single, both))
+    assert np.array_equal(solve(single, both), np.linalg.solve(single, both))
 
 
 @settings(max_examples=30)
@@ -64,10 +65,10 @@ def test_stacked_task_is_each_hands_rows_and_clipped_errors(
         full = state.jacobian(hand)  # restricted to the active columns arm by arm
         linear, angular = ik._hand_error(state, arm, targets[arm])
         rows.append(full[:3])
-        errors.append(_clip_norm(linear, ik.settings.max_step_m))
+        errors.append(clip_norm(linear, ik.settings.max_step_m))
         if targets[arm].rotation is not None:
             rows.append(full[3:])
-            errors.append(_clip_norm(angular, ik.settings.max_step_rad))
+            errors.append(clip_norm(angular, ik.settings.max_step_rad))
     assert np.array_equal(jacobian, np.concatenate(rows))
     assert np.array_equal(error, np.concatenate(errors))
 
@@ -125,7 +126,7 @@ def test_a_state_with_jacobians_at_once_is_the_state_computed_on_first_use(
 
 @pytest.mark.parametrize("damping", [0.0, -0.02, float("nan")])
 def test_the_damping_that_keeps_the_systems_regular_must_be_positive(damping: float) -> None:
-    """The solve has no check of its own for a singular system (see ``_solve``): a damping
-    that would let one through is refused up front."""
+    """The solve has no check of its own for a singular system (sas.robot.ik_linalg.solve): a
+    damping that would let one through is refused up front."""
     with pytest.raises(InputError, match="damping must be positive"):
         IKSettings(damping=damping)
