@@ -33,11 +33,12 @@ hand           the palm centre: half-way from the wrist to the segment point
 
 Each part's orientation is that of its segment (shoulder: upper arm, elbow: forearm, wrist and
 hand: hand).  Bad input raises :class:`~sas.errors.InputError` naming the file and the frame.
+The parts and the recording read (:class:`BodyPart`, :class:`MotionCapture`) are defined in
+:mod:`sas.teaching.motion_capture`.
 """
 
 from __future__ import annotations
 
-import enum
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
@@ -49,6 +50,7 @@ import numpy as np
 from sas.arrays import FloatArray
 from sas.errors import InputError
 from sas.primitives.rotations import matrix_from_quaternion
+from sas.teaching.motion_capture import BODY_PARTS, PART_COLUMN, BodyPart, MotionCapture
 
 #: Frame types that MVN writes before the recording (calibration poses), skipped by the reader.
 CALIBRATION_FRAME_TYPES = frozenset({"identity", "tpose", "tpose-isb"})
@@ -57,60 +59,9 @@ MAX_STEP_IN_PERIODS = 1.5
 MVNX_NAMESPACE = "http://www.xsens.com/mvn/mvnx"
 
 
-class BodyPart(enum.Enum):
-    """The 11 upper-body parts that the paper reads from the suit (Sec. III-A)."""
-
-    STERNUM = "sternum"
-    PELVIS = "pelvis"
-    HEAD = "head"
-    LEFT_SHOULDER = "left_shoulder"
-    LEFT_ELBOW = "left_elbow"
-    LEFT_WRIST = "left_wrist"
-    LEFT_HAND = "left_hand"
-    RIGHT_SHOULDER = "right_shoulder"
-    RIGHT_ELBOW = "right_elbow"
-    RIGHT_WRIST = "right_wrist"
-    RIGHT_HAND = "right_hand"
-
-
-#: Column order of the parts in :class:`MotionCapture` arrays.
-BODY_PARTS: tuple[BodyPart, ...] = tuple(BodyPart)
-_PART_COLUMN = {part: column for column, part in enumerate(BODY_PARTS)}
-
 #: Accepted segment labels per role, first match wins.
 _STERNUM_LABELS = ("T8", "Sternum")
 _FOREARM_SUFFIXES = ("ForeArm", "LowerArm")
-
-
-@dataclass(frozen=True, eq=False)
-class MotionCapture:
-    """The 11 body parts of a recording, one row per normal frame, in the Xsens world frame.
-
-    ``times_s`` shape (n,) starts at 0 at the first normal frame (``start_time_s`` is that
-    frame's own time); ``positions_m`` shape (n, 11, 3) and ``orientations_wxyz`` shape
-    (n, 11, 4) have their parts in :data:`BODY_PARTS` order.
-    """
-
-    source: str
-    frame_rate_hz: float
-    start_time_s: float
-    times_s: FloatArray
-    positions_m: FloatArray
-    orientations_wxyz: FloatArray
-
-    def __len__(self) -> int:
-        return int(self.times_s.shape[0])
-
-    def position(self, part: BodyPart) -> FloatArray:
-        """Positions of ``part``, shape (n, 3), metres, Xsens world frame."""
-        return self.positions_m[:, _PART_COLUMN[part], :]
-
-    def orientation(self, part: BodyPart) -> FloatArray:
-        """Rotation matrices of ``part`` (part frame to world), shape (n, 3, 3)."""
-        quaternions = self.orientations_wxyz[:, _PART_COLUMN[part], :]
-        return matrix_from_quaternion(
-            quaternions / np.linalg.norm(quaternions, axis=-1, keepdims=True)
-        )
 
 
 # ----------------------------------------------------------------------------------- reading
@@ -406,7 +357,7 @@ def _add_palm_offsets(
     """Move each hand's position (wrist) to its palm centre: its offset turned by the hand's
     orientation, in one frame (arrays (11, ...)) or many at once (arrays (n, 11, ...))."""
     for part, offset in layout.palm_offsets_m.items():
-        column = _PART_COLUMN[part]
+        column = PART_COLUMN[part]
         quaternion = orientations[..., column, :]
         unit = quaternion / np.linalg.norm(quaternion, axis=-1, keepdims=True)
         positions[..., column, :] += matrix_from_quaternion(unit) @ offset
