@@ -191,7 +191,12 @@ class LinearDS:
         """The motion from ``start`` to ``goal`` every ``dt_s`` for ``horizon_s`` (default the
         duration): repeated :meth:`step`, since the speed limit makes the system nonlinear. The
         attractor does not depend on the state, so it is worked out for every sample first (one
-        batched solve, the same numbers as :meth:`attractor`'s), and the loop only steps."""
+        batched solve, the same numbers as :meth:`attractor`'s), and so is the lag term of each
+        step, ``lag (r_k+1 - r_k)``; the loop only steps the positions, and the velocities,
+        which do not feed back, follow from them all at once. Batched as stacked matmuls (one
+        matrix-vector or dot product per sample, as a step works it out, not einsum or a
+        product with a transpose, whose sums may round differently): the same numbers as
+        :meth:`step` (tested)."""
         state = self.initial_state(start, goal, duration_s=duration_s)
         validate_step(dt_s, state.duration_s)
         times = sample_times(dt_s, state.duration_s if horizon_s is None else float(horizon_s))
@@ -203,23 +208,29 @@ class LinearDS:
             clock.append(clock[-1] + dt_s)  # a step's time, as step() advances it
         attractors = self._attractors(state, clock)
         transition, lag = self._transition(dt_s)
-        pull = -self.gain
+        lags = np.matmul(lag, (attractors[1:] - attractors[:-1])[:, :, None])[:, :, 0]
         limit = self.max_speed * dt_s
         position = state.position
         for index in range(1, times.shape[0]):
             here, there = attractors[index - 1], attractors[index]
-            unlimited = there + transition @ (position - here) - lag @ (there - here)
+            unlimited = there + transition @ (position - here) - lags[index - 1]
             displacement = unlimited - position
             length = vector_length(displacement)
             if length > limit:
                 displacement *= limit / length
             position = position + displacement
-            velocity = pull @ (position - there)
-            speed = vector_length(velocity)
-            if speed > self.max_speed:
-                velocity *= self.max_speed / speed
-            positions[index], velocities[index] = position, velocity
+            positions[index] = position
+        velocities[1:] = self._velocities(positions[1:] - attractors[1:])
         return Trajectory(times, positions, velocities)
+
+    def _velocities(self, offsets_m: FloatArray) -> FloatArray:
+        """``-A (x - r)`` of each of ``offsets_m`` (n, d: the positions' offsets from their
+        attractors), each scaled down to ``max_speed`` if faster: :meth:`step`'s velocity."""
+        velocities: FloatArray = np.matmul(-self.gain, offsets_m[:, :, None])[:, :, 0]
+        speeds = np.sqrt(np.matmul(velocities[:, None, :], velocities[:, :, None])[:, 0, 0])
+        fast = speeds > self.max_speed
+        velocities[fast] *= (self.max_speed / speeds[fast])[:, None]
+        return velocities
 
     def _attractors(self, state: PrimitiveState, times_s: list[float]) -> FloatArray:
         """:meth:`attractor` at each of ``times_s``, shape (n, d): its scalars per time, its
