@@ -22,7 +22,7 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from sas.errors import InputError
 from sas.executive.report import CycleReport
@@ -30,6 +30,9 @@ from sas.experiment.lower_bound import LowerBound, lower_bound
 from sas.experiment.recording import Interval, Recorder, WaitInterval
 from sas.experiment.two_arm import TwoArmRecord, records_of
 from sas.ltm import LTM
+
+if TYPE_CHECKING:  # the worlds' module is imported by the trial, not by its configuration
+    from sas.world.factory import WorldFactory
 
 
 class Condition(enum.Enum):
@@ -227,6 +230,22 @@ def _unchanged(sources: Mapping[str, str]) -> bool:
         return False  # gone or unreadable now: loading it again says why
 
 
+#: The world factories this process found for its trials, by name: finding one reads every
+#: installed distribution's entry points (~20 ms a trial otherwise).
+_FACTORIES: dict[str, WorldFactory] = {}
+
+
+def trial_world_factory(name: str) -> WorldFactory:
+    """The factory of the world called ``name`` (:func:`sas.world.factory.world_factory`),
+    found once per process."""
+    from sas.world.factory import world_factory
+
+    found = _FACTORIES.get(name)
+    if found is None:
+        found = _FACTORIES[name] = world_factory(name)
+    return found
+
+
 #: Called with every cycle's report and the executive (e.g. to snapshot the WM for a picture).
 ReportHook = Callable[[CycleReport, Any], None]
 
@@ -244,14 +263,14 @@ def run_trial(
     from sas.executive import Executive, ExecutiveConfig, run_until_done
     from sas.scene import load_scene
     from sas.sim.video import video_recording
-    from sas.world.factory import WorldRequest, make_world
+    from sas.world.factory import WorldRequest
 
     started = time.perf_counter()
     ltm = trial_ltm(config.ltm_path)
     scene = load_scene(config.scene_path)
     arms = config.arms(condition, seed)
     request = WorldRequest(ltm, scene, seed, arms, config.bottle_area(condition, seed))
-    world = make_world(config.world, request)
+    world = trial_world_factory(config.world).build(request)
     initial = world.facts()
     executive = Executive(
         ltm, world, ExecutiveConfig(arms=arms, look_ahead=config.look_ahead), config.task

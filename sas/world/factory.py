@@ -10,6 +10,7 @@ imported only when their world is asked for, so ``sas run --world symbolic`` nev
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from sas.errors import InputError
@@ -47,16 +48,36 @@ def world_names() -> tuple[str, ...]:
 def make_world(name: str, request: WorldRequest) -> World:
     """Build the world called ``name``; :class:`InputError` naming the choices if unknown, or
     if what is registered under that name is not a factory of worlds."""
+    return world_factory(name).build(request)
+
+
+@dataclass(frozen=True)
+class WorldFactory:
+    """The factory of one world name, found and imported: :meth:`build` makes its worlds.
+    Finding it reads every installed distribution's entry points (~20 ms), so a process that
+    builds many worlds of one name (an experiment's trial worker) may keep it."""
+
+    name: str
+    target: str
+    factory: Callable[[WorldRequest], object]
+
+    def build(self, request: WorldRequest) -> World:
+        """A world of ``request``; :class:`InputError` if the factory returned something else."""
+        world = self.factory(request)
+        if not isinstance(world, World):
+            raise InputError(
+                f"world {self.name!r}: {self.target} returned a {type(world).__name__}, "
+                "which is not a World (sas.world.protocol)"
+            )
+        return world
+
+
+def world_factory(name: str) -> WorldFactory:
+    """The factory of the world called ``name`` (see :func:`make_world` for the errors)."""
     worlds = registered(WORLD_GROUP, WORLD_FACTORIES)
     if name not in worlds:
         raise InputError(f"unknown world {name!r} (worlds: {', '.join(worlds)})")
     factory = load(WORLD_GROUP, worlds[name])
     if not callable(factory):
         raise InputError(f"world {name!r}: {worlds[name].target} is not callable")
-    world = factory(request)
-    if not isinstance(world, World):
-        raise InputError(
-            f"world {name!r}: {worlds[name].target} returned a {type(world).__name__}, "
-            "which is not a World (sas.world.protocol)"
-        )
-    return world
+    return WorldFactory(name, worlds[name].target, factory)

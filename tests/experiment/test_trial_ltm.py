@@ -1,9 +1,12 @@
-"""A process loads a trial's LTM once and uses it again while its files keep their text."""
+"""A process loads a trial's LTM once and uses it again while its files keep their text, and
+finds its world factory once."""
 
 from __future__ import annotations
 
 import shutil
 from pathlib import Path
+
+import pytest
 
 from sas.experiment import trial
 from sas.experiment.trial import Condition, TrialConfig, run_trial, trial_ltm
@@ -37,3 +40,24 @@ def test_an_ltm_whose_file_changed_is_loaded_again(tmp_path: Path) -> None:
     assert second is not first
     assert second.sources[str(schema)].endswith("% a comment\n")
     assert trial_ltm(str(schema)) is second
+
+
+def test_a_process_finds_its_world_factory_once(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Finding a world by name reads every installed distribution's entry points: a worker
+    finds it for its first trial and keeps it; the trials are those make_world gives."""
+    import sas.world.factory as factory
+
+    schema = _copy_pizza(tmp_path)
+    config = TrialConfig(str(schema), str(tmp_path / "pizza.scene.toml"), world="symbolic")
+    lookups = []
+    real = factory.registered
+    monkeypatch.setattr(factory, "registered", lambda *a: lookups.append(a) or real(*a))
+    monkeypatch.setattr(trial, "_FACTORIES", {})
+    kept = [run_trial(config, Condition.DUAL, seed) for seed in (1, 2)]
+    assert len(lookups) == 1
+    assert trial.trial_world_factory("symbolic") is trial.trial_world_factory("symbolic")
+    monkeypatch.setattr(trial, "trial_world_factory", factory.world_factory)
+    assert [run_trial(config, Condition.DUAL, seed) for seed in (1, 2)] == kept
+    assert len(lookups) == 3
