@@ -167,6 +167,7 @@ class LTM:
             head = _rename_head(primitive.task, variable_names(primitive.task))
             self._primitive_index.add(primitive.task, (primitive, head))
         self._primitive_of: dict[Term, Primitive | None] = {}
+        self._methods_of: dict[Term, tuple[Method, ...]] = {}
 
     @staticmethod
     def _prepare(schema: Schema) -> _Prepared:
@@ -192,8 +193,16 @@ class LTM:
         return tuple(schema for schema, _, _ in self._matches(task))
 
     def methods(self, task: Term) -> tuple[Method, ...]:
-        """All alternative methods for ``task`` in file order (include order first); () if none."""
-        return tuple(self._method(s, p, task, u) for s, p, u in self._matches(task))
+        """All alternative methods for ``task`` in file order (include order first); () if none.
+
+        Kept per task, as :meth:`primitive`: allocation asks for a task's methods again when it
+        is concrete or makes its behaviour (its objects, its ``uses``)."""
+        found = self._methods_of.get(task)
+        if found is None:
+            found = self._methods_of[task] = tuple(
+                self._method(s, p, task, u) for s, p, u in self._matches(task)
+            )
+        return found
 
     def _method(
         self, schema: Schema, prepared: _Prepared, task: Term, unifier: dict[str, Term]

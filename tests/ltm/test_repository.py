@@ -200,3 +200,16 @@ def test_methods_never_leak_internal_names_or_capture_task_variables(
             for item in method.body:
                 local = set(variable_names(item.task)) - set(variable_names(method.head))
                 assert local.isdisjoint(task_names)
+
+
+def test_methods_kept_per_task_are_those_worked_out_afresh() -> None:
+    """LTM.methods keeps its answer per task (ground, with variables, none matching); another
+    LTM of the same text, asked once, gives equal methods."""
+    texts_of = ("add(left,tomato)", "add(A,O)", "subtask(right,pour,oil)", "add(left,oil,x)")
+    ltm, fresh = ltm_from_text(BASE), ltm_from_text(BASE)
+    tasks = [parse_task(text) for text in texts_of]
+    kept = [ltm.methods(task) for task in tasks]
+    assert kept[0] and kept[1] and not kept[-1]
+    for task, methods in zip(tasks, kept, strict=True):
+        assert ltm.methods(task) is methods
+        assert fresh.methods(task) == methods
