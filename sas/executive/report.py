@@ -14,7 +14,7 @@ from sas.wm.node import NodeKind
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # one a cycle: slots are quicker to set
 class CycleInputs:
     """Everything the cycle read from its world and its user: enough to replay it exactly.
 
@@ -62,7 +62,7 @@ class Retired:
     postcondition: Condition | None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)  # one a cycle: slots are quicker to set
 class CycleReport:
     """One cycle: its inputs and its effects.
 

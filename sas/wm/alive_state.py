@@ -29,7 +29,7 @@ class RunOutcome(enum.Enum):
     FAILED = "failed"
 
 
-@dataclass
+@dataclass(slots=True)  # one a cycle: slots are quicker to set
 class AliveEvents:
     """What alive did since the events were last taken (one executive cycle)."""
 
