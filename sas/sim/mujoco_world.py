@@ -165,17 +165,12 @@ class MujocoWorld(KitchenPlant):
     def _facts(self, places: FloatArray) -> frozenset[str]:
         """The facts, given the objects' places now (n, 3; a copy this may write into)."""
         physical = self.kitchen.facts()
-        if self._others:
-            physical = self._own(physical)
+        if self._others:  # the other arms' facts left out, again only when the facts changed
+            if self._own_known is None or self._own_known[0] != physical:
+                own = frozenset(f for f in physical if not f.startswith(self._others))
+                self._own_known = (physical, own)
+            physical = self._own_known[1]
         return physical | self._workable(physical, places)
-
-    def _own(self, physical: frozenset[str]) -> frozenset[str]:
-        """``physical`` without the other arms' facts: worked out again only when the physical
-        facts changed (asked every control period, they seldom do)."""
-        if self._own_known is None or self._own_known[0] != physical:
-            own = frozenset(f for f in physical if not f.startswith(self._others))
-            self._own_known = (physical, own)
-        return self._own_known[1]
 
     def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
@@ -215,11 +210,10 @@ class MujocoWorld(KitchenPlant):
         return found
 
     def changes(self) -> WorldChanges:
-        # the hands' and objects' positions read once, for what moved and where objects stand
+        # the positions read once (what moved, where objects stand); each row's length as
+        # np.linalg.norm(axis=1) works it out without its checks, compared as Python floats
         now = self.kitchen.data.xpos[self._reported_bodies]
         offsets = now - self._reported_m
-        # each row's length as np.linalg.norm(axis=1) works it out, without its checks,
-        # compared as Python floats (the same comparison, without two more tiny arrays)
         lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
         tolerance = self.settings.position_tolerance_m
         reported, names = self._reported_m, self._reported_names
@@ -344,8 +338,7 @@ class MujocoWorld(KitchenPlant):
         self.kitchen.step(self.controller.substeps)
         self.contacts.update(self.kitchen.data)
         now = self.time_s()
-        # a two-arm behaviour is on both its arms: ticked once (loops, not comprehensions:
-        # a comprehension's frame costs more than the work here, every control step)
+        # a two-arm behaviour is on both its arms: ticked once (a loop: cheaper than a dict)
         ticked: set[int] = set()
         for behaviour in list(self._behaviours.values()):
             if id(behaviour) in ticked:
