@@ -37,17 +37,25 @@ def register(parser: argparse.ArgumentParser) -> None:
 
 
 def run_pizza(args: argparse.Namespace) -> int:
+    """Teach the pizza unless ``--ltm`` gives it, then run Table I. The local workers start
+    before the teaching, so that they import what a trial runs while it goes on."""
     from rich.console import Console
 
+    from sas.experiment.backends import make_backend, started
     from sas.experiment.pizza import PIZZA, pizza_config
+    from sas.experiment.task_table import CONDITIONS
+    from sas.experiment.trial import DEFAULT_WORLD
     from sas.teaching.teach import teach_pizza
 
     protocol = protocol_of(args)
     if args.ltm:
         schema = learned(Path(args.ltm))
-    else:
-        check_counts(args)
+        config = pizza_config(schema, args.task, args.max_time, args.look_ahead, protocol)
+        return run_experiment(args, config, PIZZA)
+    trials = check_counts(args) * len(CONDITIONS[args.conditions])
+    backend = make_backend(args.backend, args.workers, args.address)
+    with started(backend, DEFAULT_WORLD, trials):
         with Console(highlight=False).status("teaching the pizza (synthetic teacher, both arms)"):
             schema = teach_pizza(Path(args.out) / "learned", args.teach_seed)
-    config = pizza_config(schema, args.task, args.max_time, args.look_ahead, protocol)
-    return run_experiment(args, config, PIZZA)
+        config = pizza_config(schema, args.task, args.max_time, args.look_ahead, protocol)
+        return run_experiment(args, config, PIZZA, backend)

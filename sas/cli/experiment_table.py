@@ -105,7 +105,11 @@ def check_counts(args: argparse.Namespace) -> int:
     return int(trials)
 
 
-def run_experiment(args: argparse.Namespace, config: Any, experiment: str) -> int:
+def run_experiment(
+    args: argparse.Namespace, config: Any, experiment: str, backend: Any = None
+) -> int:
+    """Run the experiment's trials still missing from ``--out`` on ``backend`` (default: the
+    one the options name) and print and write its table."""
     from rich.console import Console
 
     from sas.experiment.backends import make_backend
@@ -133,7 +137,8 @@ def run_experiment(args: argparse.Namespace, config: Any, experiment: str) -> in
         f"look-ahead {'on' if config.look_ahead else 'off'}, backend {args.backend}, "
         f"{args.workers} workers"
     )
-    backend = make_backend(args.backend, args.workers, args.address)
+    if backend is None:
+        backend = make_backend(args.backend, args.workers, args.address)
     _run_with_progress(backend, config, jobs, store, finished, console)
     results = sorted((finished[job] for job in wanted), key=lambda r: (r.seed, r.condition.value))
     _report(results, store, out, console, paper=experiment == "pizza")

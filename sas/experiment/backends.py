@@ -25,7 +25,7 @@ from multiprocessing import get_context
 from typing import Any, Protocol
 
 from sas.errors import InputError
-from sas.experiment.trial import Condition, TrialConfig, TrialResult, run_trial
+from sas.experiment.trial import Condition, TrialConfig, TrialResult, prepare_worker, run_trial
 
 #: Environment variables that pin the numerical libraries to one thread.
 PINNED_THREADS: dict[str, str] = {
@@ -74,25 +74,57 @@ def _run_job(config: TrialConfig, condition: Condition, seed: int) -> TrialResul
 
 
 class LocalBackend:
-    """Trials in ``workers`` local processes (see the module docstring)."""
+    """Trials in ``workers`` local processes (see the module docstring).
+
+    The processes start with the first :meth:`run`, or earlier with :meth:`start` (then each
+    imports what a trial runs while this process does something else first); :meth:`run`
+    shuts them down when its trials are done, :meth:`close` if no run came.
+    """
 
     def __init__(self, workers: int) -> None:
         if workers < 1:
             raise InputError(f"--workers must be at least 1, not {workers}")
         self.workers = workers
+        self._pool: ProcessPoolExecutor | None = None
+
+    def start(self, world: str, at_most: int) -> None:
+        """Start up to ``at_most`` workers now, each importing a trial's modules and finding
+        the factory of ``world`` (~1 s of a fresh interpreter's first trial otherwise)."""
+        if self._pool is not None:
+            return
+        count = max(1, min(self.workers, at_most))
+        with pinned_environment():
+            self._pool = self._new_pool(count, world)
+            for _ in range(count):
+                self._pool.submit(int)  # each submission starts a worker while none is idle
+
+    def close(self) -> None:
+        """Shut down workers that :meth:`start` started and no :meth:`run` used."""
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
 
     def run(self, config: TrialConfig, jobs: Sequence[Job], on_result: OnResult) -> None:
         if not jobs:
+            self.close()
             return
-        with (
-            pinned_environment(),
-            ProcessPoolExecutor(
-                max_workers=min(self.workers, len(jobs)), mp_context=get_context("spawn")
-            ) as pool,
-        ):
-            futures = [pool.submit(_run_job, config, condition, seed) for condition, seed in jobs]
-            for future in as_completed(futures):
-                on_result(future.result())
+        with pinned_environment():
+            pool, self._pool = self._pool or self._new_pool(min(self.workers, len(jobs))), None
+            with pool:
+                futures = [
+                    pool.submit(_run_job, config, condition, seed) for condition, seed in jobs
+                ]
+                for future in as_completed(futures):
+                    on_result(future.result())
+
+    @staticmethod
+    def _new_pool(workers: int, world: str | None = None) -> ProcessPoolExecutor:
+        spawn = get_context("spawn")
+        if world is None:
+            return ProcessPoolExecutor(max_workers=workers, mp_context=spawn)
+        return ProcessPoolExecutor(
+            max_workers=workers, mp_context=spawn, initializer=prepare_worker, initargs=(world,)
+        )
 
 
 class RayBackend:
@@ -143,6 +175,21 @@ def _import_ray() -> Any:
             "the Ray backend needs Ray: pip install 'sas[cluster]' (or use --backend local)"
         ) from error
     return ray
+
+
+@contextlib.contextmanager
+def started(backend: Backend, world: str, at_most: int) -> Iterator[Backend]:
+    """``backend`` with its local workers started now (:meth:`LocalBackend.start`), for a
+    caller with something to do before its trials (teaching them), and shut down at the end if
+    no run used them; another backend as it is."""
+    local = backend if isinstance(backend, LocalBackend) else None
+    if local is not None:
+        local.start(world, at_most)
+    try:
+        yield backend
+    finally:
+        if local is not None:
+            local.close()
 
 
 def make_backend(name: str, workers: int, address: str | None = None) -> Backend:

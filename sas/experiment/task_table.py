@@ -131,7 +131,16 @@ def run_jobs(
         if on_result is not None:
             on_result(result)
 
-    backend.run(config, list(jobs), keep)
+    backend.run(config, longest_first(jobs), keep)
+
+
+def longest_first(jobs: Sequence[Job]) -> list[Job]:
+    """``jobs`` with the single-arm trials first (seed by seed within each condition): one arm
+    doing the whole task takes longest (the pizza: ~40 s simulated against ~28 s), so the
+    shorter dual-arm trials are what is left when one worker runs out of work before another,
+    and the last trial keeps the other cores idle for less time. The results do not depend on
+    the order."""
+    return sorted(jobs, key=lambda job: job[0] is not Condition.SINGLE)
 
 
 def write_report(

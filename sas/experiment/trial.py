@@ -17,6 +17,7 @@ task with two-arm leaves, each two-arm behaviour's times and coupling errors
 
 from __future__ import annotations
 
+import contextlib
 import enum
 import time
 from collections.abc import Callable, Mapping
@@ -24,7 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from sas.errors import InputError
+from sas.errors import InputError, SasError
 from sas.executive.report import CycleReport
 from sas.experiment.lower_bound import LowerBound, lower_bound
 from sas.experiment.recording import Interval, Recorder, WaitInterval
@@ -61,6 +62,10 @@ class Protocol(enum.Enum):
         return 5 if self is Protocol.PAPER else 10
 
 
+#: The world trials run in unless their configuration names another.
+DEFAULT_WORLD = "mujoco"
+
+
 @dataclass(frozen=True)
 class TrialConfig:
     """What every trial of an experiment shares: the learned LTM (``.schema`` with its sidecar),
@@ -71,7 +76,7 @@ class TrialConfig:
 
     ltm_path: str
     scene_path: str
-    world: str = "mujoco"
+    world: str = DEFAULT_WORLD
     task: str | None = None
     max_time_s: float = 300.0
     single_arms: tuple[str, ...] = ("left", "right")
@@ -244,6 +249,18 @@ def trial_world_factory(name: str) -> WorldFactory:
     if found is None:
         found = _FACTORIES[name] = world_factory(name)
     return found
+
+
+def prepare_worker(world: str) -> None:
+    """Import what a trial runs and find the factory of ``world``: what a fresh worker's first
+    trial would spend ~1 s on, done while it waits for it. A world that cannot be found is left
+    for the trial to report."""
+    import sas.executive
+    import sas.scene
+    import sas.sim.video  # noqa: F401
+
+    with contextlib.suppress(SasError):
+        trial_world_factory(world)
 
 
 #: Called with every cycle's report and the executive (e.g. to snapshot the WM for a picture).
