@@ -34,7 +34,10 @@ class SegmentTrack:
 
 
 def _numbers_text(values: FloatArray) -> str:
-    return " ".join(f"{value:.6f}" for value in values.ravel())
+    """The numbers with six decimals, spaced. Python floats, not numpy's scalars, are formatted:
+    the same text at a third of the cost (a pizza demonstration writes ~700,000 numbers)."""
+    numbers = values.ravel().tolist()
+    return ("%.6f " * len(numbers) % tuple(numbers))[:-1]
 
 
 def write_mvnx(

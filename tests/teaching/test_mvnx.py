@@ -167,3 +167,11 @@ def test_segments_are_found_by_label_in_any_order(
     np.testing.assert_array_equal(a.positions_m, b.positions_m)
     np.testing.assert_array_equal(a.orientations_wxyz, b.orientations_wxyz)
     np.testing.assert_allclose(a.position(BodyPart.RIGHT_ELBOW), tracks[7].positions_m, atol=1e-6)
+
+
+@settings(max_examples=60, deadline=None)
+@given(values=st.lists(st.floats(allow_nan=True, allow_infinity=True, width=64), max_size=30))
+def test_the_writer_formats_each_number_with_six_decimals(values: list[float]) -> None:
+    from sas.teaching.mvnx_writer import _numbers_text
+
+    assert _numbers_text(np.array(values)) == " ".join(format(v, ".6f") for v in values)
