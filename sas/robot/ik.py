@@ -365,8 +365,8 @@ class WholeBodyIK:
         linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
         if target.rotation is None:
             return linear, np.zeros(3)
-        angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
-        return linear, np.asarray(angular)
+        angular: FloatArray = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
+        return linear, angular
 
     def _stacked_task(
         self,
@@ -383,15 +383,12 @@ class WholeBodyIK:
         max_step_m, max_step_rad = self.settings.max_step_m, self.settings.max_step_rad
         for arm in arms:
             target = targets[arm]
-            frame = self._hand_frame[arm]
-            jacobian = state.full_jacobian(frame)
-            placement = state.placement(frame)  # read at once, not copied
-            linear = np.asarray(target.position_m, dtype=np.float64) - placement.translation
+            jacobian = state.full_jacobian(self._hand_frame[arm])
+            linear, angular = self._hand_error(state, arm, target)
             errors.append(clip_norm(linear, max_step_m))
             if target.rotation is None:
                 blocks.append(jacobian[:3])
             else:
                 blocks.append(jacobian)
-                angular = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
                 errors.append(clip_norm(angular, max_step_rad))
         return np.concatenate(blocks)[:, state.active], np.concatenate(errors)
