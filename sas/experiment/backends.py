@@ -76,9 +76,10 @@ def _run_job(config: TrialConfig, condition: Condition, seed: int) -> TrialResul
 class LocalBackend:
     """Trials in ``workers`` local processes (see the module docstring).
 
-    The processes start with the first :meth:`run`, or earlier with :meth:`start` (then each
-    imports what a trial runs while this process does something else first); :meth:`run`
-    shuts them down when its trials are done, :meth:`close` if no run came.
+    Each process imports what a trial runs as it starts (:func:`prepare_worker`). They start
+    with the first :meth:`run`, or earlier with :meth:`start`, so that they do it while this
+    process does something else first; :meth:`run` shuts them down when its trials are done,
+    :meth:`close` if no run came.
     """
 
     def __init__(self, workers: int) -> None:
@@ -109,7 +110,8 @@ class LocalBackend:
             self.close()
             return
         with pinned_environment():
-            pool, self._pool = self._pool or self._new_pool(min(self.workers, len(jobs))), None
+            pool = self._pool or self._new_pool(min(self.workers, len(jobs)), config.world)
+            self._pool = None
             with pool:
                 futures = [
                     pool.submit(_run_job, config, condition, seed) for condition, seed in jobs
@@ -118,12 +120,13 @@ class LocalBackend:
                     on_result(future.result())
 
     @staticmethod
-    def _new_pool(workers: int, world: str | None = None) -> ProcessPoolExecutor:
-        spawn = get_context("spawn")
-        if world is None:
-            return ProcessPoolExecutor(max_workers=workers, mp_context=spawn)
+    def _new_pool(workers: int, world: str) -> ProcessPoolExecutor:
+        """``workers`` fresh processes, each prepared for trials in ``world`` as it starts."""
         return ProcessPoolExecutor(
-            max_workers=workers, mp_context=spawn, initializer=prepare_worker, initargs=(world,)
+            max_workers=workers,
+            mp_context=get_context("spawn"),
+            initializer=prepare_worker,
+            initargs=(world,),
         )
 
 
