@@ -31,6 +31,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from sas.executive import Executive
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -46,16 +50,25 @@ def _teach(folder: Path) -> Path:
     return schema
 
 
-def _run(schema: Path, seed: int) -> tuple[float, float, float, int]:
-    """Simulated s, wall s, CPU s and physics steps of one dual-arm run."""
-    from sas.executive import Executive, ExecutiveConfig, run_until_done
+def dual_arm_run(schema: Path, seed: int) -> Executive:
+    """The executive of a dual-arm MuJoCo run of learned LTM ``schema`` in the scene beside it
+    (scene ``seed``), built and not started: what the speed scripts here measure."""
+    from sas.executive import Executive, ExecutiveConfig
     from sas.ltm import load_ltm
     from sas.scene import load_scene, scene_path_for
     from sas.world.factory import WorldRequest, make_world
 
     ltm = load_ltm(schema)
     world = make_world("mujoco", WorldRequest(ltm, load_scene(scene_path_for(schema)), seed, None))
-    executive = Executive(ltm, world, ExecutiveConfig())
+    return Executive(ltm, world, ExecutiveConfig())
+
+
+def _run(schema: Path, seed: int) -> tuple[float, float, float, int]:
+    """Simulated s, wall s, CPU s and physics steps of one dual-arm run."""
+    from sas.executive import run_until_done
+
+    executive = dual_arm_run(schema, seed)
+    world = executive.world
     wall, cpu = time.perf_counter(), time.process_time()
     result = run_until_done(executive, executive.config.period_s, 40_000)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu

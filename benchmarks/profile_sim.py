@@ -32,16 +32,12 @@ def main() -> int:
     parser.add_argument("--out", help="keep the whole profile in this file")
     args = parser.parse_args()
 
-    from sas.executive import Executive, ExecutiveConfig, run_until_done
-    from sas.ltm import load_ltm
-    from sas.scene import load_scene, scene_path_for
-    from sas.world.factory import WorldRequest, make_world
+    from bench_sim import dual_arm_run
+
+    from sas.executive import run_until_done
 
     schema = Path(args.ltm)
-    ltm = load_ltm(schema)
-    scene = load_scene(scene_path_for(schema))
-    world = make_world("mujoco", WorldRequest(ltm, scene, args.seed, None))
-    executive = Executive(ltm, world, ExecutiveConfig())
+    executive = dual_arm_run(schema, args.seed)
     profile = cProfile.Profile(time.process_time)
     profile.enable()
     result = run_until_done(executive, executive.config.period_s, 40_000)

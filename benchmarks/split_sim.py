@@ -71,20 +71,15 @@ def main() -> int:
     args = parser.parse_args()
 
     import mujoco
+    from bench_sim import dual_arm_run
 
-    from sas.executive import Executive, ExecutiveConfig, run_until_done
-    from sas.ltm import load_ltm
-    from sas.scene import load_scene, scene_path_for
-    from sas.world.factory import WorldRequest, make_world
+    from sas.executive import run_until_done
 
     totals: Counter[str] = Counter()
     labels = _stages(totals)
     schema = Path(args.ltm)
-    ltm = load_ltm(schema)
-    world = make_world(
-        "mujoco", WorldRequest(ltm, load_scene(scene_path_for(schema)), args.seed, None)
-    )
-    executive = Executive(ltm, world, ExecutiveConfig())
+    executive = dual_arm_run(schema, args.seed)
+    world = executive.world
     start = time.perf_counter()
     result = run_until_done(executive, executive.config.period_s, 40_000)
     wall = time.perf_counter() - start
