@@ -1,6 +1,6 @@
 """A plant for running one learned segment without MuJoCo: a hand that is exactly where it is
 told to be, one object on an otherwise empty table, and a shared area that another arm holds
-for the first ``blocked_asks`` asks."""
+for the first ``blocked_asks`` asks; and a taught reach to run on it."""
 
 from __future__ import annotations
 
@@ -8,9 +8,12 @@ import numpy as np
 
 from sas.execution.behaviours import PrimitiveMotion
 from sas.execution.clearance import Surroundings
+from sas.execution.withdrawal import minimum_jerk
+from sas.language.ast import PrimitiveKind, TrueCond
+from sas.primitives import EulerDMP, LinearDS
 from sas.primitives.rotations import rotation_about_z
 from sas.world.behaviour import Behaviour
-from sas.world.protocol import BehaviourStatus
+from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
 PERIOD_S = 0.01
 
@@ -73,3 +76,23 @@ def run_segment(segment: PrimitiveMotion, max_ticks: int) -> int:
     while segment.tick(ticks * PERIOD_S) is BehaviourStatus.RUNNING and ticks < max_ticks:
         ticks += 1
     return ticks
+
+
+def taught_reach(
+    start_m: np.ndarray, goal_m: np.ndarray, turn_rad: np.ndarray | None = None
+) -> tuple[LinearDS, EulerDMP]:
+    """A reach taught in 1 s (101 samples) along a minimum-jerk line from ``start_m`` to
+    ``goal_m`` (the object's frame), the hand turning by Euler angles ``turn_rad`` (3,) on the
+    way, or not at all."""
+    times = np.linspace(0.0, 1.0, 101)
+    profile = minimum_jerk(times)[:, None]
+    angles = np.zeros((101, 3)) if turn_rad is None else profile * turn_rad
+    return LinearDS.fit(times, start_m + (goal_m - start_m) * profile), EulerDMP.fit(times, angles)
+
+
+def take_spec(obj: str, kind: PrimitiveKind = PrimitiveKind.FOA) -> BehaviourSpec:
+    """The spec of the left arm's first segment of taking ``obj``, a ``kind`` primitive."""
+    return BehaviourSpec(
+        3, f"segment(subtask(left,take,{obj}),1)", "left", (obj,), kind,
+        kind.value, obj, "p", TrueCond(),
+    )  # fmt: skip

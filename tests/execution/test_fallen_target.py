@@ -7,12 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from sas.execution.behaviours import PrimitiveMotion
-from sas.execution.withdrawal import minimum_jerk
-from sas.language.ast import PrimitiveKind, TrueCond
-from sas.primitives import EulerDMP, LinearDS
-from sas.world.protocol import BehaviourSpec, BehaviourStatus
+from sas.world.protocol import BehaviourStatus
 
-from .plants import PointPlant, run_segment
+from .plants import PointPlant, run_segment, take_spec, taught_reach
 
 TAUGHT_START = np.array([-0.12, 0.0, 0.15])
 TAUGHT_GOAL = np.array([-0.02, 0.0, 0.10])
@@ -20,15 +17,9 @@ TAUGHT_GOAL = np.array([-0.02, 0.0, 0.10])
 
 def _reach_cup_at(cup_m: np.ndarray) -> tuple[PrimitiveMotion, int]:
     """The taught reach of the cup, started where it was taught to start, the cup at ``cup_m``."""
-    times = np.linspace(0.0, 1.0, 101)
-    path = TAUGHT_START + (TAUGHT_GOAL - TAUGHT_START) * minimum_jerk(times)[:, None]
-    position, orientation = LinearDS.fit(times, path), EulerDMP.fit(times, np.zeros((101, 3)))
+    position, orientation = taught_reach(TAUGHT_START, TAUGHT_GOAL)
     plant = PointPlant(cup_m + TAUGHT_START, cup_m)
-    spec = BehaviourSpec(
-        3, "segment(subtask(left,take,cup),1)", "left", ("cup",), PrimitiveKind.FOA,
-        "foa", "cup", "p", TrueCond(),
-    )  # fmt: skip
-    segment = PrimitiveMotion(spec, plant, position, orientation)  # type: ignore[arg-type]
+    segment = PrimitiveMotion(take_spec("cup"), plant, position, orientation)  # type: ignore[arg-type]
     return segment, run_segment(segment, 2000)
 
 

@@ -8,38 +8,25 @@ from __future__ import annotations
 import numpy as np
 
 from sas.execution.behaviours import MotionSettings, PrimitiveMotion
-from sas.execution.withdrawal import minimum_jerk
-from sas.language.ast import PrimitiveKind, TrueCond
-from sas.primitives import EulerDMP, LinearDS
-from sas.world.protocol import BehaviourSpec, BehaviourStatus
+from sas.world.protocol import BehaviourStatus
 
-from .plants import PERIOD_S, PointPlant, run_segment
+from .plants import PERIOD_S, PointPlant, run_segment, take_spec, taught_reach
 
 BOTTLE_M = np.array([0.45, -0.30, 0.84])
 TAUGHT_START = np.array([-0.10, 0.0, 0.15])
 TAUGHT_GOAL = np.array([-0.02, 0.0, 0.10])
 
 
-def _primitives() -> tuple[LinearDS, EulerDMP]:
-    times = np.linspace(0.0, 1.0, 101)
-    path = TAUGHT_START + (TAUGHT_GOAL - TAUGHT_START) * minimum_jerk(times)[:, None]
-    return LinearDS.fit(times, path), EulerDMP.fit(times, np.zeros((101, 3)))
-
-
 def _run(start_local_m: np.ndarray) -> tuple[PrimitiveMotion, PointPlant, int]:
     """The taught reach of the oil bottle, from ``start_local_m`` (relative to the bottle)."""
-    position, orientation = _primitives()
+    position, orientation = taught_reach(TAUGHT_START, TAUGHT_GOAL)
     plant = PointPlant(BOTTLE_M + start_local_m, BOTTLE_M)
-    spec = BehaviourSpec(
-        3, "segment(subtask(left,take,oil),1)", "left", ("oil",), PrimitiveKind.FOA,
-        "foa", "oil", "p", TrueCond(),
-    )  # fmt: skip
-    segment = PrimitiveMotion(spec, plant, position, orientation)  # type: ignore[arg-type]
+    segment = PrimitiveMotion(take_spec("oil"), plant, position, orientation)  # type: ignore[arg-type]
     return segment, plant, run_segment(segment, 2000)
 
 
 def test_a_far_start_still_short_after_the_settling_second_arrives_and_succeeds() -> None:
-    position, _ = _primitives()
+    position, _ = taught_reach(TAUGHT_START, TAUGHT_GOAL)
     settings = MotionSettings()
     start = TAUGHT_GOAL + np.array([-0.6, 0.0, 0.05])  # 60 cm off, the taught reach is 9 cm
     settled = position.rollout(
@@ -56,7 +43,7 @@ def test_a_far_start_still_short_after_the_settling_second_arrives_and_succeeds(
 
 
 def test_a_segment_that_arrives_in_time_runs_its_usual_rollout() -> None:
-    position, _ = _primitives()
+    position, _ = taught_reach(TAUGHT_START, TAUGHT_GOAL)
     settings = MotionSettings()
     start = TAUGHT_START + np.array([0.05, 0.02, 0.0])
     segment, plant, _ = _run(start)

@@ -8,12 +8,10 @@ import numpy as np
 import pytest
 
 from sas.execution.behaviours import PrimitiveMotion
-from sas.execution.withdrawal import minimum_jerk
-from sas.language.ast import PrimitiveKind, TrueCond
-from sas.primitives import EulerDMP, LinearDS
-from sas.world.protocol import BehaviourSpec, BehaviourStatus
+from sas.language.ast import PrimitiveKind
+from sas.world.protocol import BehaviourStatus
 
-from .plants import PERIOD_S, PointPlant
+from .plants import PointPlant, run_segment, take_spec, taught_reach
 
 BOTTLE_M = np.array([0.45, -0.30, 0.84])
 TAUGHT_START = np.array([-0.10, 0.03, 0.15])
@@ -39,19 +37,12 @@ class TurningPlant(PointPlant):
 
 @pytest.mark.parametrize("heading_rad", [0.4, -1.3, 2.9])
 def test_every_target_sent_is_the_frame_turning_its_sample(heading_rad: float) -> None:
-    times = np.linspace(0.0, 1.0, 101)
-    path = TAUGHT_START + (TAUGHT_GOAL - TAUGHT_START) * minimum_jerk(times)[:, None]
-    angles = np.outer(minimum_jerk(times), [0.3, -0.5, 1.1])  # the hand turns on the way
-    position, orientation = LinearDS.fit(times, path), EulerDMP.fit(times, angles)
+    turn = np.array([0.3, -0.5, 1.1])  # the hand turns on the way
+    position, orientation = taught_reach(TAUGHT_START, TAUGHT_GOAL, turn)
     plant = TurningPlant(heading_rad)
-    spec = BehaviourSpec(
-        3, "segment(subtask(left,take,oil),1)", "left", ("oil",), PrimitiveKind.NOA,
-        "noa", "oil", "p", TrueCond(),
-    )  # fmt: skip
+    spec = take_spec("oil", PrimitiveKind.NOA)
     segment = PrimitiveMotion(spec, plant, position, orientation)  # type: ignore[arg-type]
-    ticks = 0
-    while segment.tick(ticks * PERIOD_S) is BehaviourStatus.RUNNING and ticks < 400:
-        ticks += 1
+    run_segment(segment, 400)
     assert segment.status is BehaviourStatus.SUCCESS, segment.failure_reason
     frame = segment.frame
     assert frame.yaw_rad != 0.0  # the frame does turn the samples

@@ -13,17 +13,15 @@ import pytest
 
 from sas.cli.main import main
 from sas.experiment.trial import TrialResult
-from sas.resources import shipped_ltm
+
+from .taught import teach_shipped
 
 SEED = 3  # a scene of the tuning seeds 0-10 (docs/execution.md)
 
 
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    schema = tmp_path_factory.mktemp("handover") / "learned.schema"
-    arguments = ["teach", "--synthetic", "--ltm", str(shipped_ltm("handover.schema"))]
-    assert main([*arguments, "--out", str(schema)]) == 0
-    return schema
+    return teach_shipped(tmp_path_factory.mktemp("handover"), "handover.schema")
 
 
 def test_the_taught_task_succeeds_on_the_robot_and_the_table_reports_its_two_arm_figures(

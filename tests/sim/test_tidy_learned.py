@@ -14,17 +14,15 @@ import pytest
 from sas.cli.main import main
 from sas.experiment.task_table import task_config
 from sas.experiment.trial import Condition, run_trial
-from sas.resources import shipped_ltm
+
+from .taught import teach_shipped
 
 SEED = 3  # a scene of the tuning seeds 0-19 (docs/execution.md)
 
 
 @pytest.fixture(scope="module")
 def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    schema = tmp_path_factory.mktemp("tidy") / "learned.schema"
-    arguments = ["teach", "--synthetic", "--ltm", str(shipped_ltm("tidy.schema"))]
-    assert main([*arguments, "--out", str(schema)]) == 0
-    return schema
+    return teach_shipped(tmp_path_factory.mktemp("tidy"), "tidy.schema")
 
 
 def test_the_learned_tidy_task_succeeds_on_the_robot_with_one_arm(learned: Path) -> None:

@@ -173,28 +173,26 @@ def test_the_two_arm_task_is_taught_with_both_hands_and_passes_check(
     assert out.with_suffix(".scene.toml").is_file()  # sas run finds the divided table
     # The kept recording taught again with --arm both gives the same learned subtasks.
     again = tmp_path / "again.schema"
-    status = main(
-        ["teach", "--ltm", str(ltm), "--arm", "both",
-         "--demo", str(demos / "synthetic_both_2.mvnx"),
-         "--events", str(demos / "synthetic_both_2.events.jsonl"),
-         "--scene", str(demos / "synthetic_both_2.scene.json"), "--out", str(again)]
-    )  # fmt: skip
-    assert status == 0
+    assert _teach_kept_recording(ltm, demos / "synthetic_both_2", "both", again) == 0
     strip = [line for line in again.read_text().splitlines() if not line.startswith("%")]
     assert strip == [line for line in out.read_text().splitlines() if not line.startswith("%")]
     capsys.readouterr()
     # One arm of the same recording: refused, since the task does not unfold for one arm.
     left = tmp_path / "left.schema"
-    status = main(
-        ["teach", "--ltm", str(ltm), "--arm", "left",
-         "--demo", str(demos / "synthetic_both_2.mvnx"),
-         "--events", str(demos / "synthetic_both_2.events.jsonl"),
-         "--scene", str(demos / "synthetic_both_2.scene.json"), "--out", str(left)]
-    )  # fmt: skip
-    assert status == 2
+    assert _teach_kept_recording(ltm, demos / "synthetic_both_2", "left", left) == 2
     err = capsys.readouterr().err
     assert "handover has two-arm leaves" in err and "--arm both" in err
     assert "Traceback" not in err and not left.exists()
+
+
+def _teach_kept_recording(ltm: Path, recording: Path, arm: str, out: Path) -> int:
+    """``sas teach`` of a kept recording (``recording`` + ``.mvnx``, ``.events.jsonl`` and
+    ``.scene.json``) with ``--arm arm``: its exit status."""
+    return main(
+        ["teach", "--ltm", str(ltm), "--arm", arm,
+         "--demo", f"{recording}.mvnx", "--events", f"{recording}.events.jsonl",
+         "--scene", f"{recording}.scene.json", "--out", str(out)]
+    )  # fmt: skip
 
 
 @pytest.mark.parametrize(
