@@ -3,7 +3,9 @@ run what was taught on the robot."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
+from typing import Any
 
 from sas.cli.main import main
 from sas.resources import shipped_ltm
@@ -17,3 +19,15 @@ def teach_shipped(folder: Path, name: str) -> Path:
         main(["teach", "--synthetic", "--ltm", str(shipped_ltm(name)), "--out", str(schema)]) == 0
     )
     return schema
+
+
+def dual_table_trial(learned: Path, seed: int, out: Path) -> dict[str, Any]:
+    """The one dual-arm trial of ``learned`` on scene ``seed`` that ``sas experiment table
+    --trials 1 --conditions dual`` runs into ``out``, as its results.json records it."""
+    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(seed)]
+    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
+    assert main(arguments) == 0
+    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
+    assert results["failed"] == []
+    (trial,) = results["trials"]
+    return dict(trial)

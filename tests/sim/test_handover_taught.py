@@ -6,7 +6,6 @@ central area, which puts it on the mat; both hands lift the tray and carry it on
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
@@ -14,7 +13,7 @@ import pytest
 from sas.cli.main import main
 from sas.experiment.trial import TrialResult
 
-from .taught import teach_shipped
+from .taught import dual_table_trial, teach_shipped
 
 SEED = 3  # a scene of the tuning seeds 0-10 (docs/execution.md)
 
@@ -27,14 +26,7 @@ def learned(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_the_taught_task_succeeds_on_the_robot_and_the_table_reports_its_two_arm_figures(
     learned: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    out = tmp_path / "table"
-    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(SEED)]
-    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
-    assert main(arguments) == 0
-    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
-    assert results["failed"] == []
-    (data,) = results["trials"]
-    result = TrialResult.from_data(data)
+    result = TrialResult.from_data(dual_table_trial(learned, SEED, tmp_path / "table"))
     assert result.success and result.arms == ("left", "right")
     assert result.contact_episodes == 0
     assert [record.verb for record in result.two_arm] == ["handover", "lift", "carry"]

@@ -6,16 +6,14 @@ robot*)."""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pytest
 
-from sas.cli.main import main
 from sas.experiment.task_table import task_config
 from sas.experiment.trial import Condition, run_trial
 
-from .taught import teach_shipped
+from .taught import dual_table_trial, teach_shipped
 
 SEED = 3  # a scene of the tuning seeds 0-19 (docs/execution.md)
 
@@ -35,12 +33,6 @@ def test_the_learned_tidy_task_succeeds_on_the_robot_with_one_arm(learned: Path)
 
 
 def test_sas_experiment_table_runs_it_with_both_arms(learned: Path, tmp_path: Path) -> None:
-    out = tmp_path / "table"
-    arguments = ["experiment", "table", str(learned), "--trials", "1", "--seed", str(SEED)]
-    arguments += ["--conditions", "dual", "--workers", "1", "--out", str(out)]
-    assert main(arguments) == 0
-    results = json.loads((out / "results.json").read_text(encoding="utf-8"))
-    assert results["failed"] == []
-    (trial,) = results["trials"]
+    trial = dual_table_trial(learned, SEED, tmp_path / "table")
     assert trial["status"] == "done" and trial["arms"] == ["left", "right"]
     assert {i["arm"] for i in trial["intervals"]} == {"left", "right"}
