@@ -40,10 +40,9 @@ from sas.errors import InputError
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
 from sas.robot.ik_report import ArmError, IKReport
-from sas.robot.model import JointMap, RobotModel, norm
+from sas.robot.model import JointMap, RobotModel
 
-_IDENTITY = np.eye(3)
-_IDENTITY.flags.writeable = False
+_ROTATION_TOLERANCE = 1e-6
 
 
 @dataclass(frozen=True)
@@ -60,6 +59,23 @@ class Coupling:
         return HandTarget(
             leader_m + leader_rotation.dot(self.position_m), leader_rotation.dot(self.rotation)
         )
+
+
+def _is_rotation(matrix: FloatArray) -> bool:
+    """Whether a (3, 3) matrix is a rotation to 1e-6: every entry of ``RᵀR − I`` within it, so
+    a NaN or an infinity anywhere fails ("not <=": a NaN passed "> 1e-6" once and reached the
+    IK). Asked of every target sent, so in Python floats: the six distinct column products of
+    the symmetric ``RᵀR`` take a quarter of the time of numpy's product, difference, absolute
+    value and max (0.9 against 3.3 us; 8 us of a control period's 16 in a pizza run)."""
+    (a, b, c), (d, e, f), (g, h, i) = matrix.tolist()
+    return (
+        abs(a * a + d * d + g * g - 1.0) <= _ROTATION_TOLERANCE
+        and abs(b * b + e * e + h * h - 1.0) <= _ROTATION_TOLERANCE
+        and abs(c * c + f * f + i * i - 1.0) <= _ROTATION_TOLERANCE
+        and abs(a * b + d * e + g * h) <= _ROTATION_TOLERANCE
+        and abs(a * c + d * f + g * i) <= _ROTATION_TOLERANCE
+        and abs(b * c + e * f + h * i) <= _ROTATION_TOLERANCE
+    )
 
 
 def _same(a: FloatArray, b: FloatArray) -> bool:
@@ -173,8 +189,7 @@ class WholeBodyController:
         matrix = None
         if rotation is not None:
             matrix = np.array(rotation, dtype=np.float64)
-            # "not <=": a NaN anywhere fails the test (it passed "> 1e-6" and reached the IK)
-            if matrix.shape != (3, 3) or not np.abs(matrix.T.dot(matrix) - _IDENTITY).max() <= 1e-6:
+            if matrix.shape != (3, 3) or not _is_rotation(matrix):
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)
@@ -234,7 +249,9 @@ class WholeBodyController:
         if self._plan is not None:
             self._follow_plan()
         else:
-            self._commanded.update({arm: self._ramp(arm) for arm in self._goals})
+            commanded = self._commanded
+            for arm, goal in self._goals.items():  # a loop: a comprehension's frame costs more
+                commanded[arm] = self._ramp(goal, commanded[arm])
             for _ in range(self.settings.iterations_per_update):
                 self.q_command = self.ik.step(self.q_command, self._tasks())
         self._actuation.send(self.sim.data, self.q_command)
@@ -272,15 +289,13 @@ class WholeBodyController:
         runs or the goal moves (a primitive being played) the count starts again whatever
         they are, so the update is kept and its error worked out only if the next one
         compares with it (the same error, later: a quarter of the control step saved)."""
-        ramps_done = all(
-            _same(self._commanded[arm].position_m, goal.position_m)
-            for arm, goal in self._goals.items()
-        )
         watched = self._watched
         moved = watched is None or not _same_goals(self._goals, watched)
         self._watched = dict(self._goals)
         last, self._last = self._last, (self.q_command, self._watched)
-        if not ramps_done or moved:
+        # whether the ramps are done matters only for a goal that stays (rarer than one sent
+        # anew every period), so it is asked only then
+        if moved or not self._ramps_done():
             self._stalled = 0
             return
         errors = self.ik.errors(self.q_command, self._goals)
@@ -301,6 +316,14 @@ class WholeBodyController:
             self._plan = result.q
         else:
             self._unplannable = self._goal_key()
+
+    def _ramps_done(self) -> bool:
+        """Whether every arm's commanded position has reached its goal's."""
+        commanded = self._commanded
+        for arm, goal in self._goals.items():
+            if not _same(commanded[arm].position_m, goal.position_m):
+                return False
+        return True
 
     @staticmethod
     def _error(errors: Mapping[str, ArmError]) -> float:
@@ -325,12 +348,15 @@ class WholeBodyController:
         )
         return HandTarget(position, rotation)
 
-    def _ramp(self, arm: str) -> HandTarget:
-        goal, current = self._goals[arm], self._commanded[arm]
-        period = self.settings.control_period_s
+    def _ramp(self, goal: HandTarget, current: HandTarget) -> HandTarget:
+        """The commanded pose one period on from ``current`` toward ``goal``, within the ramp's
+        limits. Twice a control period: lengths as ``sqrt(v.dot(v))``, the numbers of
+        :func:`sas.robot.model.norm` without its call."""
+        settings = self.settings
+        period = settings.control_period_s
         offset = goal.position_m - current.position_m
-        distance = norm(offset)
-        reach = self.settings.max_speed_m_s * period
+        distance = math.sqrt(float(offset.dot(offset)))
+        reach = settings.max_speed_m_s * period
         position = (
             goal.position_m
             if distance <= reach
@@ -340,8 +366,8 @@ class WholeBodyController:
             return HandTarget(position, None)
         start = current.rotation if current.rotation is not None else goal.rotation
         rotation_vector = pin.log3(start.T.dot(goal.rotation))
-        angle = norm(rotation_vector)
-        turn = self.settings.max_angular_speed_rad_s * period
+        angle = math.sqrt(float(rotation_vector.dot(rotation_vector)))
+        turn = settings.max_angular_speed_rad_s * period
         if angle > turn:
             rotation_vector = rotation_vector * (turn / angle)
         return HandTarget(position, start.dot(pin.exp3(rotation_vector)))

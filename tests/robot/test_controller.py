@@ -109,6 +109,43 @@ def test_bad_targets_are_refused(position: np.ndarray, rotation: np.ndarray | No
         controller.set_target("left", position, rotation)
 
 
+def test_a_rotation_is_checked_as_numpy_would() -> None:
+    """set_target's rotation check (Python floats) accepts and refuses what ``max |RᵀR − I|
+    <= 1e-6`` does: rotations, rotations off by amounts either side of the tolerance, a
+    scaled one, and ones with an infinity or a NaN."""
+    kitchen = KitchenSim.build(seed=0)
+    controller = WholeBodyController(kitchen)
+    generator = np.random.default_rng(0)
+    position = np.array([0.4, 0.2, 1.0])
+    accepted = 0
+    for scale in (0.0, 1e-8, 1e-7, 3e-7, 2e-6, 1e-5, 1e-3):
+        for _ in range(40):
+            rotation = pin.exp3(generator.normal(size=3))
+            rotation = rotation + scale * generator.normal(size=(3, 3))
+            deviation = float(np.abs(rotation.T @ rotation - np.eye(3)).max())
+            if abs(deviation - 1e-6) < 1e-9:
+                continue  # where the two products' last bits could decide
+            if deviation <= 1e-6:
+                controller.set_target("left", position, rotation)
+                accepted += 1
+            else:
+                with pytest.raises(InputError):
+                    controller.set_target("left", position, rotation)
+    assert 0 < accepted < 7 * 40
+    for bad in (np.inf, -np.inf, np.nan):
+        rotation = np.eye(3)
+        rotation[2, 1] = bad
+        with pytest.raises(InputError):
+            controller.set_target("left", position, rotation)
+    with pytest.raises(InputError):
+        controller.set_target("left", position, 1.001 * np.eye(3))
+    for first, second in itertools.combinations(range(3), 2):
+        sheared = np.eye(3)  # unit columns, but these two 1e-3 rad off square to each other
+        sheared[:, second] = np.sin(1e-3) * sheared[:, first] + np.cos(1e-3) * sheared[:, second]
+        with pytest.raises(InputError):
+            controller.set_target("left", position, sheared)
+
+
 #: Single-arm seed 51 (right arm alone, learned LTM of teacher seed 2): the pose (Pinocchio q)
 #: the right arm was trapped in after carrying its hand from the far right to the oil bottle at
 #: the far left, wrist roll, wrist pitch and torso pitch at their limits, 15 cm short of the goal.
