@@ -75,6 +75,10 @@ class Predicate:
     #: The test reads nothing of the state but what each arm holds (``held_by``): a monitor
     #: keeps its results while no hand takes or lets go of anything.
     holding_only: bool = False
+    #: The role whose object must be in some hand for the test to hold (``poured_onto``'s
+    #: ``object``): a monitor asks the test only while a hand holds it, an exact pre-test from
+    #: what the hands hold, read once per update for every fact (``None``: no such role).
+    held_role: str | None = None
 
     @property
     def role_names(self) -> tuple[str, ...]:
@@ -94,21 +98,26 @@ def register_predicate(
     parameters: tuple[Parameter, ...] = (),
     replace: bool = False,
     holding_only: bool = False,
+    held_role: str | None = None,
 ) -> Callable[[Test], Test]:
     """Register the decorated test as predicate ``name`` (before any scene naming it is read).
 
     ``roles`` maps each role to what it names (``"arm"``, ``"object"`` or ``"area"``), in the
     order a binding fills them from its fact's variables. ``holding_only`` says the test reads
-    nothing but ``state.held_by`` (:attr:`Predicate.holding_only`). A second predicate of the
-    same name is a :class:`ValueError` unless ``replace``.
+    nothing but ``state.held_by`` (:attr:`Predicate.holding_only`); ``held_role`` names a role
+    whose object the test is false for unless some arm holds it (:attr:`Predicate.held_role`).
+    A second predicate of the same name, or a ``held_role`` that is not one of its object
+    roles, is a :class:`ValueError` (the first unless ``replace``).
     """
 
     def register(test: Test) -> Test:
         if name in PREDICATES and not replace:
             raise ValueError(f"a predicate {name!r} is already registered")
         kinds = tuple((role, RoleKind(kind)) for role, kind in roles.items())
+        if held_role is not None and (held_role, RoleKind.OBJECT) not in kinds:
+            raise ValueError(f"{name}: held_role {held_role!r} is not one of its object roles")
         doc = (test.__doc__ or "").strip()
-        PREDICATES[name] = Predicate(name, kinds, parameters, test, doc, holding_only)
+        PREDICATES[name] = Predicate(name, kinds, parameters, test, doc, holding_only, held_role)
         return test
 
     return register
@@ -232,6 +241,7 @@ def at_origin(state: PhysicalState, of: Mapping[str, str], params: Params) -> bo
         Parameter("spout_m", None, doc="spout's distance from the centre along the axis"),
         Parameter("over_m", None, doc="spout's largest horizontal distance from the target"),
     ),
+    held_role="object",
 )
 def poured_onto(state: PhysicalState, of: Mapping[str, str], params: Params) -> bool:
     """The held object is tilted with its spout over the target (see the module docstring)."""

@@ -11,7 +11,9 @@ predicate reads only what the hands hold (``held``, ``hand_free``: :attr:`~sas.p
 library.Predicate.holding_only`) are tested again only when some arm's ``held_by`` changed.
 A timed fact becomes true once its test has held for ``for_s`` without a break (measured by
 the elapsed times ``update`` is given, with a nanosecond's slack for their rounding); a
-latched one then stays true, another one is false again as soon as its test fails.
+latched one then stays true, another one is false again as soon as its test fails. A timed
+test that holds only for an object in a hand (:attr:`~sas.predicates.library.Predicate.
+held_role`: ``poured_onto``) is not asked while no hand holds it: it would fail.
 """
 
 from __future__ import annotations
@@ -104,12 +106,22 @@ class FactMonitor:
         self._sample_period_s = sample_period_s
         self._since_sample_s = 0.0
         self._sampled_true: frozenset[str] | None = None
-        # (fact, test, roles, parameters, for_s, ground fact): looked up once too
+        # (fact, test, roles, parameters, for_s, ground fact, the object a hand must hold for
+        # the test to hold or None): looked up once too
         self._timed = tuple(
-            (g.fact, g.binding.predicate.test, g.of, g.binding.params, g.binding.for_s, g)
+            (
+                g.fact,
+                g.binding.predicate.test,
+                g.of,
+                g.binding.params,
+                g.binding.for_s,
+                g,
+                _held_object(g),
+            )
             for g in self.ground_facts
             if g.binding.timed
         )
+        self._timed_needs_hands = any(item[6] is not None for item in self._timed)
         self._held_s: dict[str, float] = {}
         self._true: set[str] = set()
         self._latched: set[str] = set()
@@ -124,10 +136,12 @@ class FactMonitor:
                 self._since_sample_s = 0.0
         became: list[GroundFact] = []
         latched, true, held = self._latched, self._true, self._held_s
-        for fact, test, of, params, for_s, item in self._timed:
+        # what the hands hold, read once for the tests that hold only for an object in a hand
+        in_hands = {state.held_by(arm) for arm in state.arms} if self._timed_needs_hands else ()
+        for fact, test, of, params, for_s, item, needed in self._timed:
             if fact in latched:
                 continue
-            if not test(state, of, params):
+            if (needed is not None and needed not in in_hands) or not test(state, of, params):
                 held.pop(fact, None)
                 true.discard(fact)
                 continue
@@ -162,3 +176,10 @@ class FactMonitor:
     @staticmethod
     def _test(items: tuple[_Untimed, ...], state: PhysicalState) -> frozenset[str]:
         return frozenset(fact for fact, test, of, params in items if test(state, of, params))
+
+
+def _held_object(fact: GroundFact) -> str | None:
+    """The object that some hand must hold for ``fact``'s test to hold (its predicate's
+    :attr:`~sas.predicates.library.Predicate.held_role`), ``None`` if none must."""
+    role = fact.binding.predicate.held_role
+    return None if role is None else fact.of[role]

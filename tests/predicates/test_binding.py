@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from sas.errors import InputError
+from sas.predicates.binding import FactBindings
 from sas.predicates.monitor import FactMonitor
 from sas.predicates.state import Geometry, Snapshot
 from tests.scenes import GEOMETRIES, START_M, read_facts
@@ -125,6 +127,30 @@ def test_the_monitor_grounds_every_binding_and_times_the_pour() -> None:
     state.holding.clear()  # latched: still used after the release
     monitor.update(state, 0.1)
     assert monitor.facts(state) == {"left.hand.free", "right.hand.free", "tomato.used"}
+
+
+def test_the_monitor_asks_a_timed_held_role_test_only_while_a_hand_holds_its_object() -> None:
+    state = Snapshot(
+        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.04, 0.9])},
+        arms=("left", "right"),
+        rotations={"tomato": tilted(112.0)},
+        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
+    )
+    asked: list[str] = []
+
+    def counted(state, of, params):  # type: ignore[no-untyped-def]
+        asked.append(of["object"])
+        return pour.predicate.test(state, of, params)
+
+    (pour,) = (b for b in read_facts(PIZZA_LIKE) if b.predicate.name == "poured_onto")
+    counting = replace(pour, predicate=replace(pour.predicate, test=counted))
+    monitor = FactMonitor(FactBindings((counting,)), state.arms, state.objects)
+    monitor.update(state, 0.6)  # tilted over the pizza, but in no hand: no pour, not asked
+    assert asked == [] and "tomato.used" not in monitor.facts(state)
+    state.holding["right"] = "tomato"
+    monitor.update(state, 0.6)
+    assert asked == ["tomato"]
+    assert [g.fact for g in monitor.update(state, 0.4)] == ["tomato.used"]
 
 
 def test_a_cup_carried_into_a_bin_is_in_the_bin_once_it_is_there() -> None:

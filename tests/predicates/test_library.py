@@ -150,6 +150,9 @@ def test_a_user_registers_a_predicate_by_name() -> None:
         del PREDICATES["higher"]
     with pytest.raises(KeyError, match="predicates: at_origin, hand_free"):
         predicate("higher")
+    with pytest.raises(ValueError, match="held_role 'arm' is not one of its object roles"):
+        register_predicate("lifted", {"arm": "arm"}, held_role="arm")(higher)
+    assert "lifted" not in PREDICATES
 
 
 coordinates = st.floats(-1.0, 1.0, allow_nan=False)
@@ -231,3 +234,20 @@ def test_a_free_hand_pours_nothing(tilt_deg: float) -> None:
     state = pour_state(tilt_deg, held=False)
     assert not check("poured_onto", state, object="tomato", onto="pizza")
     assert check("hand_free", state, arm="left")
+
+
+@given(offsets, st.floats(0.0, 180.0), st.booleans())
+def test_a_held_role_test_fails_while_no_hand_holds_that_object(
+    where: np.ndarray, tilt_deg: float, other_held: bool
+) -> None:
+    """The monitor's pre-test (:attr:`Predicate.held_role`) never hides a fact that holds."""
+    state = pour_state(tilt_deg, held=False)
+    state.positions["tomato"] = state.positions["tomato"] + where * 0.2
+    if other_held:
+        state.holding["left"] = "pizza"
+    with_role = [p for p in PREDICATES.values() if p.held_role is not None]
+    assert [p.name for p in with_role] == ["poured_onto"]
+    for chosen in with_role:
+        of = dict(zip(chosen.role_names, ("tomato", "pizza"), strict=True))
+        assert of[chosen.held_role] == "tomato"
+        assert not chosen.test(state, of, chosen.defaults())
