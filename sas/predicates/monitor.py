@@ -124,7 +124,13 @@ class FactMonitor:
         self._timed_needs_hands = any(item[6] is not None for item in self._timed)
         self._held_s: dict[str, float] = {}
         self._true: set[str] = set()
+        #: ``_true`` as a frozenset, ``None`` once it changed (made again when next asked).
+        self._true_now: frozenset[str] | None = frozenset()
         self._latched: set[str] = set()
+        #: The parts of the facts last returned (instant, holding, sampled, timed) and their
+        #: union: while no part changed, :meth:`facts` returns that same set (a world that
+        #: reads the facts every period then sees at once, by identity, that none changed).
+        self._facts_now: tuple[frozenset[str], ...] | None = None
 
     def update(self, state: PhysicalState, elapsed_s: float) -> list[GroundFact]:
         """Advance the timed facts by ``elapsed_s`` of ``state`` (and test the sampled ones if
@@ -132,7 +138,9 @@ class FactMonitor:
         if self._sampled:
             self._since_sample_s += elapsed_s
             if self._since_sample_s >= self._sample_period_s - TIME_SLACK_S:
-                self._sampled_true = self._test(self._sampled, state)
+                found = self._test(self._sampled, state)
+                if found != self._sampled_true:  # the same set kept while nothing changed
+                    self._sampled_true = found
                 self._since_sample_s = 0.0
         became: list[GroundFact] = []
         latched, true, held = self._latched, self._true, self._held_s
@@ -142,13 +150,17 @@ class FactMonitor:
             if fact in latched:
                 continue
             if (needed is not None and needed not in in_hands) or not test(state, of, params):
-                held.pop(fact, None)
-                true.discard(fact)
+                if fact in held:  # the test broke off (a fact is true only while timed in held)
+                    del held[fact]
+                    if fact in true:
+                        true.discard(fact)
+                        self._true_now = None
                 continue
             held_s = held.get(fact, 0.0) + elapsed_s
             held[fact] = held_s
             if held_s >= for_s - TIME_SLACK_S and fact not in true:
                 true.add(fact)
+                self._true_now = None
                 became.append(item)
                 if item.binding.latched:
                     latched.add(fact)
@@ -162,16 +174,31 @@ class FactMonitor:
 
     def facts(self, state: PhysicalState) -> frozenset[str]:
         """The facts that hold now: the untimed ones tested on ``state``, the sampled and the
-        timed ones as the last :meth:`update` left them."""
-        if self._sampled_true is None:
-            self._sampled_true = self._test(self._sampled, state)
+        timed ones as the last :meth:`update` left them (the same set as last time if none of
+        them changed)."""
+        sampled = self._sampled_true
+        if sampled is None:
+            sampled = self._sampled_true = self._test(self._sampled, state)
         if self._by_holding:
             holding = tuple(map(state.held_by, self._arms))
             if holding != self._holding:
                 self._holding = holding
                 self._holding_true = self._test(self._by_holding, state)
         instant = self._test(self._instant, state) if self._instant else frozenset()
-        return instant.union(self._holding_true, self._sampled_true, self._true)
+        in_hands, timed = self._holding_true, self._true_now
+        if timed is None:
+            timed = self._true_now = frozenset(self._true)
+        last = self._facts_now
+        if (
+            last is None
+            or last[0] != instant
+            or last[1] is not in_hands
+            or last[2] is not sampled
+            or last[3] is not timed
+        ):
+            last = (instant, in_hands, sampled, timed, instant.union(in_hands, sampled, timed))
+            self._facts_now = last
+        return last[4]
 
     @staticmethod
     def _test(items: tuple[_Untimed, ...], state: PhysicalState) -> frozenset[str]:

@@ -60,6 +60,9 @@ from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
 from sas.world.workable import workable_facts
 
+#: No facts: one set, so that a world without work areas reports the same workable facts.
+_NO_FACTS: frozenset[str] = frozenset()
+
 #: Observers are called after every control step with the world.
 Observer = Callable[["MujocoWorld"], None]
 
@@ -140,6 +143,8 @@ class MujocoWorld(KitchenPlant):
         self._own_known: tuple[frozenset[str], frozenset[str]] | None = None
         #: The physical facts last asked and the objects they say are held.
         self._held_known: tuple[frozenset[str], set[str]] | None = None
+        #: The physical and workable facts last asked and their union.
+        self._facts_known: tuple[frozenset[str], frozenset[str], frozenset[str]] | None = None
         self._reported_names = (*self._arms, *self._object_body)
         self._reported_bodies = np.array(
             [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
@@ -163,14 +168,22 @@ class MujocoWorld(KitchenPlant):
         return self._facts(self.kitchen.data.xpos[self._object_rows])
 
     def _facts(self, places: FloatArray) -> frozenset[str]:
-        """The facts, given the objects' places now (n, 3; a copy this may write into)."""
+        """The facts, given the objects' places now (n, 3; a copy this may write into): the
+        same set as last time while neither the physical nor the workable facts changed (the
+        kitchen's monitor and :meth:`_workable` return the same sets then, so an identity test
+        says it)."""
         physical = self.kitchen.facts()
         if self._others:  # the other arms' facts left out, again only when the facts changed
-            if self._own_known is None or self._own_known[0] != physical:
+            if self._own_known is None or self._own_known[0] is not physical:
                 own = frozenset(f for f in physical if not f.startswith(self._others))
                 self._own_known = (physical, own)
             physical = self._own_known[1]
-        return physical | self._workable(physical, places)
+        workable = self._workable(physical, places)
+        last = self._facts_known
+        if last is None or last[0] is not physical or last[1] is not workable:
+            last = (physical, workable, physical | workable)
+            self._facts_known = last
+        return last[2]
 
     def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
@@ -180,8 +193,8 @@ class MujocoWorld(KitchenPlant):
         the held ones' places). Asked every control period, it is worked out again only when
         an object was taken or let go, or moved beyond ``position_tolerance_m``."""
         if self.work_areas is None:
-            return frozenset()
-        if self._held_known is None or self._held_known[0] != physical:
+            return _NO_FACTS
+        if self._held_known is None or self._held_known[0] is not physical:
             held_in = self.hand_facts.held_in
             found = {match[1] for fact in physical if (match := held_in(fact)) is not None}
             self._held_known = (physical, found)
@@ -223,6 +236,8 @@ class MujocoWorld(KitchenPlant):
                 reported[k] = now[k]
                 moved[names[k]] = now[k].copy()
         facts = self._facts(now[len(self._arms) :])
+        if facts is self._reported_facts:  # most periods: the same set, nothing changed
+            return WorldChanges(positions_m=moved)
         added, removed = facts - self._reported_facts, self._reported_facts - facts
         self._reported_facts = facts
         return WorldChanges(added, removed, moved)

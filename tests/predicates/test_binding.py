@@ -153,6 +153,27 @@ def test_the_monitor_asks_a_timed_held_role_test_only_while_a_hand_holds_its_obj
     assert [g.fact for g in monitor.update(state, 0.4)] == ["tomato.used"]
 
 
+def test_the_monitor_returns_the_same_facts_until_one_changes() -> None:
+    """The world's changes tell "no fact changed" by identity: a new set at every change."""
+    state = Snapshot(
+        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.04, 0.9])},
+        arms=("left", "right"),
+        rotations={"tomato": tilted(112.0)},
+        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
+    )
+    monitor = FactMonitor(read_facts(PIZZA_LIKE), state.arms, state.objects)
+    first = monitor.facts(state)
+    monitor.update(state, 0.6)
+    assert monitor.facts(state) is first
+    state.holding["left"] = "tomato"
+    taken = monitor.facts(state)
+    assert taken == {"left.tomato.taken", "right.hand.free"}
+    monitor.update(state, 0.6)
+    assert monitor.facts(state) is taken  # pouring, not for long enough yet
+    monitor.update(state, 0.4)
+    assert monitor.facts(state) == taken | {"tomato.used"}
+
+
 def test_a_cup_carried_into_a_bin_is_in_the_bin_once_it_is_there() -> None:
     """A demonstration-like sequence of poses: grasp, carry over the bin, lower, release."""
     state = Snapshot(
