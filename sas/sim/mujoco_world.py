@@ -21,7 +21,8 @@ Objects are placed per seed by the scene's placement sampler (:func:`sas.scene.d
 inside the scene's areas (two bottles per side, pizza in the central area, all reachable by
 either arm). While both arms work, each side area is its own arm's and the central one is
 shared, as in the paper (:mod:`sas.sim.work_areas`); a lone arm works everywhere. The world
-reports which arm may work at which object as facts (``right.cheese.workable``). Contacts
+reports which arm may work at which object as facts (``right.cheese.workable``; the facts it
+reports are :mod:`sas.sim.world_facts`'s). Contacts
 between the two arms are counted every control step (:mod:`sas.sim.contacts`).
 
 A two-arm behaviour (a learned ``pair`` leaf: a handover, a two-handed lift or carry) runs on
@@ -55,13 +56,10 @@ from sas.sim.contacts import ArmContactMonitor, link_points
 from sas.sim.kitchen import KitchenSim
 from sas.sim.kitchen_plant import KitchenPlant
 from sas.sim.work_areas import WorkAreas
+from sas.sim.world_facts import ReportedFacts
 from sas.sim.world_settings import MujocoWorldSettings
 from sas.world.behaviour import Behaviour
 from sas.world.protocol import BehaviourSpec, BehaviourStatus, WorldChanges
-from sas.world.workable import workable_facts
-
-#: No facts: one set, so that a world without work areas reports the same workable facts.
-_NO_FACTS: frozenset[str] = frozenset()
 
 #: Observers are called after every control step with the world.
 Observer = Callable[["MujocoWorld"], None]
@@ -98,8 +96,6 @@ class MujocoWorld(KitchenPlant):
                 f"the robot has no arm {', '.join(unknown)} (arms: {', '.join(robot_arms)})"
             )
         self._arms = tuple(chosen)
-        #: The prefixes of the facts of the robot's other arms, which this world leaves out.
-        self._others = tuple(f"{arm}." for arm in robot_arms if arm not in self._arms)
         self.work_areas = work_areas
         self.controller = WholeBodyController(kitchen, self.settings.controller)
         self.contacts = ArmContactMonitor(
@@ -119,7 +115,6 @@ class MujocoWorld(KitchenPlant):
         self._hand_body = {arm.name: model.body(arm.hand_body).id for arm in kitchen.robot.arms}
         self._object_body = {name: model.body(name).id for name in kitchen.objects}
         self._object_rows = np.array(list(self._object_body.values()), dtype=np.int64)
-        self._object_index = {name: k for k, name in enumerate(self._object_body)}
         start = kitchen.positions()
         self._taken_from = {name: start[name].copy() for name in kitchen.graspable}
         self._behaviours: dict[str, Behaviour] = {}
@@ -137,14 +132,14 @@ class MujocoWorld(KitchenPlant):
                 self._rest(arm)
         self._observers: list[Observer] = []
         self._reported_facts: frozenset[str] = frozenset()
-        #: The held objects, their places (n, 3) and the workable facts last worked out.
-        self._workable_known: tuple[set[str], FloatArray, frozenset[str]] | None = None
-        #: The physical facts last asked and those of them that are not the other arms'.
-        self._own_known: tuple[frozenset[str], frozenset[str]] | None = None
-        #: The physical facts last asked and the objects they say are held.
-        self._held_known: tuple[frozenset[str], set[str]] | None = None
-        #: The physical and workable facts last asked and their union.
-        self._facts_known: tuple[frozenset[str], frozenset[str], frozenset[str]] | None = None
+        self._reported_facts_of = ReportedFacts(
+            kitchen,
+            self._arms,
+            work_areas,
+            tuple(self._object_body),
+            self._taken_from,
+            self.settings.position_tolerance_m,
+        )
         self._reported_names = (*self._arms, *self._object_body)
         self._reported_bodies = np.array(
             [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
@@ -165,56 +160,7 @@ class MujocoWorld(KitchenPlant):
         return self.kitchen.time_s
 
     def facts(self) -> frozenset[str]:
-        return self._facts(self.kitchen.data.xpos[self._object_rows])
-
-    def _facts(self, places: FloatArray) -> frozenset[str]:
-        """The facts, given the objects' places now (n, 3; a copy this may write into): the
-        same set as last time while neither the physical nor the workable facts changed (the
-        kitchen's monitor and :meth:`_workable` return the same sets then, so an identity test
-        says it)."""
-        physical = self.kitchen.facts()
-        if self._others:  # the other arms' facts left out, again only when the facts changed
-            if self._own_known is None or self._own_known[0] is not physical:
-                own = frozenset(f for f in physical if not f.startswith(self._others))
-                self._own_known = (physical, own)
-            physical = self._own_known[1]
-        workable = self._workable(physical, places)
-        last = self._facts_known
-        if last is None or last[0] is not physical or last[1] is not workable:
-            last = (physical, workable, physical | workable)
-            self._facts_known = last
-        return last[2]
-
-    def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
-        """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
-        that some arm does not work in (a held bottle, one ``physical`` says is taken: where it
-        was taken from, where it goes back), so the executive knows which arm can do what
-        before it asks; ``places`` are the objects' positions now (a copy, overwritten here by
-        the held ones' places). Asked every control period, it is worked out again only when
-        an object was taken or let go, or moved beyond ``position_tolerance_m``."""
-        if self.work_areas is None:
-            return _NO_FACTS
-        if self._held_known is None or self._held_known[0] is not physical:
-            held_in = self.hand_facts.held_in
-            found = {match[1] for fact in physical if (match := held_in(fact)) is not None}
-            self._held_known = (physical, found)
-        held = self._held_known[1]
-        for name in held:
-            places[self._object_index[name]] = self._taken_from[name]
-        last = self._workable_known
-        if last is None or last[0] != held or self._beyond_tolerance(places - last[1]):
-            allowed = {
-                name: [arm for arm in self._arms if not self.work_areas.refusal(arm, name, where)]
-                for name, where in zip(self._object_body, places, strict=True)
-            }
-            last = (held, places, workable_facts(allowed, self._arms))
-            self._workable_known = last
-        return last[2]
-
-    def _beyond_tolerance(self, offsets: FloatArray) -> bool:
-        """Whether any coordinate of ``offsets`` is beyond ``position_tolerance_m`` (in plain
-        floats: a few numbers, asked every control period)."""
-        return max(map(abs, offsets.ravel().tolist())) > self.settings.position_tolerance_m
+        return self._reported_facts_of.read(self.kitchen.data.xpos[self._object_rows])
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos
@@ -235,7 +181,7 @@ class MujocoWorld(KitchenPlant):
             if length > tolerance:
                 reported[k] = now[k]
                 moved[names[k]] = now[k].copy()
-        facts = self._facts(now[len(self._arms) :])
+        facts = self._reported_facts_of.read(now[len(self._arms) :])
         if facts is self._reported_facts:  # most periods: the same set, nothing changed
             return WorldChanges(positions_m=moved)
         added, removed = facts - self._reported_facts, self._reported_facts - facts
