@@ -103,6 +103,7 @@ class PrimitiveMotion(Behaviour):
         self._table_z_m = -np.inf
         self._duration_s = self.duration_s
         self._time_limit_s = self.time_limit_s
+        self._period_s = plant.control_period_s
         self._last = 0
         self.waiting_for: str | None = None
         self.waited_s = 0.0  # how long it waited for the shared area (not motion)
@@ -166,9 +167,11 @@ class PrimitiveMotion(Behaviour):
         self._world_rotations = np.matmul(yaw, self._rotations)
         self._step = 0
         self.waited_s = 0.0
-        # asked every control period; the primitive and the settings stay for the segment
+        # asked every control period; the primitive, the settings and the plant's period stay
+        # for the segment
         self._duration_s = self.duration_s
         self._time_limit_s = self.time_limit_s
+        self._period_s = period
         self._last = len(self._positions_m) - 1
         self._send()
 
@@ -177,11 +180,11 @@ class PrimitiveMotion(Behaviour):
         if fallen is not None:
             self.failure_reason = fallen
             return BehaviourStatus.FAILURE
-        period = self.plant.control_period_s
+        period = self._period_s
         self.waiting_for = self.plant.shared_area_blocker(self, self.frame.origin_m)
         if self.waiting_for is not None:
             self.waited_s += period
-            self.frame = self.frame.moved_to(self._origin())
+            self._follow_target()
             self._send()
             return BehaviourStatus.RUNNING
         measured_m = self.plant.measured_hand_position(self.spec.arm)
@@ -212,7 +215,7 @@ class PrimitiveMotion(Behaviour):
             )
             return BehaviourStatus.FAILURE
         self._step += 1
-        self.frame = self.frame.moved_to(self._origin())
+        self._follow_target()
         self._send()
         return BehaviourStatus.RUNNING
 
@@ -263,6 +266,12 @@ class PrimitiveMotion(Behaviour):
         if self.plant.holder(target) == self.spec.arm:
             return self.plant.taken_from(target)
         return self.plant.object_position(target)
+
+    def _follow_target(self) -> None:
+        """Move the frame's origin to the target's position now (the frame's yaw stays): what
+        :meth:`SegmentFrame.moved_to` gives, without its copy, since :meth:`_origin` gives an
+        array of its own every control period."""
+        self.frame = SegmentFrame(self._origin(), self.frame.yaw_rad)
 
     def _local(self, step: int) -> FloatArray:
         """The local motion's sample at ``step``, the last one held after the rollout's end."""

@@ -37,7 +37,8 @@ class Plant(Protocol):
         ...
 
     def object_position(self, name: str) -> FloatArray:
-        """Where object ``name`` is now, shape (3,)."""
+        """Where object ``name`` is now, shape (3,), an array of the caller's own (a segment
+        keeps it as its frame's origin)."""
         ...
 
     def holder(self, name: str) -> str | None:
@@ -46,7 +47,7 @@ class Plant(Protocol):
 
     def taken_from(self, name: str) -> FloatArray:
         """Where ``name`` was when a hand last took it (also from another hand), its place at
-        the start if never, (3,)."""
+        the start if never, (3,), an array of the caller's own."""
         ...
 
     def approach_heading(self, arm: str, target: str, origin_m: FloatArray) -> float | None:

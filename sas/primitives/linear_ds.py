@@ -211,9 +211,12 @@ class LinearDS:
         lags = np.matmul(lag, (attractors[1:] - attractors[:-1])[:, :, None])[:, :, 0]
         limit = self.max_speed * dt_s
         position = state.position
-        for index in range(1, times.shape[0]):
-            here, there = attractors[index - 1], attractors[index]
-            unlimited = there + transition @ (position - here) - lags[index - 1]
+        # the rows as lists of views made at once, and the product by ndarray.dot: the same
+        # BLAS matrix-vector product as step()'s "@", at half its cost for a 3-vector
+        rows = list(attractors)
+        steps = zip(range(1, len(rows)), rows[:-1], rows[1:], list(lags), strict=True)
+        for index, here, there, lag_term in steps:
+            unlimited = there + transition.dot(position - here) - lag_term
             displacement = unlimited - position
             length = vector_length(displacement)
             if length > limit:

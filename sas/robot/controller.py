@@ -261,7 +261,8 @@ class WholeBodyController:
     def _tasks(self) -> dict[str, HandTarget]:
         """Every arm's task: its ramped goal if it has one, else its hold pose; a coupled
         follower's derived from its leader's task."""
-        tasks = {arm: self._commanded.get(arm, hold) for arm, hold in self._holds.items()}
+        tasks = dict(self._holds)  # every arm, in the robot's order (the hold poses' keys)
+        tasks.update(self._commanded)
         for follower, coupling in self._couplings.items():
             leader = tasks[coupling.leader]
             rotation = leader.rotation
