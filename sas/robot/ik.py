@@ -25,6 +25,11 @@ out of its bounds (summed with the bounds task, the joint range left the torso p
 lists their violations at the result. An unreachable target ends after
 ``max_iterations`` with ``converged = False`` (or :class:`UnreachableTargetError` from
 :meth:`WholeBodyIK.solve_or_raise`), never a hang.
+
+The iteration runs every control period, so it is compiled: Pinocchio computes the kinematics
+here and ``sas/robot/_ik_kernel.c`` (built by ``pip install``) does the rest, where numpy spent
+more on dispatching ninety calls on small matrices than on their arithmetic. The same
+iteration in plain numpy is tests/robot/reference_ik.py, and the tests hold the two together.
 """
 
 from __future__ import annotations
@@ -37,7 +42,7 @@ import pinocchio as pin
 
 from sas.arrays import FloatArray, IntArray
 from sas.errors import InputError, SasError
-from sas.robot.ik_linalg import clip_norm, identity_matrix, solve
+from sas.robot import _ik_kernel
 from sas.robot.ik_report import ArmError, IKReport, IKResult, worst_error
 from sas.robot.kinematics import KinematicState
 from sas.robot.model import RobotModel, norm
@@ -47,10 +52,11 @@ from sas.robot.tasks.joint_range import JointRangeTask
 from sas.robot.tasks.shoulder_posture import ShoulderPostureTask
 from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 
-# The step runs every control period: products are ``a.dot(b)`` (see sas.robot.ik_linalg).
-
 #: Damping of the null-space projector: tiny, only to keep it finite at singularities.
 _PROJECTOR_DAMPING = 1e-4
+
+#: Jacobians in the frame's origin and the world's axes (matching the errors, see KinematicState).
+_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 
 
 class UnreachableTargetError(SasError):
@@ -131,23 +137,22 @@ class WholeBodyIK:
         )
         #: Tasks without violations: postures the hands and the constraints may override.
         self.preferences: tuple[NullSpaceTask, ...] = (self.shoulder_posture, self.joint_range)
+        self.elbow_sphere = ElbowSphereTask(
+            elbow_frames=tuple(
+                (arm.name, robot.frame_id(arm.elbow_body)) for arm in description.arms
+            ),
+            center_frame=robot.frame_id(sphere.center_body),
+            center_offset_m=sphere.center_offset_m,
+            radius_m=sphere.radius_m,
+        )
         self.tasks: tuple[NullSpaceTask, ...] = (
             self.torso_bounds,
             self.shoulder_posture,
-            ElbowSphereTask(
-                elbow_frames=tuple(
-                    (arm.name, robot.frame_id(arm.elbow_body)) for arm in description.arms
-                ),
-                center_frame=robot.frame_id(sphere.center_body),
-                center_offset_m=sphere.center_offset_m,
-                radius_m=sphere.radius_m,
-            ),
+            self.elbow_sphere,
             self.joint_range,
         )
-        self._preferred = tuple(any(task is p for p in self.preferences) for task in self.tasks)
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
-        self._damping_cache: dict[int, FloatArray] = {}
-        self._limits_cache: dict[tuple[str, ...], tuple[FloatArray, FloatArray]] = {}
+        self._kernel_plans: dict[tuple[str, ...], tuple[FloatArray | IntArray, ...]] = {}
         self._arms_of: dict[tuple[str, ...], tuple[str, ...]] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
@@ -172,100 +177,81 @@ class WholeBodyIK:
 
         A joint the step would carry past a limit is saturated (see the module docstring): it
         moves to the limit, the hands' error left by that is taken off the error, and the
-        step is solved again over the other joints, until no more joints saturate.
+        step is solved again over the other joints, until no more joints saturate. Pinocchio
+        computes the kinematics; the compiled kernel (``sas/robot/_ik_kernel.c``) the rest.
         """
         arms = self._known_arms(targets)
-        if not arms:
-            return q.copy()
-        active, columns = self._active(arms)
-        state = KinematicState(self.robot, q, active, columns, jacobians=True)
-        jacobian, error = self._stacked_task(state, targets, arms)
-        zero = np.zeros(len(active))
-        preferences, everything = zero, zero
-        locked = np.zeros(0, dtype=np.int64)
-        for task, preferred in zip(self.tasks, self._preferred, strict=True):
-            velocity = task.velocity(state, arms)
-            everything = everything + velocity
-            if preferred:
-                preferences = preferences + velocity
-            if task is self.torso_bounds:
-                # torso joints that the bounds task pulls back inside: the preferences keep off
-                locked = velocity.nonzero()[0]
-        constraints = everything - preferences
-        q_active = q[active]
-        limits = self._limits_cache.get(arms)
-        if limits is None:  # taken once per arm set
-            limits = self._limits_cache[arms] = (
-                self.robot.lower_rad[active],
-                self.robot.upper_rad[active],
-            )
-        low, high = limits
-        identity = identity_matrix(len(active))
-        locked_rows = identity[locked] if len(locked) else identity[:0]  # mostly none: no copy
-        # the first pass, with no joint saturated, needs no masks
-        step = self._dls_step(jacobian, error, constraints, preferences, locked_rows)
-        unclipped = q_active + step
-        reached = np.minimum(np.maximum(unclipped, low), high)  # np.clip without its wrapper
-        beyond = reached != unclipped
-        saturated = beyond
-        while beyond.any():
-            saturated_step = np.where(saturated, reached - q_active, 0.0)
-            free = ~saturated
-            step = self._dls_step(
-                jacobian * free,
-                error - jacobian.dot(saturated_step),
-                constraints * free,
-                preferences * free,
-                locked_rows * free,
-            )
-            step = np.where(saturated, saturated_step, step)
-            unclipped = q_active + step
-            reached = np.minimum(np.maximum(unclipped, low), high)
-            beyond = free & (reached != unclipped)
-            saturated = saturated | beyond
         q_next = q.copy()
-        q_next[active] = reached
+        if not arms:
+            return q_next
+        plan = self._kernel_plans.get(arms)
+        if plan is None:
+            plan = self._kernel_plans[arms] = self._kernel_plan(arms)
+        model, data = self.robot.model, self.robot.data
+        # the joint Jacobians' pass places the joints too: only the frames are left
+        pin.computeJointJacobians(model, data, q)
+        pin.updateFramePlacements(model, data)
+        placements = data.oMf  # read in place: the kernel copies what it needs
+        hands = []
+        for arm in arms:
+            frame, target = self._hand_frame[arm], targets[arm]
+            placement = placements[frame]
+            rotation = target.rotation
+            hands.append(
+                (
+                    pin.getFrameJacobian(model, data, frame, _WORLD_ALIGNED),
+                    placement.translation,
+                    placement.rotation,
+                    np.asarray(target.position_m, dtype=np.float64),
+                    None if rotation is None else np.asarray(rotation, dtype=np.float64),
+                )
+            )
+        sphere = self.elbow_sphere
+        centre = placements[sphere.center_frame]
+        elbows = (
+            pin.getFrameJacobian(model, data, sphere.center_frame, _WORLD_ALIGNED),
+            centre.rotation,
+            centre.translation,
+            sphere.offset,
+            tuple(
+                (
+                    placements[frame].translation,
+                    pin.getFrameJacobian(model, data, frame, _WORLD_ALIGNED),
+                )
+                for arm, frame in sphere.elbow_frames
+                if arm in arms
+            ),
+        )
+        _ik_kernel.step(plan, q_next, tuple(hands), elbows)
         return q_next
 
-    def _dls_step(
-        self,
-        jacobian: FloatArray,
-        error: FloatArray,
-        constraints: FloatArray,
-        preferences: FloatArray,
-        locked: FloatArray,
-    ) -> FloatArray:
-        """``J# e + N1 v_c + N2 v_p`` for a stacked ``jacobian`` (m, n), ``error`` (m,), the
-        constraint tasks' velocity ``v_c`` and the preferences' ``v_p`` (n,): ``N1`` projects
-        onto the null space of ``J``, ``N2`` onto that of ``J`` and the ``locked`` rows (k, n)."""
-        gram = jacobian.dot(jacobian.T)
-        # J^T (J J^T + lambda^2 I)^-1 = ((J J^T + lambda^2 I)^-1 J)^T: the Gram matrix is symmetric.
-        # One batched solve gives the damped inverse and the (nearly) undamped one of the
-        # projector: with the damped one J N != 0, and the secondary tasks would leave a steady
-        # error of a millimetre or so on the hands.
-        systems = gram + self._dampings(len(error))
-        solved = solve(systems, jacobian[np.newaxis])  # J broadcast over both
-        pseudo_inverse, exact_inverse = solved[0].T, solved[1].T
-        size = len(constraints)
-        first = identity_matrix(size) - exact_inverse.dot(jacobian)
-        step: FloatArray = pseudo_inverse.dot(error) + first.dot(constraints + preferences)
-        if len(locked) and preferences.any():
-            both = np.concatenate((jacobian, locked))  # vstack of two 2-D arrays, no wrapper
-            inverse = solve(both.dot(both.T) + self._dampings(len(both))[1], both).T
-            second = identity_matrix(size) - inverse.dot(both)
-            step += (second - first).dot(preferences)
-        return step
-
-    def _dampings(self, size: int) -> FloatArray:
-        """``lambda^2 I`` and the projector's damping times ``I``, stacked (2, size, size)."""
-        found = self._damping_cache.get(size)
-        if found is None:
-            identity = identity_matrix(size)
-            found = np.stack(
-                [self.settings.damping**2 * identity, _PROJECTOR_DAMPING**2 * identity]
-            )
-            self._damping_cache[size] = found
-        return found
+    def _kernel_plan(self, arms: tuple[str, ...]) -> tuple[FloatArray | IntArray, ...]:
+        """What the kernel needs of ``arms`` that does not change from step to step: the active
+        coordinates and their limits, the tasks' joints and gains, the settings."""
+        active, columns = self._active(arms)
+        state = KinematicState(self.robot, self.robot.home_q(), active, columns)  # columns only
+        sphere = self.elbow_sphere
+        scalars = (
+            self.settings.damping,
+            _PROJECTOR_DAMPING,
+            self.settings.max_step_m,
+            self.settings.max_step_rad,
+            self.torso_bounds.gain,
+            self.shoulder_posture.gain,
+            self.joint_range.gain,
+            sphere.gain,
+            sphere.radius_m,
+            sphere.margin_m,
+        )
+        return (
+            active.astype(np.int64),
+            self.robot.lower_rad[active],
+            self.robot.upper_rad[active],
+            *self.torso_bounds.plan(state),
+            *self.shoulder_posture.plan(state, arms),
+            *self.joint_range.plan(state, arms),
+            np.array(scalars, dtype=np.float64),
+        )
 
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""
@@ -367,28 +353,3 @@ class WholeBodyIK:
             return linear, np.zeros(3)
         angular: FloatArray = pin.log3(np.asarray(target.rotation).dot(placement.rotation.T))
         return linear, angular
-
-    def _stacked_task(
-        self,
-        state: KinematicState,
-        targets: Mapping[str, HandTarget],
-        arms: tuple[str, ...],
-    ) -> tuple[FloatArray, FloatArray]:
-        """Hand Jacobians and errors (clipped per iteration) of the active arms, stacked.
-
-        The hands' full Jacobians are stacked first and restricted to the active columns in
-        one indexing (the same numbers as restricting each: it runs every control period)."""
-        blocks: list[FloatArray] = []
-        errors: list[FloatArray] = []
-        max_step_m, max_step_rad = self.settings.max_step_m, self.settings.max_step_rad
-        for arm in arms:
-            target = targets[arm]
-            jacobian = state.full_jacobian(self._hand_frame[arm])
-            linear, angular = self._hand_error(state, arm, target)
-            errors.append(clip_norm(linear, max_step_m))
-            if target.rotation is None:
-                blocks.append(jacobian[:3])
-            else:
-                blocks.append(jacobian)
-                errors.append(clip_norm(angular, max_step_rad))
-        return np.concatenate(blocks)[:, state.active], np.concatenate(errors)

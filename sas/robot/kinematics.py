@@ -2,8 +2,8 @@
 
 :class:`KinematicState` computes joint Jacobians and frame placements once per IK iteration
 and hands out the columns of the joints the IK currently drives (``active``), so every task
-sees the same, consistent linearisation (Jacobians are computed on first use, or with the
-placements in one pass when the caller says it needs them, as the IK step does).
+sees the same, consistent linearisation (Jacobians are computed on first use). The IK step
+itself reads Pinocchio's data directly, for its compiled kernel (:mod:`sas.robot.ik`).
 """
 
 from __future__ import annotations
@@ -22,9 +22,7 @@ class KinematicState:
 
     ``active`` (shape (n,)) are the coordinates the IK moves; Jacobians are restricted to those
     columns, expressed in the LOCAL_WORLD_ALIGNED frame (origin velocity and angular velocity
-    in world axes), which matches position errors and ``log3(R_target R^T)``. With
-    ``jacobians`` they are computed at once, by the pass that places the joints as well (the
-    same placements as the forward kinematics', without running it a second time).
+    in world axes), which matches position errors and ``log3(R_target R^T)``.
     """
 
     def __init__(
@@ -33,7 +31,6 @@ class KinematicState:
         q: FloatArray,
         active: IntArray,
         columns: Mapping[int, int] | None = None,
-        jacobians: bool = False,
     ) -> None:
         self.robot = robot
         self.q = q
@@ -43,12 +40,8 @@ class KinematicState:
             if columns is not None
             else {int(index): column for column, index in enumerate(active)}
         )
-        self._jacobians_ready = jacobians
-        if jacobians:  # the joint Jacobians' pass places the joints too: only frames are left
-            pin.computeJointJacobians(robot.model, robot.data, q)
-            pin.updateFramePlacements(robot.model, robot.data)
-        else:
-            pin.framesForwardKinematics(robot.model, robot.data, q)
+        self._jacobians_ready = False
+        pin.framesForwardKinematics(robot.model, robot.data, q)
         #: Pinocchio's frame placements, read in place (a reference, not a copy: asking the
         #: data for them costs as much as reading one, and a period reads several).
         self._placements = robot.data.oMf
@@ -88,7 +81,7 @@ class KinematicState:
 
     def full_jacobian(self, frame_id: int) -> FloatArray:
         """Jacobian (6, nv) of a frame over every coordinate, active or not (a new array)."""
-        if not self._jacobians_ready:  # only the IK step needs them, not a report
+        if not self._jacobians_ready:  # only the tasks' velocities need them, not a report
             pin.computeJointJacobians(self.robot.model, self.robot.data, self.q)
             self._jacobians_ready = True
         full: FloatArray = pin.getFrameJacobian(

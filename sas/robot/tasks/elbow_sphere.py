@@ -39,11 +39,11 @@ class ElbowSphereTask:
         return norm(offset), offset
 
     def _center(self, state: KinematicState) -> FloatArray:
-        return state.point(self.center_frame, self._offset)
+        return state.point(self.center_frame, self.offset)
 
     @functools.cached_property
-    def _offset(self) -> FloatArray:
-        """``center_offset_m`` as an array (the IK asks for it twice every control period)."""
+    def offset(self) -> FloatArray:
+        """``center_offset_m`` as an array (made once: the IK step reads it every period)."""
         return np.asarray(self.center_offset_m, dtype=np.float64)
 
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
@@ -61,7 +61,7 @@ class ElbowSphereTask:
             normal = offset / max(distance, 1e-9)
             # The centre moves with the torso: the relative velocity is what matters.
             if center_jacobian is None:
-                center_jacobian = state.point_jacobian(self.center_frame, self._offset)
+                center_jacobian = state.point_jacobian(self.center_frame, self.offset)
             relative = state.jacobian(frame)[:3] - center_jacobian
             row = normal.dot(relative)
             velocity += row * (self.gain * depth / max(float(row.dot(row)), 1e-6))

@@ -42,21 +42,26 @@ class JointRangeTask:
 
     def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
         """Velocity away from the limits for the joints of the active arms."""
-        key = (arms, state.active.tobytes())
-        plan = self._plans.get(key)
-        if plan is None:
-            plan = self._plan(state, arms)
-            self._plans[key] = plan
-        columns, indices, low, high = plan
+        columns, indices, low, high = self.plan(state, arms)
         q = state.q[indices]
         velocity = np.zeros(len(state.active))
         velocity[columns] = self.gain * (np.minimum(np.maximum(q, low), high) - q)
         return velocity
 
-    def _plan(
+    def plan(
         self, state: KinematicState, arms: tuple[str, ...]
     ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
-        """The driven joints of ``arms``, their columns and the range kept free of pulls."""
+        """The driven joints of ``arms``: columns, indices and the range kept free of pulls
+        (kept per arms and columns; the IK's compiled step reads them too)."""
+        key = (arms, state.active.tobytes())
+        found = self._plans.get(key)
+        if found is None:
+            found = self._plans[key] = self._rows(state, arms)
+        return found
+
+    def _rows(
+        self, state: KinematicState, arms: tuple[str, ...]
+    ) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
         rows = []
         for arm, index, low, high in self.limits_rad:
             column = state.column(index)

@@ -28,8 +28,11 @@ class ShoulderPostureTask:
         default_factory=dict, init=False, repr=False, compare=False
     )
 
-    def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
-        """Velocity toward the natural shoulder angles of the active arms."""
+    def plan(
+        self, state: KinematicState, arms: tuple[str, ...]
+    ) -> tuple[IntArray, IntArray, FloatArray]:
+        """The driven shoulder joints of ``arms``: columns, indices and natural angles (kept
+        per arms and columns; the IK's compiled step reads them too)."""
         key = (arms, state.active.tobytes())
         plan = self._plans.get(key)
         if plan is None:
@@ -40,7 +43,11 @@ class ShoulderPostureTask:
             ]
             plan = _columns(chosen)
             self._plans[key] = plan
-        columns, indices, natural = plan
+        return plan
+
+    def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
+        """Velocity toward the natural shoulder angles of the active arms."""
+        columns, indices, natural = self.plan(state, arms)
         velocity = np.zeros(len(state.active))
         velocity[columns] = self.gain * (natural - state.q[indices])
         return velocity

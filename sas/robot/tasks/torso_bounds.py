@@ -31,8 +31,9 @@ class TorsoBoundsTask:
         default_factory=dict, init=False, repr=False, compare=False
     )
 
-    def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
-        """Pull torso joints back from their bounds."""
+    def plan(self, state: KinematicState) -> tuple[IntArray, IntArray, FloatArray, FloatArray]:
+        """The torso joints: columns, indices and the range kept free of pulls (kept per
+        active columns; the IK's compiled step reads them too)."""
         key = state.active.tobytes()
         plan = self._plans.get(key)
         if plan is None:
@@ -48,7 +49,11 @@ class TorsoBoundsTask:
                 np.array([r[3] for r in rows], dtype=np.float64),
             )
             self._plans[key] = plan
-        columns, indices, low, high = plan
+        return plan
+
+    def velocity(self, state: KinematicState, arms: tuple[str, ...]) -> FloatArray:
+        """Pull torso joints back from their bounds."""
+        columns, indices, low, high = self.plan(state)
         q = state.q[indices]
         velocity = np.zeros(len(state.active))
         velocity[columns] = self.gain * (np.minimum(np.maximum(q, low), high) - q)
