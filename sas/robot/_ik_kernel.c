@@ -3,7 +3,7 @@
    Why in C: the step runs every control period, and in Python it is about ninety numpy calls
    on matrices of at most 12 x 16, each costing more in dispatch than in arithmetic; the step
    was a quarter of a simulated run's wall time. Pinocchio still computes the kinematics (the
-   Python side passes its frame Jacobians and placements); this file does what follows, as
+   caller runs its joint-Jacobian pass and frame placements); this file does what follows, as
    sas/robot/ik.py's docstring writes it:
 
      e   = [p_t - p ; log3(R_t R^T)] per active hand, each part clipped in length
@@ -18,8 +18,11 @@
    formed. Every system is a Gram matrix plus a positive multiple of the identity, so it is
    symmetric positive definite and Cholesky solves it.
 
-   Arrays come in through the buffer protocol (any strides, float64 or int64) and the result
-   is written into the caller's copy of q, so this needs no numpy headers to build. */
+   A plan (`plan`, once per set of arms) copies the task's joints, limits, gains and settings
+   and holds live views of Pinocchio's joint Jacobians and of the frames' placements, so that
+   a step (`step`) reads only q and the targets. Arrays come in through the buffer protocol
+   (any strides, float64 or int64) and the result is written into the caller's copy of q, so
+   this needs no numpy headers to build. */
 
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -264,230 +267,307 @@ static int dls_step(const double *J, int m, int n, const double *e, const double
     return 0;
 }
 
-/* The plan tuple's entries (see sas.robot.ik.WholeBodyIK._kernel_plan). */
-enum {
-    P_ACTIVE, P_LOW, P_HIGH,
-    P_TORSO_COLUMNS, P_TORSO_INDICES, P_TORSO_LOW, P_TORSO_HIGH,
-    P_SHOULDER_COLUMNS, P_SHOULDER_INDICES, P_SHOULDER_NATURAL,
-    P_RANGE_COLUMNS, P_RANGE_INDICES, P_RANGE_LOW, P_RANGE_HIGH,
-    P_SCALARS, P_COUNT
-};
+/* The scalars' order in the plan (see sas.robot.ik.WholeBodyIK._kernel_plan). */
 enum {
     S_DAMPING, S_PROJECTOR_DAMPING, S_MAX_STEP_M, S_MAX_STEP_RAD,
     S_TORSO_GAIN, S_SHOULDER_GAIN, S_RANGE_GAIN,
     S_ELBOW_GAIN, S_ELBOW_RADIUS, S_ELBOW_MARGIN, S_COUNT
 };
 
-#define N_HELD (P_COUNT + 1 + 5 * MAX_HANDS + 4 + 2 * MAX_HANDS) /* the plan, q, hands, elbows */
+/* ---- The plan: what a step of a given set of arms reads besides q and the targets. ---- */
+
+#define MAX_FRAMES (2 * MAX_HANDS + 1) /* the hands, the sphere's centre, the elbows */
+
+/* Joints of a task: column among the active ones, index in q, and two numbers (the free
+   range's ends, or the natural angle in `low`). */
+typedef struct {
+    int count;
+    int column[MAX_COLS], index[MAX_COLS];
+    double low[MAX_COLS], high[MAX_COLS];
+} JointRows;
 
 typedef struct {
-    Array a[N_HELD];
-    int used;
-} Held;
+    int n, nv, hands, elbows; /* frames: hands, then the centre, then the elbows */
+    int active[MAX_COLS];
+    double low[MAX_COLS], high[MAX_COLS];
+    JointRows torso, shoulder, range;
+    double S[S_COUNT];
+    double offset[3]; /* the sphere's centre in its frame */
+    unsigned char support[MAX_FRAMES][MAX_FULL]; /* the columns a frame moves with */
+    /* Pinocchio's joint Jacobians (data.J, world frame) and frame placements (data.oMf),
+       held as live views: the step reads them as the caller's kinematics pass left them. */
+    Array jacobians;
+    Array position[MAX_FRAMES], rotation[MAX_FRAMES];
+} Plan;
 
-static Array *hold(Held *held) { return &held->a[held->used++]; }
+static const char *PLAN = "sas.robot._ik_kernel.Plan";
 
-static void release_all(Held *held) {
-    for (int i = 0; i < held->used; i++) release(&held->a[i]);
+static void drop_plan(Plan *plan) {
+    release(&plan->jacobians);
+    for (int f = 0; f < MAX_FRAMES; f++) {
+        release(&plan->position[f]);
+        release(&plan->rotation[f]);
+    }
+    PyMem_Free(plan);
 }
 
-/* The column of every active coordinate, -1 for a fixed one. */
-static int active_columns(const Array *active, Py_ssize_t nv, int *column_of) {
-    for (Py_ssize_t i = 0; i < nv; i++) column_of[i] = -1;
-    for (Py_ssize_t c = 0; c < active->rows; c++) {
-        long long index = index_at(active, c);
-        if (index < 0 || index >= nv) {
+static void plan_capsule_gone(PyObject *capsule) {
+    drop_plan((Plan *)PyCapsule_GetPointer(capsule, PLAN));
+}
+
+/* Copy a 1-D array of `count` entries into `out` (float64) or `index_out` (int64). */
+static int copy_vector(PyObject *obj, Py_ssize_t count, double *out, int *index_out,
+                       const char *what) {
+    Array a;
+    if (take(obj, &a, 1, index_out ? 'i' : 'd', 0, what) < 0) return -1;
+    if (count >= 0 && expect(&a, count, 1, what) < 0) {
+        release(&a);
+        return -1;
+    }
+    for (Py_ssize_t i = 0; i < a.rows; i++) {
+        if (index_out)
+            index_out[i] = (int)index_at(&a, i);
+        else
+            out[i] = at(&a, i, 0);
+    }
+    release(&a);
+    return 0;
+}
+
+static Py_ssize_t length_of(PyObject *obj) {
+    Py_ssize_t size = PyObject_Length(obj);
+    if (size > MAX_COLS) {
+        PyErr_SetString(PyExc_ValueError, "IK kernel: too many joints");
+        return -1;
+    }
+    return size;
+}
+
+/* rows (columns, indices, low[, high]) from the next 3 or 4 entries of `items`. */
+static int joint_rows(PyObject **items, int with_high, JointRows *rows, const char *task) {
+    Py_ssize_t count = length_of(items[0]);
+    if (count < 0) return -1;
+    rows->count = (int)count;
+    if (copy_vector(items[0], count, NULL, rows->column, task) < 0 ||
+        copy_vector(items[1], count, NULL, rows->index, task) < 0 ||
+        copy_vector(items[2], count, rows->low, NULL, task) < 0 ||
+        (with_high && copy_vector(items[3], count, rows->high, NULL, task) < 0))
+        return -1;
+    return 0;
+}
+
+static int read_plan(Plan *plan, PyObject *arrays, PyObject *jacobians, PyObject *frames,
+                     int hands) {
+    if (!PyTuple_Check(arrays) || PyTuple_GET_SIZE(arrays) != 16) {
+        PyErr_SetString(PyExc_TypeError,
+                        "IK kernel: the plan's arrays are (active, low, high, the torso's 4, "
+                        "the shoulders' 3, the joint range's 4, scalars, centre offset)");
+        return -1;
+    }
+    PyObject **item = &PyTuple_GET_ITEM(arrays, 0);
+    Py_ssize_t n = length_of(item[0]);
+    if (n < 0) return -1;
+    plan->n = (int)n;
+    if (take(jacobians, &plan->jacobians, 2, 'd', 0, "joint jacobians") < 0) return -1;
+    plan->nv = (int)plan->jacobians.cols;
+    if (plan->jacobians.rows != 6 || plan->nv > MAX_FULL) {
+        PyErr_SetString(PyExc_ValueError, "IK kernel: joint jacobians must be (6, nv)");
+        return -1;
+    }
+    if (copy_vector(item[0], n, NULL, plan->active, "active") < 0 ||
+        copy_vector(item[1], n, plan->low, NULL, "low") < 0 ||
+        copy_vector(item[2], n, plan->high, NULL, "high") < 0 ||
+        joint_rows(item + 3, 1, &plan->torso, "torso bounds") < 0 ||
+        joint_rows(item + 7, 0, &plan->shoulder, "shoulder posture") < 0 ||
+        joint_rows(item + 10, 1, &plan->range, "joint range") < 0 ||
+        copy_vector(item[14], S_COUNT, plan->S, NULL, "scalars") < 0 ||
+        copy_vector(item[15], 3, plan->offset, NULL, "centre offset") < 0)
+        return -1;
+    for (int c = 0; c < plan->n; c++)
+        if (plan->active[c] < 0 || plan->active[c] >= plan->nv) {
             PyErr_SetString(PyExc_ValueError, "IK kernel: an active index is out of range");
             return -1;
         }
-        column_of[index] = (int)c;
+    if (!PyTuple_Check(frames) || hands < 1 || hands > MAX_HANDS ||
+        PyTuple_GET_SIZE(frames) < hands + 1 || PyTuple_GET_SIZE(frames) > 2 * hands + 1) {
+        PyErr_SetString(PyExc_ValueError,
+                        "IK kernel: frames are the hands, the centre, then the elbows");
+        return -1;
+    }
+    plan->hands = hands;
+    plan->elbows = (int)PyTuple_GET_SIZE(frames) - hands - 1;
+    for (int f = 0; f < hands + 1 + plan->elbows; f++) {
+        PyObject *frame = PyTuple_GET_ITEM(frames, f);
+        if (!PyTuple_Check(frame) || PyTuple_GET_SIZE(frame) != 3) {
+            PyErr_SetString(PyExc_TypeError,
+                            "IK kernel: a frame is (position, rotation, support)");
+            return -1;
+        }
+        int support[MAX_FULL];
+        if (take(PyTuple_GET_ITEM(frame, 0), &plan->position[f], 1, 'd', 0, "frame position") < 0 ||
+            expect(&plan->position[f], 3, 1, "frame position") < 0 ||
+            take(PyTuple_GET_ITEM(frame, 1), &plan->rotation[f], 2, 'd', 0, "frame rotation") < 0 ||
+            expect(&plan->rotation[f], 3, 3, "frame rotation") < 0 ||
+            copy_vector(PyTuple_GET_ITEM(frame, 2), plan->nv, NULL, support, "support") < 0)
+            return -1;
+        for (int j = 0; j < plan->nv; j++) plan->support[f][j] = support[j] != 0;
     }
     return 0;
 }
 
-static int run(PyObject *plan, PyObject *q_obj, PyObject *hands, PyObject *elbows, Held *held) {
-    if (!PyTuple_Check(plan) || PyTuple_GET_SIZE(plan) != P_COUNT) {
-        PyErr_SetString(PyExc_TypeError, "IK kernel: the plan is not a tuple of its entries");
-        return -1;
+/* plan(arrays, jacobians, frames, hands) -> the plan of one set of arms (a capsule). */
+static PyObject *ik_plan(PyObject *self, PyObject *args) {
+    PyObject *arrays, *jacobians, *frames;
+    int hands;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOi:plan", &arrays, &jacobians, &frames, &hands)) return NULL;
+    Plan *plan = PyMem_Calloc(1, sizeof(Plan));
+    if (!plan) return PyErr_NoMemory();
+    if (read_plan(plan, arrays, jacobians, frames, hands) < 0) {
+        drop_plan(plan);
+        return NULL;
     }
-    Array *P[P_COUNT];
-    static const char *names[P_COUNT] = {
-        "active", "low", "high", "torso columns", "torso indices", "torso low", "torso high",
-        "shoulder columns", "shoulder indices", "shoulder natural", "range columns",
-        "range indices", "range low", "range high", "scalars"};
-    for (int i = 0; i < P_COUNT; i++) {
-        int integer = i == P_ACTIVE || i == P_TORSO_COLUMNS || i == P_TORSO_INDICES ||
-                      i == P_SHOULDER_COLUMNS || i == P_SHOULDER_INDICES ||
-                      i == P_RANGE_COLUMNS || i == P_RANGE_INDICES;
-        P[i] = hold(held);
-        if (take(PyTuple_GET_ITEM(plan, i), P[i], 1, integer ? 'i' : 'd', 0, names[i]) < 0)
-            return -1;
-    }
-    Array *q = hold(held);
-    if (take(q_obj, q, 1, 'd', 1, "q") < 0) return -1;
-    Py_ssize_t nv = q->rows, n = P[P_ACTIVE]->rows;
-    if (n > MAX_COLS || nv > MAX_FULL || expect(P[P_LOW], n, 1, "low") < 0 ||
-        expect(P[P_HIGH], n, 1, "high") < 0 || expect(P[P_SCALARS], S_COUNT, 1, "scalars") < 0) {
-        if (!PyErr_Occurred()) PyErr_SetString(PyExc_ValueError, "IK kernel: too many joints");
-        return -1;
-    }
-    double S[S_COUNT];
-    for (int i = 0; i < S_COUNT; i++) S[i] = at(P[P_SCALARS], i, 0);
-    int column_of[MAX_FULL];
-    if (active_columns(P[P_ACTIVE], nv, column_of) < 0) return -1;
+    PyObject *capsule = PyCapsule_New(plan, PLAN, plan_capsule_gone);
+    if (!capsule) drop_plan(plan);
+    return capsule;
+}
 
-    /* The hands' task: stacked Jacobian rows over the active columns, and the clipped errors. */
-    if (!PyTuple_Check(hands) || PyTuple_GET_SIZE(hands) > MAX_HANDS) {
-        PyErr_SetString(PyExc_TypeError, "IK kernel: hands must be a tuple (at most 4)");
-        return -1;
-    }
-    double J[MAX_ROWS * MAX_COLS], e[MAX_ROWS];
-    int m = 0;
-    for (Py_ssize_t h = 0; h < PyTuple_GET_SIZE(hands); h++) {
-        PyObject *hand = PyTuple_GET_ITEM(hands, h);
-        if (!PyTuple_Check(hand) || PyTuple_GET_SIZE(hand) != 5) {
+/* ---- The step. ---- */
+
+/* Row r (0-2 linear, 3-5 angular) of frame f's Jacobian at coordinate j, in the frame's origin
+   and the world's axes (Pinocchio's LOCAL_WORLD_ALIGNED): the joint Jacobians' world-frame
+   columns, shifted to the frame's origin p (v_p = v_0 + w x p), zero off the frame's chain. */
+static double frame_jacobian(const Plan *plan, int f, int r, int j) {
+    if (!plan->support[f][j]) return 0.0;
+    const Array *J = &plan->jacobians;
+    if (r >= 3) return at(J, r, j);
+    const Array *p = &plan->position[f];
+    int a = (r + 1) % 3, b = (r + 2) % 3; /* (w x p)_r = w_a p_b - w_b p_a */
+    return at(J, r, j) + at(J, 3 + a, j) * at(p, b, 0) - at(J, 3 + b, j) * at(p, a, 0);
+}
+
+/* The hands' rows of J over the active columns and their clipped errors; returns m. */
+static int hand_task(const Plan *plan, PyObject *targets, double *J, double *e) {
+    int n = plan->n, m = 0;
+    for (int h = 0; h < plan->hands; h++) {
+        PyObject *target = PyTuple_GET_ITEM(targets, h);
+        if (!PyTuple_Check(target) || PyTuple_GET_SIZE(target) != 2) {
             PyErr_SetString(PyExc_TypeError,
-                            "IK kernel: a hand is (jacobian, position, rotation, target "
-                            "position, target rotation or None)");
+                            "IK kernel: a target is (position, rotation or None)");
             return -1;
         }
-        Array *jac = hold(held), *pos = hold(held), *rot = hold(held), *goal = hold(held);
-        if (take(PyTuple_GET_ITEM(hand, 0), jac, 2, 'd', 0, "hand jacobian") < 0 ||
-            expect(jac, 6, nv, "hand jacobian") < 0 ||
-            take(PyTuple_GET_ITEM(hand, 1), pos, 1, 'd', 0, "hand position") < 0 ||
-            expect(pos, 3, 1, "hand position") < 0 ||
-            take(PyTuple_GET_ITEM(hand, 2), rot, 2, 'd', 0, "hand rotation") < 0 ||
-            expect(rot, 3, 3, "hand rotation") < 0 ||
-            take(PyTuple_GET_ITEM(hand, 3), goal, 1, 'd', 0, "target position") < 0 ||
-            expect(goal, 3, 1, "target position") < 0)
+        Array goal;
+        if (take(PyTuple_GET_ITEM(target, 0), &goal, 1, 'd', 0, "target position") < 0)
             return -1;
-        PyObject *goal_rotation = PyTuple_GET_ITEM(hand, 4);
-        int oriented = goal_rotation != Py_None;
+        if (expect(&goal, 3, 1, "target position") < 0) {
+            release(&goal);
+            return -1;
+        }
+        const Array *pos = &plan->position[h], *rot = &plan->rotation[h];
         double linear[3];
-        for (int k = 0; k < 3; k++) linear[k] = at(goal, k, 0) - at(pos, k, 0);
-        clip_norm3(linear, S[S_MAX_STEP_M]);
-        int rows = oriented ? 6 : 3;
-        if (m + rows > MAX_ROWS) {
-            PyErr_SetString(PyExc_ValueError, "IK kernel: too many hand rows");
-            return -1;
-        }
+        for (int k = 0; k < 3; k++) linear[k] = at(&goal, k, 0) - at(pos, k, 0);
+        release(&goal);
+        clip_norm3(linear, plan->S[S_MAX_STEP_M]);
+        PyObject *goal_rotation = PyTuple_GET_ITEM(target, 1);
+        int rows = goal_rotation == Py_None ? 3 : 6;
         for (int r = 0; r < rows; r++)
-            for (Py_ssize_t c = 0; c < n; c++)
-                J[(m + r) * n + c] = at(jac, r, index_at(P[P_ACTIVE], c));
+            for (int c = 0; c < n; c++) J[(m + r) * n + c] = frame_jacobian(plan, h, r, plan->active[c]);
         for (int k = 0; k < 3; k++) e[m + k] = linear[k];
-        if (oriented) {
-            Array *goal_rot = hold(held);
-            if (take(goal_rotation, goal_rot, 2, 'd', 0, "target rotation") < 0 ||
-                expect(goal_rot, 3, 3, "target rotation") < 0)
+        if (rows == 6) {
+            Array goal_rot;
+            if (take(goal_rotation, &goal_rot, 2, 'd', 0, "target rotation") < 0) return -1;
+            if (expect(&goal_rot, 3, 3, "target rotation") < 0) {
+                release(&goal_rot);
                 return -1;
+            }
             double R[9], angular[3];
             for (int i = 0; i < 3; i++)
                 for (int j = 0; j < 3; j++) {
-                    double r = 0.0; /* (R_t R^T)_ij */
-                    for (int k = 0; k < 3; k++) r += at(goal_rot, i, k) * at(rot, j, k);
-                    R[i * 3 + j] = r;
+                    double v = 0.0; /* (R_t R^T)_ij */
+                    for (int k = 0; k < 3; k++) v += at(&goal_rot, i, k) * at(rot, j, k);
+                    R[i * 3 + j] = v;
                 }
+            release(&goal_rot);
             log3(R, angular);
-            clip_norm3(angular, S[S_MAX_STEP_RAD]);
+            clip_norm3(angular, plan->S[S_MAX_STEP_RAD]);
             for (int k = 0; k < 3; k++) e[m + 3 + k] = angular[k];
         }
         m += rows;
     }
+    return m;
+}
+
+/* The elbow sphere's velocity (n): each elbow inside radius + margin pushed out radially,
+   relative to the centre, which moves with the torso. */
+static void elbow_sphere(const Plan *plan, double *velocity) {
+    int n = plan->n, centre_frame = plan->hands;
+    const Array *cr = &plan->rotation[centre_frame], *cp = &plan->position[centre_frame];
+    double lever[3], centre[3];
+    for (int i = 0; i < 3; i++) {
+        double r = 0.0;
+        for (int k = 0; k < 3; k++) r += at(cr, i, k) * plan->offset[k];
+        lever[i] = r;
+        centre[i] = at(cp, i, 0) + r;
+    }
+    for (int e = 0; e < plan->elbows; e++) {
+        int f = plan->hands + 1 + e;
+        double offset[3];
+        for (int k = 0; k < 3; k++) offset[k] = at(&plan->position[f], k, 0) - centre[k];
+        double distance = sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
+        double depth = plan->S[S_ELBOW_RADIUS] + plan->S[S_ELBOW_MARGIN] - distance;
+        if (depth <= 0.0) continue; /* the usual case */
+        double scale = distance > 1e-9 ? distance : 1e-9, row[MAX_COLS], length = 0.0;
+        for (int c = 0; c < n; c++) {
+            int j = plan->active[c];
+            double w[3], r = 0.0;
+            for (int k = 0; k < 3; k++) w[k] = frame_jacobian(plan, centre_frame, 3 + k, j);
+            for (int k = 0; k < 3; k++) {
+                /* the centre point's speed: the frame's, less lever x w */
+                int a = (k + 1) % 3, b = (k + 2) % 3;
+                double centre_speed =
+                    frame_jacobian(plan, centre_frame, k, j) - (lever[a] * w[b] - lever[b] * w[a]);
+                r += (offset[k] / scale) * (frame_jacobian(plan, f, k, j) - centre_speed);
+            }
+            row[c] = r;
+            length += r * r;
+        }
+        double gain = plan->S[S_ELBOW_GAIN] * depth / (length > 1e-6 ? length : 1e-6);
+        for (int c = 0; c < n; c++) velocity[c] += row[c] * gain;
+    }
+}
+
+/* velocity[column] = gain * (clip(q[index], low, high) - q[index]) for each joint of `rows`. */
+static void pull_into_range(const JointRows *rows, const Array *q, double gain, double *velocity) {
+    for (int r = 0; r < rows->count; r++) {
+        double value = at(q, rows->index[r], 0);
+        velocity[rows->column[r]] = gain * (clip(value, rows->low[r], rows->high[r]) - value);
+    }
+}
+
+static int run(const Plan *plan, Array *q, PyObject *targets) {
+    int n = plan->n;
+    const double *S = plan->S;
+    double J[MAX_ROWS * MAX_COLS], e[MAX_ROWS];
+    int m = hand_task(plan, targets, J, e);
+    if (m < 0) return -1;
 
     /* The secondary tasks' velocities, summed as the Python tasks are: constraints are the
        torso bounds and the elbow sphere, preferences the shoulder posture and joint range. */
     double torso[MAX_COLS] = {0}, shoulder[MAX_COLS] = {0}, elbow[MAX_COLS] = {0},
            range[MAX_COLS] = {0};
-    const Array *tc = P[P_TORSO_COLUMNS], *ti = P[P_TORSO_INDICES];
-    for (Py_ssize_t r = 0; r < tc->rows; r++) {
-        double value = at(q, index_at(ti, r), 0);
-        double held_in = clip(value, at(P[P_TORSO_LOW], r, 0), at(P[P_TORSO_HIGH], r, 0));
-        torso[index_at(tc, r)] = S[S_TORSO_GAIN] * (held_in - value);
-    }
-    const Array *sc = P[P_SHOULDER_COLUMNS], *si = P[P_SHOULDER_INDICES];
-    for (Py_ssize_t r = 0; r < sc->rows; r++)
-        shoulder[index_at(sc, r)] =
-            S[S_SHOULDER_GAIN] * (at(P[P_SHOULDER_NATURAL], r, 0) - at(q, index_at(si, r), 0));
-    const Array *rc = P[P_RANGE_COLUMNS], *ri = P[P_RANGE_INDICES];
-    for (Py_ssize_t r = 0; r < rc->rows; r++) {
-        double value = at(q, index_at(ri, r), 0);
-        double kept = clip(value, at(P[P_RANGE_LOW], r, 0), at(P[P_RANGE_HIGH], r, 0));
-        range[index_at(rc, r)] = S[S_RANGE_GAIN] * (kept - value);
-    }
-    /* elbows = (centre frame jacobian, its rotation, its position, centre offset, ((elbow
-       position, elbow jacobian), ...)): the elbows of the active arms. */
-    if (!PyTuple_Check(elbows) || PyTuple_GET_SIZE(elbows) != 5 ||
-        !PyTuple_Check(PyTuple_GET_ITEM(elbows, 4))) {
-        PyErr_SetString(PyExc_TypeError,
-                        "IK kernel: elbows is (centre jacobian, centre rotation, centre "
-                        "position, centre offset, ((elbow position, elbow jacobian), ...))");
-        return -1;
-    }
-    Array *cj = hold(held), *cr = hold(held), *cp = hold(held), *co = hold(held);
-    if (take(PyTuple_GET_ITEM(elbows, 0), cj, 2, 'd', 0, "centre jacobian") < 0 ||
-        expect(cj, 6, nv, "centre jacobian") < 0 ||
-        take(PyTuple_GET_ITEM(elbows, 1), cr, 2, 'd', 0, "centre rotation") < 0 ||
-        expect(cr, 3, 3, "centre rotation") < 0 ||
-        take(PyTuple_GET_ITEM(elbows, 2), cp, 1, 'd', 0, "centre position") < 0 ||
-        expect(cp, 3, 1, "centre position") < 0 ||
-        take(PyTuple_GET_ITEM(elbows, 3), co, 1, 'd', 0, "centre offset") < 0 ||
-        expect(co, 3, 1, "centre offset") < 0)
-        return -1;
-    double lever[3], centre[3];
-    for (int i = 0; i < 3; i++) {
-        double r = 0.0;
-        for (int k = 0; k < 3; k++) r += at(cr, i, k) * at(co, k, 0);
-        lever[i] = r;
-        centre[i] = at(cp, i, 0) + r;
-    }
-    PyObject *arms = PyTuple_GET_ITEM(elbows, 4);
-    if (PyTuple_GET_SIZE(arms) > MAX_HANDS) {
-        PyErr_SetString(PyExc_ValueError, "IK kernel: too many elbows");
-        return -1;
-    }
-    for (Py_ssize_t a = 0; a < PyTuple_GET_SIZE(arms); a++) {
-        PyObject *pair = PyTuple_GET_ITEM(arms, a);
-        Array *ep = hold(held), *ej = hold(held);
-        if (!PyTuple_Check(pair) || PyTuple_GET_SIZE(pair) != 2) {
-            PyErr_SetString(PyExc_TypeError, "IK kernel: an elbow is (position, jacobian)");
-            return -1;
-        }
-        if (take(PyTuple_GET_ITEM(pair, 0), ep, 1, 'd', 0, "elbow position") < 0 ||
-            expect(ep, 3, 1, "elbow position") < 0 ||
-            take(PyTuple_GET_ITEM(pair, 1), ej, 2, 'd', 0, "elbow jacobian") < 0 ||
-            expect(ej, 6, nv, "elbow jacobian") < 0)
-            return -1;
-        double offset[3];
-        for (int k = 0; k < 3; k++) offset[k] = at(ep, k, 0) - centre[k];
-        double distance = sqrt(offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2]);
-        double depth = S[S_ELBOW_RADIUS] + S[S_ELBOW_MARGIN] - distance;
-        if (depth <= 0.0) continue; /* the usual case */
-        double scale = distance > 1e-9 ? distance : 1e-9, row[MAX_COLS], length = 0.0;
-        for (Py_ssize_t c = 0; c < n; c++) {
-            Py_ssize_t j = index_at(P[P_ACTIVE], c);
-            double r = 0.0;
-            for (int k = 0; k < 3; k++) {
-                /* the centre point's linear Jacobian: J_c[:3] - [lever]x J_c[3:] */
-                double w0 = at(cj, 3, j), w1 = at(cj, 4, j), w2 = at(cj, 5, j);
-                double cross = k == 0 ? lever[1] * w2 - lever[2] * w1
-                             : k == 1 ? lever[2] * w0 - lever[0] * w2
-                                      : lever[0] * w1 - lever[1] * w0;
-                double centre_speed = at(cj, k, j) - cross;
-                r += (offset[k] / scale) * (at(ej, k, j) - centre_speed);
-            }
-            row[c] = r;
-            length += r * r;
-        }
-        double gain = S[S_ELBOW_GAIN] * depth / (length > 1e-6 ? length : 1e-6);
-        for (Py_ssize_t c = 0; c < n; c++) elbow[c] += row[c] * gain;
-    }
-    double constraints[MAX_COLS], preferences[MAX_COLS];
-    int locked[MAX_COLS], k = 0;
-    for (Py_ssize_t c = 0; c < n; c++) {
+    pull_into_range(&plan->torso, q, S[S_TORSO_GAIN], torso);
+    for (int r = 0; r < plan->shoulder.count; r++)
+        shoulder[plan->shoulder.column[r]] =
+            S[S_SHOULDER_GAIN] * (plan->shoulder.low[r] - at(q, plan->shoulder.index[r], 0));
+    pull_into_range(&plan->range, q, S[S_RANGE_GAIN], range);
+    elbow_sphere(plan, elbow);
+    double constraints[MAX_COLS] = {0}, preferences[MAX_COLS] = {0};
+    int locked[MAX_COLS] = {0}, k = 0;
+    for (int c = 0; c < n; c++) {
         double everything = torso[c] + shoulder[c] + elbow[c] + range[c];
         preferences[c] = shoulder[c] + range[c];
         constraints[c] = everything - preferences[c];
-        if (torso[c] != 0.0) locked[k++] = (int)c; /* the preferences keep off these */
+        if (torso[c] != 0.0) locked[k++] = c; /* the preferences keep off these */
     }
     if (m + k > MAX_ROWS) {
         PyErr_SetString(PyExc_ValueError, "IK kernel: too many rows");
@@ -495,58 +575,50 @@ static int run(PyObject *plan, PyObject *q_obj, PyObject *hands, PyObject *elbow
     }
 
     /* The step, with joints carried past a limit saturated and the rest solved again. */
-    double q_active[MAX_COLS], low[MAX_COLS], high[MAX_COLS], step[MAX_COLS];
-    double reached[MAX_COLS], unclipped[MAX_COLS];
+    double q_active[MAX_COLS], step[MAX_COLS], reached[MAX_COLS], unclipped[MAX_COLS];
     int saturated[MAX_COLS], beyond = 0;
-    for (Py_ssize_t c = 0; c < n; c++) {
-        q_active[c] = at(q, index_at(P[P_ACTIVE], c), 0);
-        low[c] = at(P[P_LOW], c, 0);
-        high[c] = at(P[P_HIGH], c, 0);
-    }
-    if (dls_step(J, m, (int)n, e, constraints, preferences, locked, k, NULL, S[S_DAMPING],
+    for (int c = 0; c < n; c++) q_active[c] = at(q, plan->active[c], 0);
+    if (dls_step(J, m, n, e, constraints, preferences, locked, k, NULL, S[S_DAMPING],
                  S[S_PROJECTOR_DAMPING], step) < 0)
         goto singular;
-    for (Py_ssize_t c = 0; c < n; c++) {
+    for (int c = 0; c < n; c++) {
         unclipped[c] = q_active[c] + step[c];
-        reached[c] = clip(unclipped[c], low[c], high[c]);
+        reached[c] = clip(unclipped[c], plan->low[c], plan->high[c]);
         saturated[c] = reached[c] != unclipped[c];
         beyond |= saturated[c];
     }
     while (beyond) {
         double Jf[MAX_ROWS * MAX_COLS], ef[MAX_ROWS], cf[MAX_COLS], pf[MAX_COLS];
-        double held_step[MAX_COLS];
-        for (Py_ssize_t c = 0; c < n; c++) {
+        double held_step[MAX_COLS], free_step[MAX_COLS];
+        for (int c = 0; c < n; c++) {
             held_step[c] = saturated[c] ? reached[c] - q_active[c] : 0.0;
             cf[c] = saturated[c] ? 0.0 : constraints[c];
             pf[c] = saturated[c] ? 0.0 : preferences[c];
         }
         for (int r = 0; r < m; r++) {
             double moved = 0.0;
-            for (Py_ssize_t c = 0; c < n; c++) {
+            for (int c = 0; c < n; c++) {
                 moved += J[r * n + c] * held_step[c];
                 Jf[r * n + c] = saturated[c] ? 0.0 : J[r * n + c];
             }
             ef[r] = e[r] - moved;
         }
-        double free_step[MAX_COLS];
-        if (dls_step(Jf, m, (int)n, ef, cf, pf, locked, k, saturated, S[S_DAMPING],
+        if (dls_step(Jf, m, n, ef, cf, pf, locked, k, saturated, S[S_DAMPING],
                      S[S_PROJECTOR_DAMPING], free_step) < 0)
             goto singular;
         beyond = 0;
-        for (Py_ssize_t c = 0; c < n; c++) {
+        for (int c = 0; c < n; c++) {
             step[c] = saturated[c] ? held_step[c] : free_step[c];
             unclipped[c] = q_active[c] + step[c];
-            reached[c] = clip(unclipped[c], low[c], high[c]);
+            reached[c] = clip(unclipped[c], plan->low[c], plan->high[c]);
             if (!saturated[c] && reached[c] != unclipped[c]) {
                 saturated[c] = 1;
                 beyond = 1;
             }
         }
     }
-    {
-        double *out = (double *)q->view.buf;
-        for (Py_ssize_t c = 0; c < n; c++) out[index_at(P[P_ACTIVE], c) * q->row_step] = reached[c];
-    }
+    double *out = (double *)q->view.buf;
+    for (int c = 0; c < n; c++) out[plan->active[c] * q->row_step] = reached[c];
     return 0;
 singular:
     PyErr_SetString(PyExc_ArithmeticError,
@@ -554,22 +626,31 @@ singular:
     return -1;
 }
 
+/* step(plan, q, targets): one iteration, written into q's active coordinates. */
 static PyObject *ik_step(PyObject *self, PyObject *args) {
-    PyObject *plan, *q, *hands, *elbows;
+    PyObject *capsule, *q_obj, *targets;
     (void)self;
-    if (!PyArg_ParseTuple(args, "OOOO:step", &plan, &q, &hands, &elbows)) return NULL;
-    Held held;
-    held.used = 0;
-    int failed = run(plan, q, hands, elbows, &held);
-    release_all(&held);
+    if (!PyArg_ParseTuple(args, "OOO:step", &capsule, &q_obj, &targets)) return NULL;
+    Plan *plan = PyCapsule_GetPointer(capsule, PLAN);
+    if (!plan) return NULL;
+    if (!PyTuple_Check(targets) || PyTuple_GET_SIZE(targets) != plan->hands) {
+        PyErr_Format(PyExc_TypeError, "IK kernel: targets must be a tuple of %d", plan->hands);
+        return NULL;
+    }
+    Array q;
+    if (take(q_obj, &q, 1, 'd', 1, "q") < 0) return NULL;
+    int failed = expect(&q, plan->nv, 1, "q") < 0 || run(plan, &q, targets) < 0;
+    release(&q);
     if (failed) return NULL;
     Py_RETURN_NONE;
 }
 
 static PyMethodDef methods[] = {
+    {"plan", ik_plan, METH_VARARGS,
+     "plan(arrays, jacobians, frames, hands): what the steps of one set of arms read besides "
+     "q and the targets (see sas.robot.ik.WholeBodyIK)."},
     {"step", ik_step, METH_VARARGS,
-     "step(plan, q, hands, elbows): one DLS iteration, written into q's active coordinates "
-     "(see sas.robot.ik)."},
+     "step(plan, q, targets): one DLS iteration, written into q's active coordinates."},
     {NULL, NULL, 0, NULL}};
 
 static struct PyModuleDef module = {

@@ -2,5 +2,8 @@
 
 from typing import Any
 
-def step(plan: tuple[Any, ...], q: Any, hands: tuple[Any, ...], elbows: tuple[Any, ...]) -> None:
+def plan(arrays: tuple[Any, ...], jacobians: Any, frames: tuple[Any, ...], hands: int) -> object:
+    """What the steps of one set of arms read besides q and the targets."""
+
+def step(plan: object, q: Any, targets: tuple[tuple[Any, Any], ...]) -> None:
     """One DLS iteration, written into ``q``'s active coordinates."""

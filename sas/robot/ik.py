@@ -55,9 +55,6 @@ from sas.robot.tasks.torso_bounds import TorsoBoundsTask
 #: Damping of the null-space projector: tiny, only to keep it finite at singularities.
 _PROJECTOR_DAMPING = 1e-4
 
-#: Jacobians in the frame's origin and the world's axes (matching the errors, see KinematicState).
-_WORLD_ALIGNED = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-
 
 class UnreachableTargetError(SasError):
     """The IK could not bring a hand to its target within tolerance."""
@@ -152,7 +149,7 @@ class WholeBodyIK:
             self.joint_range,
         )
         self._active_cache: dict[tuple[str, ...], tuple[IntArray, dict[int, int]]] = {}
-        self._kernel_plans: dict[tuple[str, ...], tuple[FloatArray | IntArray, ...]] = {}
+        self._kernel_plans: dict[tuple[str, ...], object] = {}
         self._arms_of: dict[tuple[str, ...], tuple[str, ...]] = {}
         self._restart_low = robot.lower_rad.copy()
         self._restart_high = robot.upper_rad.copy()
@@ -188,46 +185,26 @@ class WholeBodyIK:
         if plan is None:
             plan = self._kernel_plans[arms] = self._kernel_plan(arms)
         model, data = self.robot.model, self.robot.data
-        # the joint Jacobians' pass places the joints too: only the frames are left
+        # the joint Jacobians' pass places the joints too: only the frames are left; the plan
+        # reads both where Pinocchio keeps them
         pin.computeJointJacobians(model, data, q)
         pin.updateFramePlacements(model, data)
-        placements = data.oMf  # read in place: the kernel copies what it needs
-        hands = []
-        for arm in arms:
-            frame, target = self._hand_frame[arm], targets[arm]
-            placement = placements[frame]
-            rotation = target.rotation
-            hands.append(
-                (
-                    pin.getFrameJacobian(model, data, frame, _WORLD_ALIGNED),
-                    placement.translation,
-                    placement.rotation,
-                    np.asarray(target.position_m, dtype=np.float64),
-                    None if rotation is None else np.asarray(rotation, dtype=np.float64),
-                )
-            )
-        sphere = self.elbow_sphere
-        centre = placements[sphere.center_frame]
-        elbows = (
-            pin.getFrameJacobian(model, data, sphere.center_frame, _WORLD_ALIGNED),
-            centre.rotation,
-            centre.translation,
-            sphere.offset,
-            tuple(
-                (
-                    placements[frame].translation,
-                    pin.getFrameJacobian(model, data, frame, _WORLD_ALIGNED),
-                )
-                for arm, frame in sphere.elbow_frames
-                if arm in arms
-            ),
-        )
-        _ik_kernel.step(plan, q_next, tuple(hands), elbows)
+        _ik_kernel.step(plan, q_next, tuple(self._goal(targets[arm]) for arm in arms))
         return q_next
 
-    def _kernel_plan(self, arms: tuple[str, ...]) -> tuple[FloatArray | IntArray, ...]:
-        """What the kernel needs of ``arms`` that does not change from step to step: the active
-        coordinates and their limits, the tasks' joints and gains, the settings."""
+    @staticmethod
+    def _goal(target: HandTarget) -> tuple[FloatArray, FloatArray | None]:
+        rotation = target.rotation
+        return (
+            np.asarray(target.position_m, dtype=np.float64),
+            None if rotation is None else np.asarray(rotation, dtype=np.float64),
+        )
+
+    def _kernel_plan(self, arms: tuple[str, ...]) -> object:
+        """What the kernel's steps for ``arms`` read besides q and the targets: the active
+        coordinates and their limits, the tasks' joints and gains, the settings, and live views
+        of Pinocchio's joint Jacobians and of the hands', the sphere centre's and the elbows'
+        placements, each with the coordinates that move it."""
         active, columns = self._active(arms)
         state = KinematicState(self.robot, self.robot.home_q(), active, columns)  # columns only
         sphere = self.elbow_sphere
@@ -243,7 +220,7 @@ class WholeBodyIK:
             sphere.radius_m,
             sphere.margin_m,
         )
-        return (
+        arrays = (
             active.astype(np.int64),
             self.robot.lower_rad[active],
             self.robot.upper_rad[active],
@@ -251,7 +228,28 @@ class WholeBodyIK:
             *self.shoulder_posture.plan(state, arms),
             *self.joint_range.plan(state, arms),
             np.array(scalars, dtype=np.float64),
+            sphere.offset,
         )
+        frames = (
+            *(self._hand_frame[arm] for arm in arms),
+            sphere.center_frame,
+            *(frame for arm, frame in sphere.elbow_frames if arm in arms),
+        )
+        data = self.robot.data
+        placed = tuple(
+            (data.oMf[f].translation, data.oMf[f].rotation, self._support(f)) for f in frames
+        )
+        return _ik_kernel.plan(arrays, data.J, placed, len(arms))
+
+    def _support(self, frame: int) -> IntArray:
+        """1 at the velocity coordinates that move ``frame`` (its joint's chain), else 0."""
+        model = self.robot.model
+        support = np.zeros(model.nv, dtype=np.int64)
+        for joint in model.supports[model.frames[frame].parentJoint]:
+            if joint:  # not the universe
+                first = model.joints[joint].idx_v
+                support[first : first + model.joints[joint].nv] = 1
+        return support
 
     def report(self, q: FloatArray, targets: Mapping[str, HandTarget], iterations: int) -> IKReport:
         """Errors, violations and convergence of configuration ``q`` for ``targets``."""

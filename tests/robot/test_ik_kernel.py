@@ -119,9 +119,15 @@ def test_a_malformed_target_is_refused_by_name(ik: WholeBodyIK, robot: RobotMode
         ik.step(robot.home_q(), {"left": HandTarget(np.array([0.5, 0.2, 1.0]), np.eye(2))})
 
 
-def test_the_kernel_refuses_arrays_it_cannot_read() -> None:
-    with pytest.raises(TypeError, match="the plan is not a tuple"):
-        _ik_kernel.step([], np.zeros(3), (), ())
-    plan = tuple(np.zeros(1) for _ in range(15))
+def test_the_kernel_refuses_what_it_cannot_read(ik: WholeBodyIK, robot: RobotModel) -> None:
+    with pytest.raises(ValueError, match="PyCapsule"):
+        _ik_kernel.step(object(), robot.home_q(), ())
+    with pytest.raises(TypeError, match="the plan's arrays are"):
+        _ik_kernel.plan((), robot.data.J, (), 1)
     with pytest.raises(TypeError, match="active must be a 1-D int64 array"):
-        _ik_kernel.step(plan, np.zeros(3), (), ())
+        _ik_kernel.plan((np.zeros(1),) * 16, robot.data.J, (), 1)
+    plan = ik._kernel_plan(("left",))
+    with pytest.raises(ValueError, match=r"q has shape \(3,\), not \(22,\)"):
+        _ik_kernel.step(plan, np.zeros(3), ((np.zeros(3), None),))
+    with pytest.raises(TypeError, match="targets must be a tuple of 1"):
+        _ik_kernel.step(plan, robot.home_q(), ())
