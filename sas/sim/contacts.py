@@ -89,7 +89,9 @@ class ArmContactMonitor:
         objects = False
         if data.ncon:
             contact = data.contact  # a view MuJoCo builds on every read, as its fields
-            kinds = self._kind[contact.geom @ self._strides]
+            # ndarray.dot and take: the same integers as ``@`` and indexing, without their
+            # dispatch (a microsecond a control step)
+            kinds = self._kind.take(contact.geom.dot(self._strides))
             listed = kinds.tolist()  # a few dozen at most: counted as Python numbers
             count = listed.count(ARMS_PAIR)
             if count:

@@ -160,7 +160,7 @@ class MujocoWorld(KitchenPlant):
         return self.kitchen.time_s
 
     def facts(self) -> frozenset[str]:
-        return self._reported_facts_of.read(self.kitchen.data.xpos[self._object_rows])
+        return self._reported_facts_of.read(self.kitchen.data.xpos.take(self._object_rows, axis=0))
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos
@@ -171,7 +171,7 @@ class MujocoWorld(KitchenPlant):
     def changes(self) -> WorldChanges:
         # the positions read once (what moved, where objects stand); each row's length as
         # np.linalg.norm(axis=1) works it out without its checks, compared as Python floats
-        now = self.kitchen.data.xpos[self._reported_bodies]
+        now = self.kitchen.data.xpos.take(self._reported_bodies, axis=0)  # rows: take is quicker
         offsets = now - self._reported_m
         lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
         tolerance = self.settings.position_tolerance_m
