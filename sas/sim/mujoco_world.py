@@ -35,6 +35,7 @@ pose (:meth:`~sas.robot.controller.WholeBodyController.couple`).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from functools import partial
 
@@ -144,7 +145,8 @@ class MujocoWorld(KitchenPlant):
         self._reported_bodies = np.array(
             [self._hand_body[a] for a in self._arms] + list(self._object_body.values())
         )
-        self._reported_m = np.full((len(self._reported_names), 3), np.inf)
+        #: Where each of them was last reported (Python floats; none yet: infinitely far).
+        self._reported_m = [[math.inf] * 3 for _ in self._reported_names]
 
     # ------------------------------------------------------------------ World protocol
 
@@ -169,18 +171,14 @@ class MujocoWorld(KitchenPlant):
         return found
 
     def changes(self) -> WorldChanges:
-        # the positions read once (what moved, where objects stand); each row's length as
-        # np.linalg.norm(axis=1) works it out without its checks, compared as Python floats
-        now = self.kitchen.data.xpos.take(self._reported_bodies, axis=0)  # rows: take is quicker
-        offsets = now - self._reported_m
-        lengths = np.sqrt(np.add.reduce(offsets * offsets, axis=1)).tolist()
-        tolerance = self.settings.position_tolerance_m
-        reported, names = self._reported_m, self._reported_names
+        # the positions read once (what moved, where objects stand: take is quicker than
+        # indexing)
+        now = self.kitchen.data.xpos.take(self._reported_bodies, axis=0)
+        rows, reported, names = now.tolist(), self._reported_m, self._reported_names
         moved: dict[str, np.ndarray] = {}
-        for k, length in enumerate(lengths):
-            if length > tolerance:
-                reported[k] = now[k]
-                moved[names[k]] = now[k].copy()
+        for k in moved_rows(rows, reported, self.settings.position_tolerance_m):
+            reported[k] = rows[k]
+            moved[names[k]] = now[k].copy()
         facts = self._reported_facts_of.read(now[len(self._arms) :])
         if facts is self._reported_facts:  # most periods: the same set, nothing changed
             return WorldChanges(positions_m=moved)
@@ -357,3 +355,19 @@ class MujocoWorld(KitchenPlant):
         motion = PairedMotion(spec, self, primitive, self.settings.motion)
         self.two_arm_motions.append(motion)
         return motion
+
+
+def moved_rows(
+    rows: list[list[float]], reported: list[list[float]], tolerance_m: float
+) -> list[int]:
+    """The rows of positions ``rows`` farther than ``tolerance_m`` from the same rows of
+    ``reported``: each distance as ``np.sqrt(np.add.reduce(d * d, axis=1))`` works it out,
+    ((x^2 + y^2) + z^2) and its square root, in Python floats (the same numbers, without
+    numpy's calls on a few rows every control period)."""
+    sqrt = math.sqrt
+    found = []
+    for k, (row, last) in enumerate(zip(rows, reported, strict=True)):
+        dx, dy, dz = row[0] - last[0], row[1] - last[1], row[2] - last[2]
+        if sqrt(dx * dx + dy * dy + dz * dz) > tolerance_m:
+            found.append(k)
+    return found

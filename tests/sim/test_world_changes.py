@@ -5,14 +5,18 @@ stand now (also after an object was moved to the other arm's area)."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from sas.execution.withdrawal import Withdrawals
 from sas.resources import shipped_ltm
 from sas.scene import draw_positions, load_scene
 from sas.sim.kitchen import KitchenSim
-from sas.sim.mujoco_world import MujocoWorld
+from sas.sim.mujoco_world import MujocoWorld, moved_rows
 from sas.sim.work_areas import WorkAreas
 from sas.world.workable import workable_facts
 
@@ -76,3 +80,22 @@ def test_the_changes_are_what_moved_and_what_flipped_since_the_last_report(
     assert moves >= 10  # the hands moved
     # the tomato's workable facts flipped (a lone arm works everywhere: none to flip)
     assert flips >= 1 if len(arms) == 2 else flips == 0
+
+
+@given(
+    st.lists(st.tuples(*[st.floats(-2.0, 2.0)] * 6), min_size=1, max_size=8),
+    st.floats(1e-4, 0.1),
+)
+def test_moved_rows_are_numpys_distances_beyond_the_tolerance(
+    pairs: list[tuple[float, ...]], tolerance: float
+) -> None:
+    """Bit for bit: the distances numpy worked out before, compared with the tolerance."""
+    rows, reported = [list(p[:3]) for p in pairs], [list(p[3:]) for p in pairs]
+    offsets = np.array(rows) - np.array(reported)
+    distances = np.sqrt(np.add.reduce(offsets * offsets, axis=1))
+    assert moved_rows(rows, reported, tolerance) == np.flatnonzero(distances > tolerance).tolist()
+    for k, distance in enumerate(distances.tolist()):  # at numpy's distance exactly, and below
+        assert k not in moved_rows(rows, reported, distance)
+        assert k in moved_rows(rows, reported, math.nextafter(distance, -math.inf))
+    near = [[x + tolerance / 2, y, z] for x, y, z in reported]
+    assert moved_rows(near, reported, tolerance) == []
