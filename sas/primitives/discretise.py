@@ -17,6 +17,7 @@ the impulse response, computed with the FFT (:func:`forced_response`).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -145,6 +146,27 @@ def response_kernel(discretisation: Discretisation, count: int) -> ResponseKerne
     fft_length = _fast_length(2 * count - 1)
     spectrum = np.fft.rfft(impulse, n=fft_length, axis=-1)
     return ResponseKernel(powers, gamma_next_powers, fft_length, spectrum)
+
+
+def shared_response_kernel(
+    stiffness: FloatArray, damping: FloatArray, step: float, count: int
+) -> ResponseKernel:
+    """:func:`response_kernel` of :func:`discretise` (``stiffness``, ``damping``, ``step``) over
+    ``count`` samples, kept (read-only) for the next rollout that asks for the same: a NOA
+    segment's position and orientation DMPs run over the same duration with the same default
+    gains, and a trial worker plays the same primitives trial after trial. The same numbers
+    (the same function of the same arguments)."""
+    return _kept_kernel(tuple(stiffness.tolist()), tuple(damping.tolist()), step, count)
+
+
+@functools.lru_cache(maxsize=64)
+def _kept_kernel(
+    stiffness: tuple[float, ...], damping: tuple[float, ...], step: float, count: int
+) -> ResponseKernel:
+    kernel = response_kernel(discretise(np.array(stiffness), np.array(damping), step), count)
+    for array in (kernel.powers, kernel.gamma_next_powers, kernel.impulse_spectrum):
+        array.flags.writeable = False
+    return kernel
 
 
 def free_response(kernel: ResponseKernel, initial_states: FloatArray) -> FloatArray:

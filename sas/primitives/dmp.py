@@ -49,6 +49,7 @@ from sas.primitives.discretise import (
     forced_response,
     free_response,
     response_kernel,
+    shared_response_kernel,
 )
 from sas.primitives.phase import CanonicalSystem
 
@@ -157,8 +158,8 @@ class DMP:
         fine_count = (times.shape[0] - 1) * substeps + 1
         phase = self.canonical.phase(np.arange(fine_count) * (dt_s / tau / substeps))
         inputs = self.stiffness * (self.forcing(phase) - (target - origin) * phase[:, None])
-        kernel = response_kernel(
-            discretise(self.stiffness, self.damping, dt_s / tau / substeps), fine_count
+        kernel = shared_response_kernel(
+            self.stiffness, self.damping, dt_s / tau / substeps, fine_count
         )
         initial = np.stack([origin - target, tau * velocity], axis=1)
         states = (
