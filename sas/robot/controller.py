@@ -43,6 +43,8 @@ from sas.robot.ik_report import ArmError, IKReport
 from sas.robot.model import JointMap, RobotModel
 
 _ROTATION_TOLERANCE = 1e-6
+#: A goal's numbers: its position and its rotation's rows (None: any rotation).
+_GoalNumbers = tuple[list[float], list[list[float]] | None]
 
 
 @dataclass(frozen=True)
@@ -61,13 +63,14 @@ class Coupling:
         )
 
 
-def _is_rotation(matrix: FloatArray) -> bool:
-    """Whether a (3, 3) matrix is a rotation to 1e-6: every entry of ``RᵀR − I`` within it, so
-    a NaN or an infinity anywhere fails ("not <=": a NaN passed "> 1e-6" once and reached the
-    IK). Asked of every target sent, so in Python floats: the six distinct column products of
-    the symmetric ``RᵀR`` take a quarter of the time of numpy's product, difference, absolute
-    value and max (0.9 against 3.3 us; 8 us of a control period's 16 in a pizza run)."""
-    (a, b, c), (d, e, f), (g, h, i) = matrix.tolist()
+def _is_rotation(rows: list[list[float]]) -> bool:
+    """Whether a (3, 3) matrix, given as its ``rows``, is a rotation to 1e-6: every entry of
+    ``RᵀR − I`` within it, so a NaN or an infinity anywhere fails ("not <=": a NaN passed
+    "> 1e-6" once and reached the IK). Asked of every target sent, so in Python floats: the six
+    distinct column products of the symmetric ``RᵀR`` take a quarter of the time of numpy's
+    product, difference, absolute value and max (0.9 against 3.3 us; 8 us of a control
+    period's 16 in a pizza run)."""
+    (a, b, c), (d, e, f), (g, h, i) = rows
     return (
         abs(a * a + d * d + g * g - 1.0) <= _ROTATION_TOLERANCE
         and abs(b * b + e * e + h * h - 1.0) <= _ROTATION_TOLERANCE
@@ -82,26 +85,6 @@ def _same(a: FloatArray, b: FloatArray) -> bool:
     """Whether two positions or rotations are equal: at once when they are one array (a ramp
     that has arrived commands its goal's own position), else number by number."""
     return a is b or a.tolist() == b.tolist()
-
-
-def _same_goals(goals: Mapping[str, HandTarget], others: Mapping[str, HandTarget]) -> bool:
-    """Whether two sets of goals are the same arms at the same poses. Asked every control
-    period, and a goal being played differs in its first numbers: compared arm by arm, up to
-    the first difference, rather than as two tuples of every number."""
-    if goals.keys() != others.keys():
-        return False
-    for arm, goal in goals.items():
-        other = others[arm]
-        if goal is other:
-            continue
-        if not _same(goal.position_m, other.position_m):
-            return False
-        if goal.rotation is None or other.rotation is None:
-            if goal.rotation is not other.rotation:
-                return False
-        elif not _same(goal.rotation, other.rotation):
-            return False
-    return True
 
 
 class SimulatedRobot(Protocol):
@@ -172,6 +155,10 @@ class WholeBodyController:
         self._unplannable: tuple[float, ...] | None = None
         #: The goals of the last watched update (goals are never changed in place).
         self._watched: dict[str, HandTarget] | None = None
+        #: Each goal's numbers as set_target checked them (position, rotation rows or None),
+        #: and those of the last watched update: a goal stayed if its numbers did.
+        self._goal_numbers: dict[str, _GoalNumbers] = {}
+        self._watched_numbers: dict[str, _GoalNumbers] | None = None
         timestep = float(sim.model.opt.timestep)
         self.substeps = max(1, round(self.settings.control_period_s / timestep))
 
@@ -182,18 +169,21 @@ class WholeBodyController:
         if arm not in self._holds:  # every arm has a hold pose: only an unknown one has none
             self.sim.robot.arm(arm)
         position = np.array(position_m, dtype=np.float64)  # its own: goals never change in place
-        if position.shape != (3,) or not all(map(math.isfinite, position.tolist())):
+        values = position.tolist()
+        if position.shape != (3,) or not all(map(math.isfinite, values)):
             raise InputError(
                 f"target position of {arm} must be 3 finite numbers, not {position_m!r}"
             )
-        matrix = None
+        matrix, rows = None, None
         if rotation is not None:
             matrix = np.array(rotation, dtype=np.float64)
-            if matrix.shape != (3, 3) or not _is_rotation(matrix):
+            rows = matrix.tolist()
+            if matrix.shape != (3, 3) or not _is_rotation(rows):
                 raise InputError(f"target rotation of {arm} must be a 3x3 rotation matrix")
         if arm not in self._commanded:
             self._commanded[arm] = self._current_pose(arm)
         self._goals[arm] = HandTarget(position, matrix)
+        self._goal_numbers[arm] = (values, rows)
 
     def couple(
         self, follower: str, leader: str, position_m: FloatArray, rotation: FloatArray
@@ -206,6 +196,7 @@ class WholeBodyController:
         if follower == leader or leader in self._couplings:
             raise InputError(f"{follower} cannot follow {leader}: a leader follows no one")
         self._goals.pop(follower, None)
+        self._goal_numbers.pop(follower, None)
         self._commanded.pop(follower, None)
         self._plan = None
         self._couplings[follower] = Coupling(
@@ -222,6 +213,7 @@ class WholeBodyController:
         self.sim.robot.arm(arm)
         self._couplings.pop(arm, None)
         self._goals.pop(arm, None)
+        self._goal_numbers.pop(arm, None)
         self._commanded.pop(arm, None)
         self._holds[arm] = self._current_pose(arm)
         self._plan = None
@@ -290,8 +282,11 @@ class WholeBodyController:
         runs or the goal moves (a primitive being played) the count starts again whatever
         they are, so the update is kept and its error worked out only if the next one
         compares with it (the same error, later: a quarter of the control step saved)."""
-        watched = self._watched
-        moved = watched is None or not _same_goals(self._goals, watched)
+        # the goals' numbers as set_target read them, compared at once: a goal being played
+        # differs in its first numbers, and one sent anew with the same numbers stayed
+        watched = self._watched_numbers
+        moved = watched is None or self._goal_numbers != watched
+        self._watched_numbers = dict(self._goal_numbers)
         self._watched = dict(self._goals)
         last, self._last = self._last, (self.q_command, self._watched)
         # whether the ramps are done matters only for a goal that stays (rarer than one sent
