@@ -236,16 +236,20 @@ class LinearDS:
         return velocities
 
     def _attractors(self, state: PrimitiveState, times_s: list[float]) -> FloatArray:
-        """:meth:`attractor` at each of ``times_s``, shape (n, d): its scalars per time, its
-        vectors and its solve batched over the times."""
-        progress, rate = [], []
-        for time_s in times_s:
-            fraction = min(max(time_s / state.duration_s, 0.0), 1.0)
-            progress.append(fraction**3 * (10.0 - 15.0 * fraction + 6.0 * fraction**2))
-            rate.append(30.0 * fraction**2 * (1.0 - fraction) ** 2 / state.duration_s)
+        """:meth:`attractor` at each of ``times_s``, shape (n, d), batched over the times: its
+        scalars as arrays in the same order of operations, the powers by ``pow`` as Python's
+        ``**`` takes them (an array exponent: numpy squares for a scalar 2, as ``x * x``,
+        which differs from ``pow(x, 2)`` in the last bit of one number in a thousand), and
+        its vectors and solve."""
+        duration_s = state.duration_s
+        fraction = np.minimum(np.maximum(np.array(times_s) / duration_s, 0.0), 1.0)
+        square, cube = np.full_like(fraction, 2.0), np.full_like(fraction, 3.0)
+        squared = np.power(fraction, square)
+        progress = np.power(fraction, cube) * (10.0 - 15.0 * fraction + 6.0 * squared)
+        rate = 30.0 * squared * np.power(1.0 - fraction, square) / duration_s
         offset = state.goal - state.start
-        paths = state.start + np.array(progress)[:, None] * offset
-        pushes = (np.array(rate)[:, None] * offset)[:, :, None]
+        paths = state.start + progress[:, None] * offset
+        pushes = (rate[:, None] * offset)[:, :, None]
         gains = np.broadcast_to(self.gain, (len(times_s), *self.gain.shape))
         solved: FloatArray = paths + np.linalg.solve(gains, pushes)[:, :, 0]
         return solved

@@ -164,6 +164,19 @@ def test_rollout_agrees_with_repeated_steps(seed: int, goal: list[float]) -> Non
         np.testing.assert_array_equal(state.velocity, trajectory.velocities[index])
 
 
+def test_the_batched_attractors_are_those_of_each_time() -> None:
+    """The rollout's attractors, worked out for all times at once, are bit for bit those of
+    :meth:`LinearDS.attractor` at each time (Python floats, ``**`` by ``pow``), over times
+    before, across and after the duration (where x * x and pow(x, 2) can differ)."""
+    times, positions = curved_demo(3, samples=80, duration_s=1.3)
+    model = LinearDS.fit(times, positions)
+    state = model.initial_state(model.start, model.goal + 0.05)
+    clock = [0.000317 * k for k in range(5000)]  # to 1.6 s: nine where the two squares differ
+    batched = model._attractors(state, clock)
+    for time_s, row in zip(clock, batched, strict=True):
+        assert model.attractor(state, time_s).tobytes() == row.tobytes()
+
+
 def test_a_gain_that_is_not_positive_definite_is_rejected() -> None:
     with pytest.raises(InputError, match="positive definite"):
         LinearDS(np.diag([1.0, -1.0]), 1.0, 1.0, np.zeros(2), np.ones(2))
