@@ -14,7 +14,10 @@ from sas.wm.node import NodeKind
 from sas.world.protocol import BehaviourSpec, BehaviourStatus
 
 
-@dataclass(frozen=True, slots=True)  # one a cycle: slots are quicker to set
+#: One of each a cycle, so they are not frozen: a frozen dataclass sets each field through
+#: ``object.__setattr__`` (a report's twelve took 3 us, four times a plain one's); nothing
+#: changes them after the executive built them (read them as frozen).
+@dataclass(slots=True)
 class CycleInputs:
     """Everything the cycle read from its world and its user: enough to replay it exactly.
 
@@ -62,7 +65,7 @@ class Retired:
     postcondition: Condition | None
 
 
-@dataclass(frozen=True, slots=True)  # one a cycle: slots are quicker to set
+@dataclass(slots=True)  # one a cycle: slots are quicker to set, and not frozen (see above)
 class CycleReport:
     """One cycle: its inputs and its effects.
 
