@@ -19,3 +19,10 @@ def length(vector: FloatArray) -> float:
     works it out as ``sqrt(x.dot(x))`` too), without its per-call checks, for loops that take
     a length every control period or every sample."""
     return math.sqrt(float(vector.dot(vector)))
+
+
+def length3(x: float, y: float, z: float) -> float:
+    """:func:`length` of the vector (x, y, z) given as Python floats, the same number: the dot
+    of three numbers adds their squares in this order. For a length asked every control period
+    of numbers already out of their arrays (a quarter of the cost of a subtraction and a dot)."""
+    return math.sqrt(x * x + y * y + z * z)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sas.arrays import FloatArray, length
+from sas.arrays import FloatArray, length, length3
 from sas.execution.clearance import Arch, arch
 from sas.execution.frames import SegmentFrame, segment_frame
 from sas.execution.plant import Plant
@@ -187,8 +187,10 @@ class PrimitiveMotion(Behaviour):
             self._follow_target()
             self._send()
             return BehaviourStatus.RUNNING
-        measured_m = self.plant.measured_hand_position(self.spec.arm)
-        error_m = length(measured_m - self._target_m)
+        # the hand's distance from its target in Python floats (length3: the same number)
+        mx, my, mz = self.plant.measured_hand_position(self.spec.arm).tolist()
+        tx, ty, tz = self._target_m.tolist()
+        error_m = length3(mx - tx, my - ty, mz - tz)
         settings = self.settings
         self._lagging_s = self._lagging_s + period if error_m > settings.tracking_limit_m else 0.0
         elapsed = self._step * period

@@ -35,7 +35,7 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
-from sas.arrays import FloatArray
+from sas.arrays import FloatArray, length3
 from sas.errors import InputError
 from sas.robot.description import RobotDescription
 from sas.robot.ik import HandTarget, IKSettings, WholeBodyIK
@@ -346,23 +346,23 @@ class WholeBodyController:
 
     def _ramp(self, goal: HandTarget, current: HandTarget) -> HandTarget:
         """The commanded pose one period on from ``current`` toward ``goal``, within the ramp's
-        limits. Twice a control period: lengths as ``sqrt(v.dot(v))``, the numbers of
-        :func:`sas.robot.model.norm` without its call."""
+        limits. Twice a control period, so the two lengths are worked out in Python floats
+        (:func:`sas.arrays.length3`, the numbers of :func:`sas.robot.model.norm`)."""
         settings = self.settings
         period = settings.control_period_s
-        offset = goal.position_m - current.position_m
-        distance = math.sqrt(float(offset.dot(offset)))
+        (gx, gy, gz), (cx, cy, cz) = goal.position_m.tolist(), current.position_m.tolist()
+        distance = length3(gx - cx, gy - cy, gz - cz)
         reach = settings.max_speed_m_s * period
-        position = (
-            goal.position_m
-            if distance <= reach
-            else current.position_m + offset * (reach / distance)
-        )
+        if distance <= reach:
+            position = goal.position_m
+        else:
+            offset = goal.position_m - current.position_m
+            position = current.position_m + offset * (reach / distance)
         if goal.rotation is None:
             return HandTarget(position, None)
         start = current.rotation if current.rotation is not None else goal.rotation
         rotation_vector = pin.log3(start.T.dot(goal.rotation))
-        angle = math.sqrt(float(rotation_vector.dot(rotation_vector)))
+        angle = length3(*rotation_vector.tolist())
         turn = settings.max_angular_speed_rad_s * period
         if angle > turn:
             rotation_vector = rotation_vector * (turn / angle)

@@ -9,9 +9,10 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from sas.arrays import length, length3
 from sas.errors import InputError
 from sas.robot.controller import ControllerSettings, WholeBodyController
-from sas.robot.model import JointMap, RobotModel
+from sas.robot.model import JointMap, RobotModel, norm
 from sas.sim.grasping import side_grasp_rotation
 from sas.sim.kitchen import KitchenSim
 
@@ -144,6 +145,18 @@ def test_a_rotation_is_checked_as_numpy_would() -> None:
         sheared[:, second] = np.sin(1e-3) * sheared[:, first] + np.cos(1e-3) * sheared[:, second]
         with pytest.raises(InputError):
             controller.set_target("left", position, sheared)
+
+
+def test_the_lengths_in_floats_are_those_of_the_vectors() -> None:
+    """length3 of a vector's three floats (the ramp's and the segments' per-period lengths) is
+    length of the vector (its BLAS dot) and the controller's norm, bit for bit, from
+    micrometres to metres and for offsets of nearly equal points."""
+    generator = np.random.default_rng(1)
+    for scale in (1e-6, 1e-3, 1.0, 30.0):
+        for _ in range(5_000):
+            first = generator.normal(size=3) * scale
+            vector = first - (first + generator.normal(size=3) * scale * 1e-3)
+            assert length3(*vector.tolist()) == length(vector) == norm(vector)
 
 
 #: Single-arm seed 51 (right arm alone, learned LTM of teacher seed 2): the pose (Pinocchio q)
