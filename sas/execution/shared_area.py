@@ -89,9 +89,10 @@ class Spot:
     def covers(self, point_m: FloatArray, margin_m: float) -> bool:
         """:meth:`within` for one point (3,), in plain floats: asked several times every
         control period, where numpy's per-call cost is most of the work."""
-        centre = self.position_m()
-        dx = float(point_m[0]) - float(centre[0])
-        dy = float(point_m[1]) - float(centre[1])
+        x, y, _ = point_m.tolist()  # one call per vector, not a numpy scalar per number
+        cx, cy, _ = self.position_m().tolist()
+        dx = x - cx
+        dy = y - cy
         return dx * dx + dy * dy <= (self.radius_m + margin_m) ** 2
 
 
