@@ -75,6 +75,11 @@ class ArmContactMonitor:
         #: geoms' sides looked up and combined per contact every control step.
         self._kind = pair_kinds(side).ravel()
         self._strides = np.array([model.ngeom, 1], dtype=np.int32)
+        #: The last contacts' geom pairs (their bytes) and what they were: how many between the
+        #: arms, which of them (a mask), whether an arm touched an object. From one physics
+        #: step to the next the contacts are mostly the same pairs (objects standing on the
+        #: table), and then this is all the count needs.
+        self._last_pairs: tuple[bytes, int, np.ndarray | None, bool] = (b"", 0, None, False)
         self.contact_steps = 0
         self.episodes = 0
         self.max_penetration_m = 0.0
@@ -89,15 +94,20 @@ class ArmContactMonitor:
         objects = False
         if data.ncon:
             contact = data.contact  # a view MuJoCo builds on every read, as its fields
-            # ndarray.dot and take: the same integers as ``@`` and indexing, without their
-            # dispatch (a microsecond a control step)
-            kinds = self._kind.take(contact.geom.dot(self._strides))
-            listed = kinds.tolist()  # a few dozen at most: counted as Python numbers
-            count = listed.count(ARMS_PAIR)
-            if count:
-                depth = float(-np.min(contact.dist[kinds == ARMS_PAIR]))
+            geom = contact.geom
+            pairs = geom.tobytes()
+            if pairs != self._last_pairs[0]:  # other pairs than the last step's
+                # ndarray.dot and take: the same integers as ``@`` and indexing, without their
+                # dispatch
+                kinds = self._kind.take(geom.dot(self._strides))
+                listed = kinds.tolist()  # a few dozen at most: counted as Python numbers
+                count = listed.count(ARMS_PAIR)
+                mask = kinds == ARMS_PAIR if count else None
+                self._last_pairs = (pairs, count, mask, ARM_OBJECT_PAIR in listed)
+            _, count, mask, objects = self._last_pairs
+            if mask is not None:
+                depth = float(-np.min(contact.dist[mask]))
                 self.max_penetration_m = max(self.max_penetration_m, depth)
-            objects = ARM_OBJECT_PAIR in listed
         if objects:
             self.object_contact_steps += 1
             if not self._touching_object:

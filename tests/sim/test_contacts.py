@@ -44,13 +44,15 @@ def test_the_pair_table_classifies_every_pair_of_sides() -> None:
         assert kinds[i, j] == _kind_by_sides(int(side[i]), int(side[j])), (i, j)
 
 
-def _reference(data: mujoco.MjData, side: np.ndarray) -> tuple[int, bool]:
-    """Arm-against-arm contacts and whether an arm touches an object, contact by contact."""
+def _reference(data: mujoco.MjData, side: np.ndarray) -> tuple[int, bool, float]:
+    """Arm-against-arm contacts, whether an arm touches an object, and the deepest arm-against-
+    arm penetration (0 if none), contact by contact."""
     kinds = [
         _kind_by_sides(int(side[data.contact.geom[k, 0]]), int(side[data.contact.geom[k, 1]]))
         for k in range(data.ncon)
     ]
-    return kinds.count(ARMS_PAIR), ARM_OBJECT_PAIR in kinds
+    depths = [-float(data.contact.dist[k]) for k in range(data.ncon) if kinds[k] == ARMS_PAIR]
+    return kinds.count(ARMS_PAIR), ARM_OBJECT_PAIR in kinds, max(depths, default=0.0)
 
 
 def test_the_counts_follow_the_contacts_step_by_step() -> None:
@@ -69,10 +71,13 @@ def test_the_counts_follow_the_contacts_step_by_step() -> None:
     for arm in roots:
         world.set_hand_target(arm, meeting, world.commanded_hand_pose(arm)[1])
     arm_steps = object_steps = 0
-    for _ in range(250):
+    deepest = 0.0
+    for _ in range(250):  # mostly the same pairs from step to step: the monitor's shortcut
         world.advance(world.control_period_s)
-        count, touching_object = _reference(data, side)
+        count, touching_object, depth = _reference(data, side)
         assert probe.update(data) == count
+        deepest = max(deepest, depth)
+        assert probe.max_penetration_m == deepest
         arm_steps += count > 0
         object_steps += touching_object
     assert arm_steps > 0  # the hands met
