@@ -121,7 +121,10 @@ class FactMonitor:
             for g in self.ground_facts
             if g.binding.timed
         )
-        self._timed_needs_hands = any(item[6] is not None for item in self._timed)
+        #: The objects a hand must hold for a timed fact not latched yet to hold (None among
+        #: them: one needs no hand): while no hand holds one and no fact's time runs, an
+        #: update has nothing to do.
+        self._awaited = {item[6] for item in self._timed}
         self._held_s: dict[str, float] = {}
         self._true: set[str] = set()
         #: ``_true`` as a frozenset, ``None`` once it changed (made again when next asked).
@@ -142,10 +145,13 @@ class FactMonitor:
                 if found != self._sampled_true:  # the same set kept while nothing changed
                     self._sampled_true = found
                 self._since_sample_s = 0.0
-        became: list[GroundFact] = []
         latched, true, held = self._latched, self._true, self._held_s
+        awaited = self._awaited
+        if not held and None not in awaited and awaited.isdisjoint(map(state.held_by, state.arms)):
+            return []  # every test would fail before it started a time (most physics steps)
+        became: list[GroundFact] = []
         # what the hands hold, read once for the tests that hold only for an object in a hand
-        in_hands = {state.held_by(arm) for arm in state.arms} if self._timed_needs_hands else ()
+        in_hands = set(map(state.held_by, state.arms))
         for fact, test, of, params, for_s, item, needed in self._timed:
             if fact in latched:
                 continue
@@ -162,8 +168,10 @@ class FactMonitor:
                 true.add(fact)
                 self._true_now = None
                 became.append(item)
-                if item.binding.latched:
+                if item.binding.latched:  # true from now on, never tested again
                     latched.add(fact)
+                    del held[fact]
+                    self._awaited = {i[6] for i in self._timed if i[0] not in latched}
         return became
 
     def resample(self) -> None:
