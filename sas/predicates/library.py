@@ -233,6 +233,11 @@ def at_origin(state: PhysicalState, of: Mapping[str, str], params: Params) -> bo
     return holder(state, name) is None and off <= _number(params, "tolerance_m")
 
 
+#: How far above the least tilt's cosine poured_onto's cosine skips arccos: far beyond the
+#: rounding of either (a 1e-9 cosine is at least a 1e-9 rad angle).
+_COS_MARGIN = 1e-9
+
+
 @register_predicate(
     "poured_onto",
     {"object": "object", "onto": "object"},
@@ -249,9 +254,12 @@ def poured_onto(state: PhysicalState, of: Mapping[str, str], params: Params) -> 
     if name == target or holder(state, name) is None:
         return False
     rotation = state.rotation(name)
-    # the tilt first: one entry of the rotation, and a held bottle is upright most of the time
-    tilt = float(np.arccos(min(max(float(rotation[2, 2]), -1.0), 1.0)))
-    if not tilt >= np.deg2rad(_number(params, "tilt_deg")):
+    # the tilt first: one entry of the rotation, and a held bottle is upright most of the time;
+    # its cosine well above the least tilt's is less tilted for any rounding of arccos, which
+    # is asked only near it (radians as np.deg2rad works them out: x * (pi / 180))
+    cos_tilt = min(max(float(rotation[2, 2]), -1.0), 1.0)
+    least = math.radians(_number(params, "tilt_deg"))
+    if cos_tilt > math.cos(least) + _COS_MARGIN or not float(np.arccos(cos_tilt)) >= least:
         return False
     axis = rotation[:, 2]
     spout_m = params["spout_m"]

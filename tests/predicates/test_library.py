@@ -251,3 +251,14 @@ def test_a_held_role_test_fails_while_no_hand_holds_that_object(
         of = dict(zip(chosen.role_names, ("tomato", "pizza"), strict=True))
         assert of[chosen.held_role] == "tomato"
         assert not chosen.test(state, of, chosen.defaults())
+
+
+@given(st.one_of(st.floats(99.99, 100.01), st.floats(95.0, 105.0), st.just(100.0)))
+def test_the_pours_tilt_is_numpys_arccos_against_the_least_tilt(tilt_deg: float) -> None:
+    """The cosine pre-test never changes the answer, even next to the least tilt (100 deg; the
+    spout is over the pizza from 95 to 105 deg)."""
+    state = pour_state(tilt_deg)
+    cos_tilt = min(max(float(state.rotations["tomato"][2, 2]), -1.0), 1.0)
+    tilted_enough = bool(np.arccos(cos_tilt) >= np.deg2rad(100.0))
+    assert check("poured_onto", state, object="tomato", onto="pizza") == tilted_enough
+    assert math.radians(tilt_deg) == float(np.deg2rad(tilt_deg))
