@@ -26,6 +26,7 @@ data), and it fits the very discretisation that ``rollout`` uses.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from typing import Self
 
@@ -156,8 +157,10 @@ class DMP:
         times = sample_times(dt_s, horizon)
         substeps = substep_count(dt_s / tau)
         fine_count = (times.shape[0] - 1) * substeps + 1
-        phase = self.canonical.phase(np.arange(fine_count) * (dt_s / tau / substeps))
-        inputs = self.stiffness * (self.forcing(phase) - (target - origin) * phase[:, None])
+        phase, features = _phase_features(
+            self.basis, self.canonical, dt_s / tau / substeps, fine_count
+        )
+        inputs = self.stiffness * (features @ self.weights - (target - origin) * phase[:, None])
         kernel = shared_response_kernel(
             self.stiffness, self.damping, dt_s / tau / substeps, fine_count
         )
@@ -249,6 +252,31 @@ class DMP:
             arrays["start"],
             arrays["goal"],
         )
+
+
+def _phase_features(
+    basis: GaussianBasis, canonical: CanonicalSystem, step: float, count: int
+) -> tuple[FloatArray, FloatArray]:
+    """The phase at ``count`` samples ``step`` apart (normalised time) and the basis features
+    there (:meth:`forcing` before its weights), kept (read-only) for the next rollout that
+    asks for the same: DMPs fitted with the default basis share it, so a NOA segment's
+    position and orientation DMPs, run over the same duration, work it out once, and a trial
+    worker once for all its trials. The same numbers (the same function of the same values)."""
+    return _kept_phase_features(
+        tuple(basis.centres.tolist()), tuple(basis.widths.tolist()), canonical.gamma, step, count
+    )
+
+
+@functools.lru_cache(maxsize=32)
+def _kept_phase_features(
+    centres: tuple[float, ...], widths: tuple[float, ...], gamma: float, step: float, count: int
+) -> tuple[FloatArray, FloatArray]:
+    normalised = np.arange(count, dtype=np.float64) * step  # k * step, as rollout had it
+    phase = CanonicalSystem(gamma).phase(normalised)
+    features = GaussianBasis(np.array(centres), np.array(widths)).features(phase)
+    phase.flags.writeable = False
+    features.flags.writeable = False
+    return phase, features
 
 
 def substep_count(step: float) -> int:

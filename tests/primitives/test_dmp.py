@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from unittest.mock import patch
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -10,6 +12,9 @@ from primitive_demos import curved_demo, seeds
 
 from sas.errors import InputError
 from sas.primitives import DMP
+from sas.primitives import dmp as dmp_module
+from sas.primitives.basis import GaussianBasis
+from sas.primitives.phase import CanonicalSystem
 
 
 def _slowest_rate(dmp: DMP) -> float:
@@ -220,3 +225,33 @@ def test_a_moving_start_gives_the_same_motion_in_rollout_and_steps() -> None:
     for _ in range(1, trajectory.times_s.shape[0]):
         state = dmp.step(state, 0.01)
     np.testing.assert_allclose(state.position, trajectory.positions[-1], atol=1e-10)
+
+
+def test_kept_phase_features_give_the_rollout_fresh_ones_give() -> None:
+    """Two DMPs with the default basis run over the same duration share their phase and basis
+    features (kept read-only), and their rollouts are bit for bit those with the features
+    worked out afresh by forcing()'s basis."""
+    first = DMP.fit(*curved_demo(4, duration_s=1.2))
+    second = DMP.fit(*curved_demo(5, duration_s=1.2))
+    start, goal = np.array([0.2, 0.0, -0.1]), np.array([-0.3, 0.4, 0.2])
+
+    def fresh(
+        basis: GaussianBasis, canonical: CanonicalSystem, step: float, count: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        phase = canonical.phase(np.arange(count) * step)
+        return phase, basis.features(phase)
+
+    def rollouts() -> list[bytes]:
+        made = [dmp.rollout(start, goal, 0.01, horizon_s=2.0) for dmp in (first, second)]
+        return [array.tobytes() for r in made for array in (r.positions, r.velocities)]
+
+    with patch.object(dmp_module, "_phase_features", fresh):
+        expected = rollouts()
+    dmp_module._kept_phase_features.cache_clear()
+    assert rollouts() == expected
+    info = dmp_module._kept_phase_features.cache_info()
+    assert (info.hits, info.misses) == (1, 1)
+    phase, features = dmp_module._phase_features(first.basis, first.canonical, 0.004, 21)
+    with pytest.raises(ValueError, match="read-only"):
+        features[0, 0] = 1.0
+    assert not phase.flags.writeable
