@@ -162,7 +162,8 @@ class MujocoWorld(KitchenPlant):
         return self.kitchen.time_s
 
     def facts(self) -> frozenset[str]:
-        return self._reported_facts_of.read(self.kitchen.data.xpos.take(self._object_rows, axis=0))
+        places = self.kitchen.data.xpos.take(self._object_rows, axis=0).tolist()
+        return self._reported_facts_of.read(places)
 
     def positions(self) -> Mapping[str, np.ndarray]:
         xpos = self.kitchen.data.xpos
@@ -179,7 +180,7 @@ class MujocoWorld(KitchenPlant):
         for k in moved_rows(rows, reported, self.settings.position_tolerance_m):
             reported[k] = rows[k]
             moved[names[k]] = now[k].copy()
-        facts = self._reported_facts_of.read(now[len(self._arms) :])
+        facts = self._reported_facts_of.read(rows[len(self._arms) :])
         if facts is self._reported_facts:  # most periods: the same set, nothing changed
             return WorldChanges(positions_m=moved)
         added, removed = facts - self._reported_facts, self._reported_facts - facts

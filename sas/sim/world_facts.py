@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+import numpy as np
+
 from sas.arrays import FloatArray
 from sas.sim.kitchen import KitchenSim
 from sas.sim.work_areas import WorkAreas
@@ -47,8 +49,8 @@ class ReportedFacts:
         self._object_index = {name: k for k, name in enumerate(objects)}
         self._taken_from = taken_from
         self._tolerance_m = tolerance_m
-        #: The held objects, their places (n, 3) and the workable facts last worked out.
-        self._workable_known: tuple[set[str], FloatArray, frozenset[str]] | None = None
+        #: The held objects, their places (rows) and the workable facts last worked out.
+        self._workable_known: tuple[set[str], list[list[float]], frozenset[str]] | None = None
         #: The physical facts last asked and those of them that are not the other arms'.
         self._own_known: tuple[frozenset[str], frozenset[str]] | None = None
         #: The physical facts last asked and the objects they say are held.
@@ -56,9 +58,10 @@ class ReportedFacts:
         #: The physical and workable facts last asked and their union.
         self._facts_known: tuple[frozenset[str], frozenset[str], frozenset[str]] | None = None
 
-    def read(self, places: FloatArray) -> frozenset[str]:
-        """The facts, given the objects' places now (n, 3; a copy this may write into): the
-        same set as last time while neither the physical nor the workable facts changed."""
+    def read(self, places: list[list[float]]) -> frozenset[str]:
+        """The facts, given the objects' places now (their rows, in Python floats: a list of
+        the caller's that this may write into): the same set as last time while neither the
+        physical nor the workable facts changed."""
         physical = self._kitchen.facts()
         if self._others:  # the other arms' facts left out, again only when the facts changed
             if self._own_known is None or self._own_known[0] is not physical:
@@ -72,13 +75,13 @@ class ReportedFacts:
             self._facts_known = last
         return last[2]
 
-    def _workable(self, physical: frozenset[str], places: FloatArray) -> frozenset[str]:
+    def _workable(self, physical: frozenset[str], places: list[list[float]]) -> frozenset[str]:
         """``A.O.workable`` (:mod:`sas.world.workable`) for the objects standing in an area
         that some arm does not work in (a held bottle, one ``physical`` says is taken: where it
         was taken from, where it goes back), so the executive knows which arm can do what
-        before it asks; ``places`` are the objects' positions now (a copy, overwritten here by
-        the held ones' places). Asked every control period, it is worked out again only when
-        an object was taken or let go, or moved beyond the tolerance."""
+        before it asks; ``places`` are the objects' positions now (rows of a list of the caller's,
+        replaced here by the held ones' places). Asked every control period, it is worked out
+        again only when an object was taken or let go, or moved beyond the tolerance."""
         if self._work_areas is None:
             return _NO_FACTS
         if self._held_known is None or self._held_known[0] is not physical:
@@ -87,19 +90,23 @@ class ReportedFacts:
             self._held_known = (physical, found)
         held = self._held_known[1]
         for name in held:
-            places[self._object_index[name]] = self._taken_from[name]
+            places[self._object_index[name]] = self._taken_from[name].tolist()
         last = self._workable_known
-        if last is None or last[0] != held or self._beyond_tolerance(places - last[1]):
+        if last is None or last[0] != held or self._beyond_tolerance(places, last[1]):
             areas = self._work_areas
             allowed = {
                 name: [arm for arm in self._arms if not areas.refusal(arm, name, where)]
-                for name, where in zip(self._objects, places, strict=True)
+                for name, where in zip(self._objects, np.array(places), strict=True)
             }
             last = (held, places, workable_facts(allowed, self._arms))
             self._workable_known = last
         return last[2]
 
-    def _beyond_tolerance(self, offsets: FloatArray) -> bool:
-        """Whether any coordinate of ``offsets`` is beyond the tolerance (in plain floats: a
-        few numbers, asked every control period)."""
-        return max(map(abs, offsets.ravel().tolist())) > self._tolerance_m
+    def _beyond_tolerance(self, places: list[list[float]], before: list[list[float]]) -> bool:
+        """Whether any coordinate of ``places`` is farther than the tolerance from the same of
+        ``before`` (in Python floats: a few numbers, asked every control period)."""
+        tolerance = self._tolerance_m
+        for (x, y, z), (bx, by, bz) in zip(places, before, strict=True):
+            if abs(x - bx) > tolerance or abs(y - by) > tolerance or abs(z - bz) > tolerance:
+                return True
+        return False
