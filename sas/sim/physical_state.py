@@ -44,9 +44,10 @@ class BodyState:
         self._regions = regions
         self._objects = tuple(bodies)
         self._velocity = np.zeros(6)
-        # views of the data's arrays (they stay put): the attributes build a view on every read
+        # views of the data's arrays (they stay put): the attributes build a view on every read;
+        # the frames' rotations as (nbody, 3, 3), so that one is a single index, not a reshape
         self._xpos = data.xpos
-        self._xmat = data.xmat
+        self._xmat = data.xmat.reshape(-1, 3, 3)
 
     @property
     def arms(self) -> tuple[str, ...]:
@@ -64,7 +65,7 @@ class BodyState:
         return self._xpos[self._bodies[name]]
 
     def rotation(self, name: str) -> FloatArray:
-        return self._xmat[self._bodies[name]].reshape(3, 3)
+        return self._xmat[self._bodies[name]]
 
     def velocity(self, name: str) -> FloatArray:
         mujoco.mj_objectVelocity(
