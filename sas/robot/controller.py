@@ -68,8 +68,8 @@ def _is_rotation(rows: list[list[float]]) -> bool:
     ``RᵀR − I`` within it, so a NaN or an infinity anywhere fails ("not <=": a NaN passed
     "> 1e-6" once and reached the IK). Asked of every target sent, so in Python floats: the six
     distinct column products of the symmetric ``RᵀR`` take a quarter of the time of numpy's
-    product, difference, absolute value and max (0.9 against 3.3 us; 8 us of a control
-    period's 16 in a pizza run)."""
+    product, difference, absolute value and max (0.9 against 3.3 us; set_target 16 -> 8 us a
+    target in a pizza run)."""
     (a, b, c), (d, e, f), (g, h, i) = rows
     return (
         abs(a * a + d * d + g * g - 1.0) <= _ROTATION_TOLERANCE
