@@ -104,6 +104,16 @@ def tilted(deg: float) -> np.ndarray:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
+def tomato_tilted_over_the_pizza() -> Snapshot:
+    """Both hands free, the tomato bottle tipped 112 degrees just over the pizza."""
+    return Snapshot(
+        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.04, 0.9])},
+        arms=("left", "right"),
+        rotations={"tomato": tilted(112.0)},
+        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
+    )
+
+
 def test_the_monitor_grounds_every_binding_and_times_the_pour() -> None:
     state = Snapshot(
         {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.3, 0.84])},
@@ -130,12 +140,7 @@ def test_the_monitor_grounds_every_binding_and_times_the_pour() -> None:
 
 
 def test_the_monitor_asks_a_timed_held_role_test_only_while_a_hand_holds_its_object() -> None:
-    state = Snapshot(
-        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.04, 0.9])},
-        arms=("left", "right"),
-        rotations={"tomato": tilted(112.0)},
-        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
-    )
+    state = tomato_tilted_over_the_pizza()
     asked: list[str] = []
 
     def counted(state, of, params):  # type: ignore[no-untyped-def]
@@ -155,12 +160,7 @@ def test_the_monitor_asks_a_timed_held_role_test_only_while_a_hand_holds_its_obj
 
 def test_the_monitor_returns_the_same_facts_until_one_changes() -> None:
     """The world's changes tell "no fact changed" by identity: a new set at every change."""
-    state = Snapshot(
-        {"pizza": np.array([0.45, 0.0, 0.755]), "tomato": np.array([0.45, 0.04, 0.9])},
-        arms=("left", "right"),
-        rotations={"tomato": tilted(112.0)},
-        geometries={"pizza": Geometry.plate(0.12, 0.01), "tomato": Geometry.cylinder(0.03, 0.18)},
-    )
+    state = tomato_tilted_over_the_pizza()
     monitor = FactMonitor(read_facts(PIZZA_LIKE), state.arms, state.objects)
     first = monitor.facts(state)
     monitor.update(state, 0.6)
