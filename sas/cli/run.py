@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import math
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from contextlib import AbstractContextManager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -26,6 +27,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from sas.executive import Executive, RunResult
+    from sas.executive.pacing import Pacer
     from sas.executive.timeline import Timeline
     from sas.scene import Scene
 
@@ -80,12 +82,20 @@ def register(subparsers: Any) -> None:
     parser.add_argument(
         "--serve", action="store_true", help="watch the run in a browser (see --host, --port)"
     )
+    parser.add_argument(
+        "--pace",
+        type=float,
+        metavar="FACTOR",
+        help="run at most FACTOR times real time, to watch it (e.g. 1; default: as fast as it "
+        "goes); the run and its trace are the same",
+    )
     add_server_options(parser)
     parser.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from sas.executive import CycleReport, Executive, ExecutiveConfig, run_until_done
+    from sas.executive.pacing import Pacer
     from sas.executive.timeline import Timeline
     from sas.faults import FaultInjector, parse_fault
     from sas.faults.supervisor import run_supervised
@@ -102,6 +112,8 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--frames must be a positive number a second, not {args.frames}")
     if args.frames is not None and args.trace is None:
         raise InputError("--frames keeps camera frames next to the trace: give --trace too")
+    if args.pace is not None and not (args.pace > 0 and math.isfinite(args.pace)):
+        raise InputError(f"--pace must be a positive number, not {args.pace}")
     schema_file = Path(args.file)
     ltm = load_ltm(schema_file)
     arms = _arms(args.arms, ltm.arms)
@@ -127,8 +139,9 @@ def run(args: argparse.Namespace) -> int:
         frames,
         page,  # entered before page.then, which feeds the page once it serves
         recording,
-        live_observer(executive, args.live, page.then(timeline.add)) as observe,
+        live_observer(executive, args.live, page.then(timeline.add)) as shown,
     ):
+        observe = shown if args.pace is None else _paced(shown, Pacer(args.pace, world.time_s))
         if args.trace is None:
             result = run_until_done(executive, dt_s, args.max_cycles, observe)
         else:
@@ -153,6 +166,16 @@ def run(args: argparse.Namespace) -> int:
     _print(executive, scene, start_positions, timeline, result, args)
     page.finished(result.status.value, result.reason or "")
     return 0 if result.status.value == "done" else 1
+
+
+def _paced(observe: Callable[[Any], None], pacer: Pacer) -> Callable[[Any], None]:
+    """``observe``, then the wait that keeps the run to its pace."""
+
+    def paced(report: Any) -> None:
+        observe(report)
+        pacer()
+
+    return paced
 
 
 def _frame_recording(

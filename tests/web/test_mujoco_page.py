@@ -28,7 +28,10 @@ def learned_tomato(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def test_a_mujoco_run_shows_its_camera_while_it_goes(page: Any, learned_tomato: Path) -> None:
     arguments = ["run", str(learned_tomato), "--world", "mujoco", "--arms", "left"]
     arguments += ["--seed", str(seed_with("tomato", "left")), "--task", "add(left,tomato)"]
-    with sas_process([*arguments, "--quiet", "--serve", "--port", "0"]) as (process, url):
+    # at twice real time, a few seconds: at full speed the run can end before the page's first
+    # frame, and then no frame comes after it
+    served = [*arguments, "--quiet", "--serve", "--port", "0", "--pace", "2"]
+    with sas_process(served) as (process, url):
         page.goto(url)
         page.wait_for_selector("#camera-panel:not([hidden])", timeout=120_000)
         page.wait_for_function("() => document.getElementById('camera').naturalWidth === 480")
