@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import math
 import sys
 from collections.abc import Callable, Mapping
 from contextlib import AbstractContextManager
@@ -18,7 +17,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from sas.cli.lazy import LazyChoices
-from sas.cli.numbers import SEED
+from sas.cli.numbers import SEED, number_in
 from sas.cli.options import add_look_ahead_option
 from sas.cli.serve import ServedRun, add_server_options
 from sas.errors import InputError
@@ -84,7 +83,7 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument(
         "--pace",
-        type=float,
+        type=number_in(0.0, 1e6, low_open=True),
         metavar="FACTOR",
         help="run at most FACTOR times real time, to watch it (e.g. 1; default: as fast as it "
         "goes); the run and its trace are the same",
@@ -112,8 +111,6 @@ def run(args: argparse.Namespace) -> int:
         raise InputError(f"--frames must be a positive number a second, not {args.frames}")
     if args.frames is not None and args.trace is None:
         raise InputError("--frames keeps camera frames next to the trace: give --trace too")
-    if args.pace is not None and not (args.pace > 0 and math.isfinite(args.pace)):
-        raise InputError(f"--pace must be a positive number, not {args.pace}")
     schema_file = Path(args.file)
     ltm = load_ltm(schema_file)
     arms = _arms(args.arms, ltm.arms)

@@ -58,7 +58,7 @@ def _run(*extra: str) -> subprocess.CompletedProcess[str]:
 def test_sas_run_refuses_a_pace_that_is_not_positive() -> None:
     refused = _run("--pace", "0")
     assert refused.returncode == 2, refused.stderr
-    assert "--pace must be a positive number" in refused.stderr
+    assert "argument --pace: must be a finite number in (0, 1e+06], not '0'" in refused.stderr
     assert "Traceback" not in refused.stderr
 
 
