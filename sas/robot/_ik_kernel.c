@@ -109,7 +109,7 @@ static inline double clip(double x, double low, double high) {
     return y > high ? high : y;
 }
 
-/* v shortened to length `limit` if it is longer (sas.robot.ik_linalg.clip_norm). */
+/* v shortened to length `limit` if it is longer. */
 static void clip_norm3(double v[3], double limit) {
     double length = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (!(length <= limit)) {
@@ -242,11 +242,12 @@ static int dls_step(const double *J, int m, int n, const double *e, const double
     if (k == 0 || !preferring) return 0;
     /* (N2 - N1) p = J^T (J J^T + d^2 I)^-1 J p - B^T (B B^T + d^2 I)^-1 B p, B = [J; L] with
        L the locked unit rows: B B^T = [[J J^T, J L^T], [L J^T, L L^T]] */
-    times(J, m, n, p, y);
-    cholesky_solve(exact, m, y);
-    add_transposed(J, m, n, y, 1.0, step);
     int b = m + k;
     double GB[MAX_ROWS * MAX_ROWS], yb[MAX_ROWS];
+    times(J, m, n, p, y); /* J p: the first m entries of B p too */
+    memcpy(yb, y, sizeof(double) * m);
+    cholesky_solve(exact, m, y);
+    add_transposed(J, m, n, y, 1.0, step);
     int unit[MAX_ROWS];
     for (int r = 0; r < k; r++) unit[r] = !saturated || !saturated[locked[r]];
     for (int i = 0; i < m; i++)
@@ -258,7 +259,6 @@ static int dls_step(const double *J, int m, int n, const double *e, const double
     }
     for (int i = 0; i < b; i++) GB[i * b + i] += projector_damping * projector_damping;
     if (cholesky(GB, b) < 0) return -1;
-    times(J, m, n, p, yb);
     for (int r = 0; r < k; r++) yb[m + r] = unit[r] ? p[locked[r]] : 0.0;
     cholesky_solve(GB, b, yb);
     add_transposed(J, m, n, yb, -1.0, step);
