@@ -146,12 +146,12 @@ class FactMonitor:
                     self._sampled_true = found
                 self._since_sample_s = 0.0
         latched, true, held = self._latched, self._true, self._held_s
-        awaited = self._awaited
-        if not held and None not in awaited and awaited.isdisjoint(map(state.held_by, state.arms)):
-            return []  # every test would fail before it started a time (most physics steps)
-        became: list[GroundFact] = []
         # what the hands hold, read once for the tests that hold only for an object in a hand
         in_hands = set(map(state.held_by, state.arms))
+        awaited = self._awaited
+        if not held and None not in awaited and awaited.isdisjoint(in_hands):
+            return []  # every test would fail before it started a time (most physics steps)
+        became: list[GroundFact] = []
         for fact, test, of, params, for_s, item, needed in self._timed:
             if fact in latched:
                 continue
