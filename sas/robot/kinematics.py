@@ -1,9 +1,10 @@
 """Pinocchio kinematic quantities at one configuration, as the IK tasks need them.
 
-:class:`KinematicState` computes joint Jacobians and frame placements once per IK iteration
-and hands out the columns of the joints the IK currently drives (``active``), so every task
-sees the same, consistent linearisation (Jacobians are computed on first use). The IK step
-itself reads Pinocchio's data directly, for its compiled kernel (:mod:`sas.robot.ik`).
+:class:`KinematicState` computes frame placements (and joint Jacobians, on first use) once per
+configuration and hands out the columns of the joints the IK currently drives (``active``), so
+every task sees the same, consistent linearisation: for the IK's reports and errors and the
+tasks' own velocities. The IK step itself reads Pinocchio's data directly, for its compiled
+kernel (:mod:`sas.robot.ik`).
 """
 
 from __future__ import annotations
